@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(ltt VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "ltt refuses in-source builds: configure with -B build")
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LTT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(LTT_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
+set(LTT_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+
+include(cmake/LttTargets.cmake)
+
+# Where the reference data lives when it is present; tests that read it skip without it.
+set(LTT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH
+    "Folder of reference recordings used by comparison tests (optional)")
+
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(src/ltt/core)
+add_subdirectory(src/ltt/game)
+add_subdirectory(apps/ltt)
+
+if(LTT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(LTT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,96 @@
+// ltt bench: steps per second of named workloads on one thread.
+#include <chrono>
+#include <functional>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "commands.h"
+#include "ltt/core/error.h"
+#include "ltt/game/playout.h"
+
+namespace ltt::cli {
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> workloads;
+  double seconds = 1.0;
+  bool json = false;
+};
+
+// Runs `play_one(g)` (one whole game, returning its steps) until `seconds` have passed.
+double StepsPerSecond(double seconds, const std::function<long(std::uint64_t)>& play_one) {
+  using Clock = std::chrono::steady_clock;
+  long steps = 0;
+  std::uint64_t g = 0;
+  const auto start = Clock::now();
+  double elapsed = 0;
+  do {
+    for (int batch = 0; batch < 16; ++batch) steps += play_one(g++);
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < seconds);
+  return static_cast<double>(steps) / elapsed;
+}
+
+struct Workload {
+  std::string name, description;
+  std::function<double(double)> run;  // seconds -> steps per second
+};
+
+std::vector<Workload> AllWorkloads() {
+  std::vector<Workload> all;
+  all.push_back({"engine", "standard ghosts, uniformly random legal Pac-Man moves",
+                 [](double seconds) {
+                   const Game game(Maze::A());
+                   StandardGhosts ghosts;
+                   RandomLegalPacman pacman;
+                   return StepsPerSecond(seconds, [&](std::uint64_t g) {
+                     return static_cast<long>(PlayGame(game, ghosts, pacman, GameSeeds::For(1, g)).length);
+                   });
+                 }});
+  return all;
+}
+
+void RunBench(const BenchOptions& o) {
+  const auto all = AllWorkloads();
+  std::vector<const Workload*> chosen;
+  if (o.workloads.empty())
+    for (const auto& w : all) chosen.push_back(&w);
+  for (const auto& name : o.workloads) {
+    const Workload* found = nullptr;
+    for (const auto& w : all)
+      if (w.name == name) found = &w;
+    if (!found) {
+      std::string known;
+      for (const auto& w : all) known += (known.empty() ? "" : ", ") + w.name;
+      throw Error("bench: unknown workload '" + name + "' (expected one of " + known + ")");
+    }
+    chosen.push_back(found);
+  }
+  nlohmann::json j = {{"workloads", nlohmann::json::array()}};
+  for (const Workload* w : chosen) {
+    const double sps = w->run(o.seconds);
+    if (o.json)
+      j["workloads"].push_back({{"name", w->name}, {"steps_per_second", sps}, {"description", w->description}});
+    else
+      fmt::print("{:<14} {:>14.0f} steps/s   ({})\n", w->name, sps, w->description);
+  }
+  if (o.json) std::cout << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+void AddBench(CLI::App& app) {
+  auto opts = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Time named workloads (steps per second, one thread)");
+  cmd->add_option("workloads", opts->workloads, "Workloads to run (default: all)");
+  cmd->add_option("--seconds", opts->seconds, "Minimum time per workload")
+      ->check(CLI::Range(0.01, 3600.0))
+      ->capture_default_str();
+  cmd->add_flag("--json", opts->json, "Print one JSON object");
+  cmd->callback([opts] { RunBench(*opts); });
+}
+
+}  // namespace ltt::cli

@@ -1,0 +1,17 @@
+// Each subcommand registers itself on the root CLI11 app and returns its exit code
+// through the `run` callback it installs.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace ltt::cli {
+
+// The exit code a subcommand's callback leaves for main() (0 unless it says otherwise).
+int& ExitCode();
+
+void AddSimulate(CLI::App& app);
+void AddInspect(CLI::App& app);
+void AddReplay(CLI::App& app);
+void AddBench(CLI::App& app);
+
+}  // namespace ltt::cli

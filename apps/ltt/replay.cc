@@ -1,0 +1,44 @@
+// ltt replay: replay recorded trajectories and report the first divergence.
+#include <iostream>
+
+#include "commands.h"
+#include "ltt/game/engine_replay.h"
+
+namespace ltt::cli {
+namespace {
+
+struct ReplayOptions {
+  std::string engine;
+};
+
+int RunReplay(const ReplayOptions& o) {
+  const Game game(Maze::A());
+  const auto runs = ReadEngineTrajectories(o.engine);
+  const EngineReplayResult result = ReplayEngine(game, runs);
+  if (result.mismatch) {
+    const ReplayMismatch& m = *result.mismatch;
+    std::cout << o.engine << ":" << m.line << ": mismatch in '" << m.trajectory << "' at step "
+              << m.step << " (after " << result.steps_matched << " matched steps)\n"
+              << "expected " << m.expected << " game_over=" << m.expected_game_over << "\n"
+              << "actual   " << m.actual << " game_over=" << m.actual_game_over << "\n";
+    return 1;
+  }
+  std::cout << result.steps_matched << " steps matched\n";
+  return 0;
+}
+
+}  // namespace
+
+void AddReplay(CLI::App& app) {
+  auto opts = std::make_shared<ReplayOptions>();
+  CLI::App* cmd = app.add_subcommand("replay", "Replay recorded reference trajectories exactly");
+  cmd->add_option("--engine", opts->engine, "Engine trajectory file (TRAJECTORY/START/STEP/END)")
+      ->check(CLI::ExistingFile);
+  cmd->callback([opts, cmd] {
+    if (opts->engine.empty()) throw CLI::RequiredError("--engine");
+    ExitCode() = RunReplay(*opts);
+    (void)cmd;
+  });
+}
+
+}  // namespace ltt::cli

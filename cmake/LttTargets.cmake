@@ -1,0 +1,32 @@
+# Helpers that give every ltt target the same warnings, sanitizers and include root.
+# Warnings are errors on our own targets only; third-party headers come in as SYSTEM.
+
+set(LTT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Werror)
+
+function(ltt_configure_target target)
+  target_compile_options(${target} PRIVATE ${LTT_WARNINGS})
+  if(LTT_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${LTT_SANITIZE} -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=all)
+    target_link_options(${target} PUBLIC -fsanitize=${LTT_SANITIZE})
+  endif()
+endfunction()
+
+# ltt_library(NAME SOURCES... DEPS ...): one static library per layer.
+function(ltt_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  ltt_configure_target(${name})
+endfunction()
+
+# ltt_test(NAME SOURCES... DEPS ...): one GoogleTest binary, discovered by ctest.
+function(ltt_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main ltt_test_support)
+  ltt_configure_target(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()

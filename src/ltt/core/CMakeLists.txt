@@ -1,0 +1,1 @@
+ltt_library(ltt_core SOURCES check.cc summary.cc)

@@ -1,0 +1,32 @@
+// Playing whole games with a Pac-Man controller against a ghost controller: the loop
+// behind `ltt simulate`, `ltt bench engine` and the engine's statistical tests.
+#pragma once
+
+#include <cstdint>
+
+#include "ltt/game/ghosts.h"
+#include "ltt/game/pacman_controllers.h"
+
+namespace ltt {
+
+enum class GameEnd : std::uint8_t { kCaught, kCleared, kTimeLimit };
+
+struct GameOutcome {
+  int score = 0;
+  int length = 0;  // steps played
+  GameEnd end = GameEnd::kCaught;
+};
+
+// The three random streams of one game, derived from (seed, game index).
+struct GameSeeds {
+  std::uint64_t engine, ghosts, pacman;
+  static GameSeeds For(std::uint64_t seed, std::uint64_t game_index) {
+    return {DeriveSeed(seed, game_index, 1), DeriveSeed(seed, game_index, 2),
+            DeriveSeed(seed, game_index, 3)};
+  }
+};
+
+GameOutcome PlayGame(const Game& game, const GhostController& ghosts, PacmanController& pacman,
+                     const GameSeeds& seeds);
+
+}  // namespace ltt
