@@ -28,6 +28,11 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(src/ltt/core)
 add_subdirectory(src/ltt/game)
+add_subdirectory(src/ltt/store)
+add_subdirectory(src/ltt/features)
+add_subdirectory(src/ltt/learn)
+add_subdirectory(src/ltt/pacman)
+add_subdirectory(src/ltt/stats)
 add_subdirectory(apps/ltt)
 
 if(LTT_BUILD_TESTS)

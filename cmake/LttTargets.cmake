@@ -2,10 +2,14 @@
 # Warnings are errors on our own targets only; third-party headers come in as SYSTEM.
 
 set(LTT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
-    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Werror)
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Werror
+    # g++ 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329)
+    -Wno-restrict)
 
 function(ltt_configure_target target)
   target_compile_options(${target} PRIVATE ${LTT_WARNINGS})
+  # no fused multiply-add: replays of the reference must round exactly as it does
+  target_compile_options(${target} PRIVATE -ffp-contract=off)
   if(LTT_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=${LTT_SANITIZE} -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all)

@@ -7,4 +7,8 @@ ltt_configure_target(ltt_test_support)
 
 add_subdirectory(core)
 add_subdirectory(game)
+add_subdirectory(features)
+add_subdirectory(learn)
+add_subdirectory(store)
+add_subdirectory(stats)
 add_subdirectory(cli)

@@ -10,6 +10,9 @@
 #include "commands.h"
 #include "ltt/core/error.h"
 #include "ltt/game/playout.h"
+#include "ltt/learn/make_learner.h"
+#include "ltt/learn/training.h"
+#include "ltt/pacman/pacman_environment.h"
 
 namespace ltt::cli {
 namespace {
@@ -50,6 +53,28 @@ std::vector<Workload> AllWorkloads() {
                      return static_cast<long>(PlayGame(game, ghosts, pacman, GameSeeds::For(1, g)).length);
                    });
                  }});
+  // learning steps with feature extraction for every legal move; epsilon 0.05
+  auto learning = [](const std::string& features, bool learn) {
+    return [features, learn](double seconds) {
+      auto game = std::make_shared<const Game>(Maze::A());
+      PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {features});
+      auto learner = MakeLearner("sarsa", env.ViewSize(0), LearnerParams::Defaults("sarsa"));
+      Student student(*learner, 0);
+      Rng rng(1);
+      if (!learn) {  // a trained-looking policy: warm up, then play greedily
+        TrainingProtocol warm;
+        warm.episodes = 30;
+        warm.eval_every = 0;
+        Train(env, student, warm, RunSeeds{9}, rng);
+      }
+      return StepsPerSecond(seconds, [&](std::uint64_t g) {
+        return static_cast<long>(RunEpisode(env, student, /*test=*/!learn, DeriveSeed(5, g), rng).length);
+      });
+    };
+  };
+  all.push_back({"sarsa-custom", "Sarsa(lambda) learning, custom features, epsilon 0.05", learning("custom", true)});
+  all.push_back({"sarsa-depth", "Sarsa(lambda) learning, depth features, epsilon 0.05", learning("depth", true)});
+  all.push_back({"eval-custom", "greedy play without learning, custom features", learning("custom", false)});
   return all;
 }
 

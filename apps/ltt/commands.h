@@ -13,5 +13,8 @@ void AddSimulate(CLI::App& app);
 void AddInspect(CLI::App& app);
 void AddReplay(CLI::App& app);
 void AddBench(CLI::App& app);
+void AddTrain(CLI::App& app);
+void AddEvaluate(CLI::App& app);
+void AddWatch(CLI::App& app);
 
 }  // namespace ltt::cli

@@ -1,9 +1,15 @@
 // ltt inspect: draw a state given as a reference state string and list its legal moves.
 #include <iostream>
+#include <optional>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "ltt/features/custom_features.h"
+#include "ltt/features/depth_features.h"
 #include "ltt/game/game.h"
+#include "ltt/learn/linear_q.h"
+#include "ltt/learn/policy_file.h"
 #include "ltt/game/render.h"
 #include "ltt/game/state_string.h"
 
@@ -12,6 +18,7 @@ namespace {
 
 struct InspectOptions {
   std::string state;
+  std::string policy;
   bool json = false;
 };
 
@@ -20,6 +27,29 @@ void RunInspect(const InspectOptions& o) {
   const Maze& maze = game.maze();
   const GameState s = ParseState(maze, o.state);
   const MoveList& legal = game.LegalMoves(s);
+  // per move: both feature vectors, and the policy's Q (over its own feature set)
+  DepthFeatures depth(game.maze_ptr());
+  CustomFeatures custom(game.maze_ptr());
+  std::optional<Policy> policy;
+  LinearQ q;
+  if (!o.policy.empty()) {
+    policy = ReadPolicy(o.policy);
+    q = LinearQ(static_cast<int>(policy->weights.size()));
+    q.SetWeights(policy->bias, policy->weights);
+  }
+  struct MoveFacts {
+    Move move;
+    std::vector<double> depth, custom;
+    std::optional<double> q;
+  };
+  std::vector<MoveFacts> moves;
+  for (Move m : legal) {
+    MoveFacts f{m, std::vector<double>(16), std::vector<double>(7), std::nullopt};
+    depth.Extract(s, m, f.depth);
+    custom.Extract(s, m, f.custom);
+    if (policy) f.q = q.Value(policy->features == "depth" ? f.depth : f.custom);
+    moves.push_back(std::move(f));
+  }
   static const char* const kGhostNames[kNumGhosts] = {"BLINKY", "PINKY", "INKY", "SUE"};
   if (o.json) {
     nlohmann::json j;
@@ -27,6 +57,12 @@ void RunInspect(const InspectOptions& o) {
     for (Move m : legal) j["legal"].push_back(MoveName(m));
     j["pacman"] = {{"node", s.pacman_node}, {"x", maze.x(s.pacman_node)},
                    {"y", maze.y(s.pacman_node)}, {"last_move", MoveName(s.pacman_last_move)}};
+    j["moves"] = nlohmann::json::array();
+    for (const MoveFacts& f : moves) {
+      nlohmann::json m = {{"move", MoveName(f.move)}, {"depth", f.depth}, {"custom", f.custom}};
+      m["q"] = f.q ? nlohmann::json(*f.q) : nlohmann::json(nullptr);
+      j["moves"].push_back(m);
+    }
     j["score"] = s.score;
     j["time"] = s.total_time;
     j["pills_left"] = s.pills_left();
@@ -61,6 +97,14 @@ void RunInspect(const InspectOptions& o) {
   std::cout << "legal moves:";
   for (Move m : legal) std::cout << " " << MoveName(m);
   std::cout << "\n";
+  for (const MoveFacts& f : moves) {
+    std::cout << "  " << MoveName(f.move) << "\n    depth ";
+    for (double v : f.depth) std::cout << " " << v;
+    std::cout << "\n    custom";
+    for (double v : f.custom) std::cout << " " << v;
+    if (f.q) std::cout << "\n    q " << *f.q;
+    std::cout << "\n";
+  }
 }
 
 }  // namespace
@@ -70,6 +114,7 @@ void AddInspect(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("inspect", "Draw a game state and list its legal moves");
   cmd->add_option("--state", opts->state, "Reference state string (28 comma-separated fields)")
       ->required();
+  cmd->add_option("--policy", opts->policy, "Also give each move's Q under this policy")->check(CLI::ExistingFile);
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts] { RunInspect(*opts); });
 }

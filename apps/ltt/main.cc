@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "ltt 0.1.0");
   ltt::cli::AddSimulate(app);
+  ltt::cli::AddTrain(app);
+  ltt::cli::AddEvaluate(app);
+  ltt::cli::AddWatch(app);
   ltt::cli::AddInspect(app);
   ltt::cli::AddReplay(app);
   ltt::cli::AddBench(app);

@@ -3,15 +3,30 @@
 
 #include "commands.h"
 #include "ltt/game/engine_replay.h"
+#include "ltt/pacman/learner_replay.h"
 
 namespace ltt::cli {
 namespace {
 
 struct ReplayOptions {
   std::string engine;
+  std::string learner;
 };
 
+int RunLearnerReplay(const std::string& path) {
+  const Game game(Maze::A());
+  const LearnerReplayResult r = ReplayLearner(game, ReadLearnerTrajectory(path), path);
+  for (const std::string& m : r.mismatches) std::cout << m << "\n";
+  if (!r.mismatches.empty()) {
+    std::cout << r.mismatches.size() << " mismatches in " << r.steps << " steps\n";
+    return 1;
+  }
+  std::cout << r.steps << " steps matched (" << r.weight_checks << " weight checks)\n";
+  return 0;
+}
+
 int RunReplay(const ReplayOptions& o) {
+  if (!o.learner.empty()) return RunLearnerReplay(o.learner);
   const Game game(Maze::A());
   const auto runs = ReadEngineTrajectories(o.engine);
   const EngineReplayResult result = ReplayEngine(game, runs);
@@ -34,8 +49,12 @@ void AddReplay(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("replay", "Replay recorded reference trajectories exactly");
   cmd->add_option("--engine", opts->engine, "Engine trajectory file (TRAJECTORY/START/STEP/END)")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--learner", opts->learner, "Learner trajectory file (engine + features + learner)")
+      ->check(CLI::ExistingFile)
+      ->excludes("--engine");
   cmd->callback([opts, cmd] {
-    if (opts->engine.empty()) throw CLI::RequiredError("--engine");
+    if (opts->engine.empty() && opts->learner.empty())
+      throw CLI::RequiredError("--engine or --learner");
     ExitCode() = RunReplay(*opts);
     (void)cmd;
   });

@@ -1,0 +1,62 @@
+#include "ltt/learn/learner.h"
+
+#include <cmath>
+
+#include "ltt/core/error.h"
+
+namespace ltt {
+
+LearnerParams LearnerParams::Defaults(const std::string& algorithm) {
+  LearnerParams p;
+  if (algorithm == "sarsa") {
+    p.lambda = 0.9;
+  } else if (algorithm == "q") {
+    p.lambda = 0.7;
+  } else if (algorithm == "r") {
+    p.lambda = 0.0;
+  } else {
+    throw Error("learner '" + algorithm + "': expected 'sarsa', 'q' or 'r'");
+  }
+  return p;
+}
+
+void LearnerParams::Validate() const {
+  auto require = [](bool ok, const char* name, double value, const char* expected) {
+    if (!ok)
+      throw Error(std::string(name) + " = " + std::to_string(value) + ": expected " + expected);
+  };
+  require(std::isfinite(alpha) && alpha > 0 && alpha <= 1, "alpha", alpha, "a number in (0, 1]");
+  require(std::isfinite(epsilon) && epsilon >= 0 && epsilon <= 1, "epsilon", epsilon,
+          "a number in [0, 1]");
+  require(std::isfinite(gamma) && gamma >= 0 && gamma <= 1, "gamma", gamma, "a number in [0, 1]");
+  require(std::isfinite(lambda) && lambda >= 0 && lambda <= 1, "lambda", lambda,
+          "a number in [0, 1]");
+  require(std::isfinite(beta) && beta >= 0 && beta <= 1, "beta", beta, "a number in [0, 1]");
+}
+
+void Learner::StartEpisode(const Observation& first, bool test, Rng& rng) {
+  test_ = test;
+  q_.ClearTraces();
+  Evaluate(first, rng);
+}
+
+void Learner::Evaluate(const Observation& obs, Rng& rng) {
+  current_.CopyFrom(obs);
+  const int n = obs.num_actions();
+  best_ = 0;
+  for (int i = 0; i < n; ++i) {
+    q_values_[static_cast<std::size_t>(i)] = q_.Value(obs.features(i));
+    if (q_values_[static_cast<std::size_t>(i)] > q_values_[static_cast<std::size_t>(best_)]) best_ = i;
+  }
+  chosen_ = best_;
+  // exploration draws a number only while training
+  if (!test_ && rng.Uniform() < params_.epsilon)
+    chosen_ = static_cast<int>(rng.Below(static_cast<std::uint32_t>(n)));
+  executed_ = chosen_;
+}
+
+double Learner::TdError(double reward, double q_sa, double next_max, bool terminal) const {
+  return reward + (terminal ? 0.0 : params_.gamma * next_max) - q_sa;
+}
+
+}  // namespace ltt

@@ -1,0 +1,254 @@
+#include "ltt/learn/policy_file.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ltt/core/error.h"
+#include "ltt/features/feature_set.h"
+
+namespace ltt {
+namespace {
+
+[[noreturn]] void Fail(const std::string& source, int line, const std::string& what) {
+  throw Error(source + ":" + std::to_string(line) + ": " + what);
+}
+
+double ParseNumber(const std::string& source, int line, const std::string& what,
+                   const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+    Fail(source, line, what + " '" + text + "' is not a number");
+  if (!std::isfinite(v)) Fail(source, line, what + " '" + text + "' is not finite");
+  return v;
+}
+
+std::string Trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+std::string FeatureSetForCount(std::size_t n) {
+  if (n == 7) return "custom";
+  if (n == 16) return "depth";
+  return "";
+}
+
+void CheckFeatures(const std::string& source, int line, const Policy& p,
+                   const std::optional<std::string>& expected) {
+  if (expected && p.features != *expected)
+    Fail(source, line, "policy is for feature set '" + p.features + "', expected '" + *expected + "'");
+}
+
+Policy ParsePlain(const std::vector<std::string>& lines, const std::string& source,
+                  const std::optional<std::string>& expected) {
+  Policy p;
+  p.plain_format = true;
+  std::vector<double> values;
+  int last_line = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string t = Trim(lines[i]);
+    if (t.empty()) continue;
+    last_line = static_cast<int>(i) + 1;
+    values.push_back(ParseNumber(source, last_line, "weight", t));
+  }
+  if (values.empty()) Fail(source, 1, "empty policy file");
+  p.bias = values.front();
+  p.weights.assign(values.begin() + 1, values.end());
+  p.features = FeatureSetForCount(p.weights.size());
+  if (p.features.empty())
+    Fail(source, last_line,
+         std::to_string(p.weights.size()) + " weights after the bias: expected 7 (custom) or 16 (depth)");
+  CheckFeatures(source, last_line, p, expected);
+  return p;
+}
+
+}  // namespace
+
+void Policy::ApplyTo(Learner& learner) const {
+  if (static_cast<int>(weights.size()) != learner.q().size())
+    throw Error("policy has " + std::to_string(weights.size()) + " weights, the learner " +
+                std::to_string(learner.q().size()));
+  learner.q().SetWeights(bias, weights);
+  learner.set_rho(rho);
+}
+
+Policy Policy::FromLearner(const Learner& learner, const std::string& features) {
+  Policy p;
+  p.features = features;
+  p.algorithm = std::string(learner.algorithm());
+  p.params = learner.params();
+  p.rho = learner.rho();
+  p.bias = learner.q().bias();
+  p.weights = learner.q().weights();
+  return p;
+}
+
+Policy ParsePolicy(const std::string& text, const std::string& source,
+                   const std::optional<std::string>& expected) {
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  std::size_t first = 0;
+  while (first < lines.size() && Trim(lines[first]).empty()) ++first;
+  if (first == lines.size()) Fail(source, 1, "empty policy file");
+  if (Trim(lines[first]).rfind("ltt-policy", 0) != 0) return ParsePlain(lines, source, expected);
+
+  Policy p;
+  const int header_line = static_cast<int>(first) + 1;
+  {
+    std::istringstream h(Trim(lines[first]));
+    std::string magic, version;
+    h >> magic >> version;
+    if (magic != "ltt-policy" || version != "1")
+      Fail(source, header_line, "'" + Trim(lines[first]) + "': expected 'ltt-policy 1' (a newer ltt wrote this file?)");
+  }
+  bool have_features = false, have_bias = false, ended = false;
+  long weight_count = -1;
+  for (std::size_t i = first + 1; i < lines.size(); ++i) {
+    const int line = static_cast<int>(i) + 1;
+    const std::string t = Trim(lines[i]);
+    if (t.empty() || t[0] == '#') continue;
+    if (ended) Fail(source, line, "text after 'end'");
+    const auto space = t.find_first_of(" \t");
+    const std::string key = t.substr(0, space);
+    const std::string value = space == std::string::npos ? "" : Trim(t.substr(space));
+    if (key == "features") {
+      if (value != "depth" && value != "custom")
+        Fail(source, line, "features '" + value + "': expected depth or custom");
+      p.features = value;
+      have_features = true;
+    } else if (key == "algorithm") {
+      if (value != "sarsa" && value != "q" && value != "r" && value != "unknown")
+        Fail(source, line, "algorithm '" + value + "': expected sarsa, q, r or unknown");
+      p.algorithm = value;
+    } else if (key == "alpha") {
+      p.params.alpha = ParseNumber(source, line, "alpha", value);
+    } else if (key == "epsilon") {
+      p.params.epsilon = ParseNumber(source, line, "epsilon", value);
+    } else if (key == "gamma") {
+      p.params.gamma = ParseNumber(source, line, "gamma", value);
+    } else if (key == "lambda") {
+      p.params.lambda = ParseNumber(source, line, "lambda", value);
+    } else if (key == "beta") {
+      p.params.beta = ParseNumber(source, line, "beta", value);
+    } else if (key == "rho") {
+      p.rho = ParseNumber(source, line, "rho", value);
+    } else if (key == "episodes") {
+      const double v = ParseNumber(source, line, "episodes", value);
+      if (v < 0 || v != std::floor(v)) Fail(source, line, "episodes '" + value + "': expected a whole number >= 0");
+      p.episodes = static_cast<long>(v);
+    } else if (key == "seed") {
+      char* end = nullptr;
+      errno = 0;
+      const unsigned long long v = std::strtoull(value.c_str(), &end, 10);
+      if (value.empty() || value[0] == '-' || *end != '\0' || errno == ERANGE)
+        Fail(source, line, "seed '" + value + "': expected a whole number in 0..2^64-1");
+      p.seed = v;
+    } else if (key == "command") {
+      p.command = value;
+    } else if (key == "bias") {
+      p.bias = ParseNumber(source, line, "bias", value);
+      have_bias = true;
+    } else if (key == "weights") {
+      const double v = ParseNumber(source, line, "weights", value);
+      if (v < 0 || v > kMaxFeatures || v != std::floor(v))
+        Fail(source, line, "weights '" + value + "': expected a count in 0.." + std::to_string(kMaxFeatures));
+      weight_count = static_cast<long>(v);
+      for (long k = 0; k < weight_count; ++k) {
+        ++i;
+        if (i >= lines.size())
+          Fail(source, static_cast<int>(i), "file ends after " + std::to_string(k) + " of " +
+                                                std::to_string(weight_count) + " weights (truncated?)");
+        p.weights.push_back(ParseNumber(source, static_cast<int>(i) + 1, "weight " + std::to_string(k + 1), Trim(lines[i])));
+      }
+    } else if (key == "end") {
+      ended = true;
+    } else {
+      Fail(source, line, "unknown key '" + key + "' (expected features, algorithm, alpha, epsilon, gamma, lambda, beta, rho, episodes, seed, command, bias, weights or end)");
+    }
+  }
+  const int last = static_cast<int>(lines.size());
+  if (!have_features) Fail(source, last, "no 'features' line");
+  if (!have_bias) Fail(source, last, "no 'bias' line");
+  if (weight_count < 0) Fail(source, last, "no 'weights' line");
+  if (!ended) Fail(source, last, "no 'end' line (truncated file?)");
+  const int needed = FeatureSetSize(p.features);
+  if (static_cast<int>(p.weights.size()) != needed)
+    Fail(source, last, std::to_string(p.weights.size()) + " weights for feature set '" + p.features +
+                           "', expected " + std::to_string(needed));
+  try {
+    p.params.Validate();
+  } catch (const Error& e) {
+    Fail(source, last, e.what());
+  }
+  CheckFeatures(source, header_line, p, expected);
+  return p;
+}
+
+Policy ReadPolicy(const std::string& path, const std::optional<std::string>& expected) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open policy file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return ParsePolicy(buffer.str(), path, expected);
+}
+
+std::string FormatPolicy(const Policy& p) {
+  auto number = [](double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  std::ostringstream out;
+  out << "ltt-policy 1\n"
+      << "features " << p.features << "\n"
+      << "algorithm " << p.algorithm << "\n"
+      << "alpha " << number(p.params.alpha) << "\n"
+      << "epsilon " << number(p.params.epsilon) << "\n"
+      << "gamma " << number(p.params.gamma) << "\n"
+      << "lambda " << number(p.params.lambda) << "\n"
+      << "beta " << number(p.params.beta) << "\n"
+      << "rho " << number(p.rho) << "\n"
+      << "episodes " << p.episodes << "\n"
+      << "seed " << p.seed << "\n";
+  if (!p.command.empty()) out << "command " << p.command << "\n";
+  out << "bias " << number(p.bias) << "\n"
+      << "weights " << p.weights.size() << "\n";
+  for (double w : p.weights) out << number(w) << "\n";
+  out << "end\n";
+  return out.str();
+}
+
+void WritePolicy(const std::string& path, const Policy& policy) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path + ": cannot write policy file (is the folder there and writable?)");
+    out << FormatPolicy(policy);
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw Error(path + ": writing the policy file failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw Error(path + ": cannot write policy file: " + ec.message());
+  }
+}
+
+}  // namespace ltt

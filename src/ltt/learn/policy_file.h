@@ -1,0 +1,52 @@
+// Learner policy files. The project's own format is versioned text that records how the
+// weights came about; the reference's plain format (bias, then one weight per line) is
+// read too. Format (one "key value" per line, '#' comments, weights last):
+//
+//   ltt-policy 1
+//   features custom            depth | custom
+//   algorithm q                sarsa | q | r | unknown
+//   alpha 0.001  epsilon 0.05  gamma 0.999  lambda 0  beta 0.0001  rho 0   (one per line)
+//   episodes 1000              training episodes behind the weights
+//   seed 7
+//   command ltt train ...      how to regenerate the file
+//   bias -12.25
+//   weights 7                  then exactly that many lines, one weight each
+//   end                        (a truncated file has no end line)
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ltt/learn/learner.h"
+
+namespace ltt {
+
+struct Policy {
+  std::string features;            // feature set name
+  std::string algorithm = "unknown";
+  LearnerParams params;
+  double rho = 0.0;
+  long episodes = 0;
+  std::uint64_t seed = 0;
+  std::string command;
+  double bias = 0.0;
+  std::vector<double> weights;
+  bool plain_format = false;       // read from a reference plain file
+
+  // Fills a learner's value function (and rho) with these weights.
+  void ApplyTo(Learner& learner) const;
+  static Policy FromLearner(const Learner& learner, const std::string& features);
+};
+
+// Reads either format. `expected_features`, when given, must match (for plain files the
+// set is inferred from the weight count: 7 custom, 16 depth). Errors name file and line.
+Policy ReadPolicy(const std::string& path, const std::optional<std::string>& expected_features = {});
+Policy ParsePolicy(const std::string& text, const std::string& source,
+                   const std::optional<std::string>& expected_features = {});
+std::string FormatPolicy(const Policy& policy);
+// Writes through a temporary file and a rename, so a failed write leaves no partial file.
+void WritePolicy(const std::string& path, const Policy& policy);
+
+}  // namespace ltt

@@ -1,0 +1,68 @@
+// Episodes, evaluation and the paper's training protocol, for any Agent and Environment.
+// Protocol (spec/teaching.md §3): evaluate before training, then after every `eval_every`
+// training episodes, each evaluation being `eval_games` greedy, non-learning episodes.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "ltt/learn/agent.h"
+
+namespace ltt {
+
+struct EpisodeResult {
+  double score = 0.0;
+  int length = 0;
+};
+
+// Seeds of one run: training episode e and evaluation game i of point p get their own
+// streams, so adding evaluations never changes the training games.
+struct RunSeeds {
+  std::uint64_t root = 0;
+  std::uint64_t TrainingEpisode(int e) const { return DeriveSeed(root, static_cast<std::uint64_t>(e), 11); }
+  std::uint64_t EvaluationGame(int point, int game) const {
+    return DeriveSeed(DeriveSeed(root, static_cast<std::uint64_t>(point), 12), static_cast<std::uint64_t>(game));
+  }
+  std::uint64_t Exploration() const { return DeriveSeed(root, 0, 13); }
+};
+
+EpisodeResult RunEpisode(Environment& env, Agent& agent, bool test, std::uint64_t episode_seed,
+                         Rng& rng);
+
+struct CurvePoint {
+  int episodes = 0;        // training episodes done before this evaluation
+  double mean_score = 0.0;
+  double sd_score = 0.0;
+};
+
+struct TrainingProtocol {
+  int episodes = 1000;
+  int eval_every = 10;   // 0: no curve
+  int eval_games = 30;
+};
+
+struct TrainingResult {
+  std::vector<CurvePoint> curve;
+  std::vector<EpisodeResult> training;  // one per training episode
+};
+
+// Called after every training episode with the number done so far.
+using ProgressFn = std::function<void(int done)>;
+
+TrainingResult Train(Environment& env, Agent& agent, const TrainingProtocol& protocol,
+                     const RunSeeds& seeds, Rng& rng, const ProgressFn& progress = {});
+
+// Greedy evaluation of a learner (spec/learners.md §7).
+struct EvaluationStats {
+  int episodes = 0;
+  double mean = 0, sd = 0, median = 0, cv = 0;
+  double mean_abs_td_error_pct = 0;  // mean |delta_t / Q(s_t, a_t)| * 100 over steps with Q != 0
+  double mean_length = 0;
+  std::vector<double> scores;
+};
+
+EvaluationStats Evaluate(Environment& env, Learner& learner, int view, int episodes,
+                         std::uint64_t seed);
+
+}  // namespace ltt

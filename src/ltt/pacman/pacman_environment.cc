@@ -1,0 +1,54 @@
+#include "ltt/pacman/pacman_environment.h"
+
+#include "ltt/core/error.h"
+
+namespace ltt {
+
+PacmanEnvironment::PacmanEnvironment(std::shared_ptr<const Game> game,
+                                     std::shared_ptr<const GhostController> ghosts,
+                                     const std::vector<std::string>& views)
+    : game_(std::move(game)), ghosts_(std::move(ghosts)), view_names_(views) {
+  for (const std::string& name : views) {
+    views_.push_back(MakeFeatureSet(name, game_->maze_ptr()));
+    if (views_.back()->size() > kMaxFeatures)
+      throw Error("feature set '" + name + "' is larger than an observation holds");
+  }
+  state_ = game_->NewGame();
+}
+
+int PacmanEnvironment::ViewIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < view_names_.size(); ++i)
+    if (view_names_[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+int PacmanEnvironment::ViewSize(int view) const { return views_[static_cast<std::size_t>(view)]->size(); }
+
+void PacmanEnvironment::Reset(std::uint64_t episode_seed) { ResetTo(game_->NewGame(), episode_seed); }
+
+void PacmanEnvironment::ResetTo(const GameState& state, std::uint64_t episode_seed) {
+  state_ = state;
+  last_ = StepEvents{};
+  engine_rng_.Seed(DeriveSeed(episode_seed, 0, 1));
+  ghost_rng_.Seed(DeriveSeed(episode_seed, 0, 2));
+}
+
+void PacmanEnvironment::Observe(int view, Observation& out) {
+  FeatureSet& features = *views_[static_cast<std::size_t>(view)];
+  const MoveList& legal = game_->LegalMoves(state_);
+  out.Reset(legal.size(), features.size());
+  for (int i = 0; i < legal.size(); ++i) out.set_action(i, Index(legal[i]));
+  features.ExtractAll(state_, legal, out.mutable_rows());
+}
+
+double PacmanEnvironment::Step(int action_id) {
+  const GhostCommands commands = ghosts_->Decide(*game_, state_, ghost_rng_);
+  return StepWith(MoveFromIndex(action_id), commands).reward;
+}
+
+StepEvents PacmanEnvironment::StepWith(Move pacman, const GhostCommands& ghosts) {
+  last_ = game_->Step(state_, pacman, ghosts, engine_rng_);
+  return last_;
+}
+
+}  // namespace ltt

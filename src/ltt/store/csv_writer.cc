@@ -1,0 +1,50 @@
+#include "ltt/store/csv_writer.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+
+#include "ltt/core/error.h"
+
+namespace ltt::store_detail {
+
+std::string FormatDouble(double value) {
+  // the spellings R and pandas both read back as these values
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "Inf" : "-Inf";
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
+CsvWriter::CsvWriter(std::string path)
+    : path_(std::move(path)), file_(path_, std::ios::binary | std::ios::trunc) {
+  if (!file_) throw Error(path_ + ": cannot create file");
+}
+
+void CsvWriter::Field(std::string_view text) {
+  if (row_started_) file_ << ',';
+  row_started_ = true;
+  if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
+    file_ << text;
+    return;
+  }
+  file_ << '"';
+  for (char c : text) {
+    if (c == '"') file_ << '"';
+    file_ << c;
+  }
+  file_ << '"';
+}
+
+void CsvWriter::EndRow() {
+  file_ << '\n';
+  row_started_ = false;
+}
+
+void CsvWriter::Close() {
+  file_.close();
+  if (!file_) throw Error(path_ + ": cannot write file");
+}
+
+}  // namespace ltt::store_detail

@@ -1,0 +1,19 @@
+// Combines the stores of the shards of one experiment into one store.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ltt/core/error.h"
+
+namespace ltt {
+
+// All inputs must share one config_hash (else ltt::Error naming the odd file). A trial or
+// artifact present in several inputs must be identical in all of them (else an Error naming
+// both files) and is kept once. `out` must not exist yet. Everything is checked before
+// anything is written, and the store is built as out + ".tmp" and renamed at the end, so a
+// failed merge leaves no `out` behind. The merged manifest is the first input's, as shard 0
+// of 1.
+void MergeStores(const std::string& out, const std::vector<std::string>& inputs);
+
+}  // namespace ltt

@@ -1,0 +1,162 @@
+// Merging shard stores: the merge of shards equals one store with every trial, and every
+// refusal leaves no output behind.
+#include "ltt/store/merge.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "ltt/store/result_store.h"
+#include "store_test_util.h"
+
+namespace ltt {
+namespace {
+
+using testing::FailedTrial;
+using testing::SampleManifest;
+using testing::SampleTrial;
+using testing::TempDir;
+using testing::ThrowsErrorWith;
+
+std::vector<TrialRecord> AllTrials() {
+  std::vector<TrialRecord> trials;
+  for (const char* arm : {"teacher", "baseline"})
+    for (int t = 0; t < 4; ++t) trials.push_back(SampleTrial(arm, t, 500u + trials.size()));
+  trials.push_back(FailedTrial("teacher", 4, "out of memory"));
+  return trials;
+}
+
+Manifest Shard(int index, int count, const std::string& hash = "abc123") {
+  Manifest m = SampleManifest(hash);
+  m.shard_index = index;
+  m.shard_count = count;
+  return m;
+}
+
+// Shard i of n holds the trials whose position % n == i, plus the shared teacher artifact.
+void WriteShards(const TempDir& tmp, int count) {
+  const std::vector<TrialRecord> trials = AllTrials();
+  for (int i = 0; i < count; ++i) {
+    ResultStore shard = ResultStore::Open(tmp.File("shard" + std::to_string(i) + ".db"),
+                                          Shard(i, count));
+    for (std::size_t j = 0; j < trials.size(); ++j)
+      if (static_cast<int>(j) % count == i) shard.Put(trials[j]);
+    shard.PutArtifact("teacher", "trained teacher");
+    shard.PutArtifact("acting-" + std::to_string(i), "policy " + std::to_string(i));
+  }
+}
+
+// Neither the output nor any file of its temporary store.
+bool NoOutput(const std::string& out) {
+  for (const char* suffix : {"", ".tmp", ".tmp-wal", ".tmp-shm"})
+    if (std::filesystem::exists(out + suffix)) return false;
+  return true;
+}
+
+TEST(MergeTest, MergedShardsEqualOneStoreWithEveryTrial) {
+  TempDir tmp;
+  WriteShards(tmp, 3);
+  ResultStore single = ResultStore::Open(tmp.File("single.db"), SampleManifest());
+  const std::vector<TrialRecord> trials = AllTrials();
+  for (auto it = trials.rbegin(); it != trials.rend(); ++it) single.Put(*it);
+
+  const std::string out = tmp.File("merged.db");
+  MergeStores(out, {tmp.File("shard2.db"), tmp.File("shard0.db"), tmp.File("shard1.db")});
+  // one self-contained file: renaming the store alone must not have left data in a -wal
+  EXPECT_FALSE(std::filesystem::exists(out + "-wal"));
+  EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
+  EXPECT_FALSE(std::filesystem::exists(out + ".tmp-wal"));
+  const ResultStore merged = ResultStore::OpenReadOnly(out);
+  EXPECT_EQ(merged.Load(), single.Load());
+  EXPECT_EQ(merged.Load().size(), trials.size());
+  EXPECT_EQ(merged.Finished(), single.Finished());
+  EXPECT_EQ(merged.ArtifactNames(),
+            (std::vector<std::string>{"acting-0", "acting-1", "acting-2", "teacher"}));
+  EXPECT_EQ(merged.GetArtifact("acting-1"), "policy 1");
+  EXPECT_EQ(merged.manifest(), SampleManifest()) << "the first input's manifest, as shard 0 of 1";
+}
+
+TEST(MergeTest, IdenticalDuplicatesAreKeptOnce) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  const std::string once = tmp.File("once.db");
+  MergeStores(once, {tmp.File("shard0.db"), tmp.File("shard1.db")});
+  const std::string twice = tmp.File("twice.db");
+  MergeStores(twice, {tmp.File("shard0.db"), once, tmp.File("shard1.db"), tmp.File("shard0.db")});
+  EXPECT_EQ(ResultStore::OpenReadOnly(twice).Load(), ResultStore::OpenReadOnly(once).Load());
+  EXPECT_EQ(ResultStore::OpenReadOnly(twice).Load().size(), AllTrials().size());
+}
+
+TEST(MergeTest, ADifferentConfigIsRefusedAndNothingIsWritten) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  ResultStore::Open(tmp.File("other.db"), Shard(0, 1, "ffff")).Put(SampleTrial("x", 0));
+  const std::string out = tmp.File("merged.db");
+  EXPECT_TRUE(ThrowsErrorWith(
+      [&] { MergeStores(out, {tmp.File("shard0.db"), tmp.File("other.db")}); },
+      {tmp.File("other.db"), "different config", "ffff", "abc123"}));
+  EXPECT_TRUE(NoOutput(out));
+}
+
+TEST(MergeTest, ConflictingDuplicatesAreRefusedAndNothingIsWritten) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  TrialRecord changed = AllTrials()[0];
+  changed.episodes[1].score += 1.0;
+  ResultStore::Open(tmp.File("rerun.db"), Shard(0, 2)).Put(changed);
+  const std::string out = tmp.File("merged.db");
+  const std::vector<std::string> inputs = {tmp.File("shard0.db"), tmp.File("shard1.db"),
+                                           tmp.File("rerun.db")};
+  EXPECT_TRUE(ThrowsErrorWith(
+      [&] { MergeStores(out, inputs); },
+      {tmp.File("rerun.db"), tmp.File("shard0.db"), "teacher/0", "differs"}));
+  EXPECT_TRUE(NoOutput(out));
+}
+
+TEST(MergeTest, ConflictingArtifactsAreRefusedAndNothingIsWritten) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  ResultStore::Open(tmp.File("odd.db"), Shard(0, 2)).PutArtifact("teacher", "another teacher");
+  const std::string out = tmp.File("merged.db");
+  EXPECT_TRUE(ThrowsErrorWith(
+      [&] { MergeStores(out, {tmp.File("shard0.db"), tmp.File("odd.db")}); },
+      {tmp.File("odd.db"), "artifact 'teacher'", "differs"}));
+  EXPECT_TRUE(NoOutput(out));
+}
+
+TEST(MergeTest, AnExistingOutputIsNeverOverwritten) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  const std::string out = tmp.File("merged.db");
+  testing::WriteBytes(out, "precious");
+  EXPECT_TRUE(ThrowsErrorWith([&] { MergeStores(out, {tmp.File("shard0.db")}); },
+                              {out, "already exists"}));
+  EXPECT_EQ(testing::ReadBytes(out), "precious");
+}
+
+TEST(MergeTest, BadInputsAreRefusedAndNothingIsWritten) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  testing::WriteBytes(tmp.File("junk.db"), std::string(4096, 'j'));
+  const std::string out = tmp.File("merged.db");
+  EXPECT_TRUE(ThrowsErrorWith(
+      [&] { MergeStores(out, {tmp.File("shard0.db"), tmp.File("junk.db")}); },
+      {tmp.File("junk.db"), "not an ltt result store"}));
+  EXPECT_TRUE(ThrowsErrorWith([&] { MergeStores(out, {tmp.File("missing.db")}); },
+                              {tmp.File("missing.db"), "no such store"}));
+  EXPECT_TRUE(ThrowsErrorWith([&] { MergeStores(out, {}); }, {"no input"}));
+  EXPECT_TRUE(NoOutput(out));
+}
+
+TEST(MergeTest, ALeftoverTemporaryFromACrashedMergeIsReplaced) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  const std::string out = tmp.File("merged.db");
+  testing::WriteBytes(out + ".tmp", "half a merge");
+  MergeStores(out, {tmp.File("shard0.db"), tmp.File("shard1.db")});
+  EXPECT_EQ(ResultStore::OpenReadOnly(out).Load().size(), AllTrials().size());
+  EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
+}
+
+}  // namespace
+}  // namespace ltt
