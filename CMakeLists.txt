@@ -32,6 +32,7 @@ add_subdirectory(src/ltt/store)
 add_subdirectory(src/ltt/features)
 add_subdirectory(src/ltt/learn)
 add_subdirectory(src/ltt/pacman)
+add_subdirectory(src/ltt/teach)
 add_subdirectory(src/ltt/stats)
 add_subdirectory(apps/ltt)
 

@@ -16,5 +16,7 @@ void AddBench(CLI::App& app);
 void AddTrain(CLI::App& app);
 void AddEvaluate(CLI::App& app);
 void AddWatch(CLI::App& app);
+void AddTeach(CLI::App& app);
+void AddTrainTeacher(CLI::App& app);
 
 }  // namespace ltt::cli

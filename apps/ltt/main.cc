@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   ltt::cli::AddTrain(app);
   ltt::cli::AddEvaluate(app);
   ltt::cli::AddWatch(app);
+  ltt::cli::AddTeach(app);
+  ltt::cli::AddTrainTeacher(app);
   ltt::cli::AddInspect(app);
   ltt::cli::AddReplay(app);
   ltt::cli::AddBench(app);

@@ -1,0 +1,57 @@
+// A student wrapped by a teacher: the Agent that teaching runs drive (spec/teaching.md §1).
+// At each training decision while budget is left it shows the teacher the state under the
+// acting policy's features (computed only then), the acting values, the budget and, only
+// when the student announces it, the intended action. Advice is the acting policy's greedy
+// action, always legal and always executed; it replaces the student's move, so Sarsa
+// bootstraps on it and Q(lambda) cuts its traces. Test episodes are never advised.
+#pragma once
+
+#include <optional>
+
+#include "ltt/learn/agent.h"
+#include "ltt/teach/budget.h"
+#include "ltt/teach/teacher.h"
+
+namespace ltt {
+
+class AdvisedStudent final : public Agent {
+ public:
+  // Throws ltt::Error when the teacher needs the intention and it is not announced.
+  AdvisedStudent(Learner& student, int student_view, ActingPolicy& acting, Teacher& teacher,
+                 Budget& budget, bool intention_known);
+
+  // The index of the training episode about to start (for the teacher's context).
+  void set_episode(int episode) { episode_ = episode; }
+  // Stop consulting the teacher from now on (a teacher-training session ended).
+  void StopTeaching();
+
+  void StartEpisode(Environment& env, bool test, Rng& rng) override;
+  int Act(Environment& env, Rng& rng) override;
+  void AfterStep(Environment& env, double reward, Rng& rng) override;
+  void EndEpisode(Environment& env, bool test) override;
+
+  int advice_this_episode() const { return advice_this_episode_; }
+  // The 0-based training episode in which the last piece of advice was spent, if it was.
+  std::optional<int> budget_finish_episode() const { return finish_episode_; }
+  const Budget& budget() const { return budget_; }
+
+ private:
+  Learner& student_;
+  int view_;
+  ActingPolicy& acting_;
+  Teacher& teacher_;
+  Budget& budget_;
+  bool intention_known_;
+  Observation obs_, acting_obs_;
+  int episode_ = 0, step_ = 0, advice_this_episode_ = 0;
+  bool test_ = false, consulted_step_ = false, consulted_episode_ = false;
+  bool teaching_ = true, session_ended_ = false;
+  // G15: the last consulted transition, for optional Q_Sigma updates
+  bool acting_pending_ = false;
+  int acting_action_ = 0;
+  double acting_reward_ = 0.0;
+  Observation acting_prev_;
+  std::optional<int> finish_episode_;
+};
+
+}  // namespace ltt

@@ -1,0 +1,89 @@
+// Learned teachers: Q-Teaching (the paper's Algorithm 1, off-student and on-student) and
+// Zimmer et al.'s teacher adapted to Pac-Man. Both learn WHEN to advise with Watkins
+// Q(lambda) over teaching actions {no-advise, advise}; the acting policy Q_Sigma says WHAT.
+//
+// Teaching state (G11), all in [0, 1]:
+//   x = [f1 advised last decision, f2 budget left / B, f3 student episode / H,
+//        (f4 intended != greedy, known-intention variants only), phi_Sigma(s, a*)]
+// Q_T is linear with one weight block (x, 1) per teaching action.
+// Rewards: Q-Teaching r_T = Q_Sigma(s, a*) - Q_Sigma(s, a^) on advice, 0 otherwise, with
+// a^ = argmin Q_Sigma (off-student) or the announced intention (on-student). Zimmer (G14,
+// our own stand-in for a Mountain-Car reward): the student's step reward / 100, plus at
+// each episode end max(0, (G_e - mean of the previous 10 episodes' scores) / 100).
+// A session is one student's training; the teacher's episode ends when the budget runs
+// out or at the horizon (G13). Learner: alpha 0.002, lambda 0.9, gamma 0.999 (G12).
+#pragma once
+
+#include <deque>
+#include <string>
+
+#include "ltt/learn/q_lambda.h"
+#include "ltt/teach/teacher.h"
+
+namespace ltt {
+
+enum class TeacherKind { kQTeachOff, kQTeachOn, kZimmer };
+TeacherKind ParseTeacherKind(const std::string& name);  // qteach-off, qteach-on, zimmer
+std::string TeacherKindName(TeacherKind kind);
+
+struct LearnedTeacherConfig {
+  TeacherKind kind = TeacherKind::kQTeachOff;
+  bool intention_known = false;  // adds f4
+  int budget = 1000;             // B, normaliser of f2
+  int horizon = 500;             // H, normaliser of f3 (Zimmer: episodes per session)
+  int acting_features = 7;       // size of phi_Sigma
+  LearnerParams params = Defaults();
+
+  static LearnerParams Defaults() {
+    LearnerParams p;
+    p.alpha = 0.002;
+    p.lambda = 0.9;
+    p.gamma = 0.999;
+    p.epsilon = 0.0;
+    return p;
+  }
+  // |x|: the teaching features of one action block, without its bias
+  int state_size() const { return 3 + (intention_known ? 1 : 0) + acting_features; }
+  int num_weights() const { return 2 * (state_size() + 1); }
+  void Validate() const;  // throws ltt::Error naming the bad value
+};
+
+class LearnedTeacher final : public Teacher {
+ public:
+  explicit LearnedTeacher(const LearnedTeacherConfig& config);
+
+  std::string name() const override { return TeacherKindName(config_.kind); }
+  bool needs_intention() const override {
+    return config_.kind != TeacherKind::kQTeachOff || config_.intention_known;
+  }
+  const LearnedTeacherConfig& config() const { return config_; }
+
+  // Training: epsilon-greedy teaching actions and learning; otherwise greedy and frozen.
+  void SetTraining(bool training, double epsilon);
+  // Forget the session in progress (a new student begins).
+  void BeginSession();
+
+  bool ShouldAdvise(const AdviceContext& context, Rng& rng) override;
+  void AfterStudentStep(double reward, bool episode_end) override;
+  void EndStudentEpisode(double score) override;
+  void EndSession() override;
+
+  QLambda& q_learner() { return learner_; }
+  const QLambda& q_learner() const { return learner_; }
+  // The reward of the last consulted decision (what the next transition will carry).
+  double pending_reward() const { return pending_reward_; }
+
+ private:
+  void BuildTeachingObservation(const AdviceContext& c);
+
+  LearnedTeacherConfig config_;
+  QLambda learner_;
+  bool training_ = false;
+  bool started_ = false, ended_ = false;
+  bool advised_last_ = false;
+  double pending_reward_ = 0.0;
+  std::deque<double> recent_scores_;  // Zimmer: the session's last 10 episode scores
+  Observation teaching_obs_;
+};
+
+}  // namespace ltt

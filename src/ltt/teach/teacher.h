@@ -1,0 +1,45 @@
+// A teacher decides WHEN to advise; the acting policy decides WHAT (its greedy action).
+// Teachers see observations and numbers, never the game, so other domains plug in.
+//
+// Lifecycle within one student training run (the advised student drives it):
+//   BeginStudentEpisode(e)      at each training episode that starts with budget left
+//   ShouldAdvise(context)       at each training decision while budget is left
+//   AfterStudentStep(r, end)    after the step that followed a consulted decision
+//   EndStudentEpisode(score)    after a training episode in which it was consulted
+//   EndSession()                once: the budget ran out, or the run stops consulting it
+// Test (evaluation) episodes never reach a teacher.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "ltt/core/rng.h"
+#include "ltt/learn/observation.h"
+#include "ltt/teach/acting_policy.h"
+
+namespace ltt {
+
+struct AdviceContext {
+  const Observation& acting;    // the state under the acting policy's features
+  const ActingValues& values;   // Q_Sigma of each action, greedy, worst, gap
+  std::optional<int> intended;  // the student's intended action index, if it announces it
+  int budget_left = 0;
+  int budget_total = 0;
+  int student_episode = 0;      // 0-based training episode of the student
+  int episode_step = 0;         // decisions already taken in this episode
+};
+
+class Teacher {
+ public:
+  virtual ~Teacher() = default;
+  virtual std::string name() const = 0;
+  // Teachers that compare with the student's intended action refuse to run without it.
+  virtual bool needs_intention() const { return false; }
+  virtual void BeginStudentEpisode(int /*episode*/) {}
+  virtual bool ShouldAdvise(const AdviceContext& context, Rng& rng) = 0;
+  virtual void AfterStudentStep(double /*reward*/, bool /*episode_end*/) {}
+  virtual void EndStudentEpisode(double /*score*/) {}
+  virtual void EndSession() {}
+};
+
+}  // namespace ltt

@@ -1,0 +1,201 @@
+#include "ltt/teach/teacher_file.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ltt/core/error.h"
+
+namespace ltt {
+namespace {
+
+[[noreturn]] void Fail(const std::string& source, int line, const std::string& what) {
+  throw Error(source + ":" + std::to_string(line) + ": " + what);
+}
+
+std::string Trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+double Number(const std::string& source, int line, const std::string& key, const std::string& v) {
+  errno = 0;
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || errno == ERANGE) Fail(source, line, key + " '" + v + "' is not a number");
+  if (!std::isfinite(x)) Fail(source, line, key + " '" + v + "' is not finite");
+  return x;
+}
+
+int WholeNumber(const std::string& source, int line, const std::string& key, const std::string& v, int lo) {
+  const double x = Number(source, line, key, v);
+  if (x != std::floor(x) || x < lo || x > 1e9)
+    Fail(source, line, key + " '" + v + "': expected a whole number >= " + std::to_string(lo));
+  return static_cast<int>(x);
+}
+
+}  // namespace
+
+LearnedTeacher TeacherFile::MakeTeacher() const {
+  LearnedTeacher teacher(config);
+  teacher.q_learner().q().SetWeights(bias, weights);
+  teacher.SetTraining(false, 0.0);
+  return teacher;
+}
+
+TeacherFile TeacherFile::FromTeacher(const LearnedTeacher& teacher, const std::string& acting_features) {
+  TeacherFile f;
+  f.config = teacher.config();
+  f.acting_features = acting_features;
+  f.bias = teacher.q_learner().q().bias();
+  f.weights = teacher.q_learner().q().weights();
+  return f;
+}
+
+TeacherFile ParseTeacherFile(const std::string& text, const std::string& source) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  if (lines.empty() || Trim(lines[0]) != "ltt-teacher 1")
+    Fail(source, 1, "expected 'ltt-teacher 1' on the first line (not a teacher file, or a newer ltt wrote it)");
+  TeacherFile f;
+  bool have_kind = false, have_bias = false, ended = false;
+  long weight_count = -1;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const int line = static_cast<int>(i) + 1;
+    const std::string t = Trim(lines[i]);
+    if (t.empty() || t[0] == '#') continue;
+    if (ended) Fail(source, line, "text after 'end'");
+    const auto space = t.find_first_of(" \t");
+    const std::string key = t.substr(0, space);
+    const std::string v = space == std::string::npos ? "" : Trim(t.substr(space));
+    if (key == "kind") {
+      try {
+        f.config.kind = ParseTeacherKind(v);
+      } catch (const Error& e) {
+        Fail(source, line, e.what());
+      }
+      have_kind = true;
+    } else if (key == "intention") {
+      if (v != "known" && v != "unknown") Fail(source, line, "intention '" + v + "': expected known or unknown");
+      f.config.intention_known = v == "known";
+    } else if (key == "budget") {
+      f.config.budget = WholeNumber(source, line, key, v, 1);
+    } else if (key == "horizon") {
+      f.config.horizon = WholeNumber(source, line, key, v, 1);
+    } else if (key == "acting-features") {
+      if (v != "custom" && v != "depth") Fail(source, line, "acting-features '" + v + "': expected custom or depth");
+      f.acting_features = v;
+    } else if (key == "acting-size") {
+      f.config.acting_features = WholeNumber(source, line, key, v, 1);
+    } else if (key == "alpha") {
+      f.config.params.alpha = Number(source, line, key, v);
+    } else if (key == "lambda") {
+      f.config.params.lambda = Number(source, line, key, v);
+    } else if (key == "gamma") {
+      f.config.params.gamma = Number(source, line, key, v);
+    } else if (key == "sessions") {
+      f.sessions = WholeNumber(source, line, key, v, 0);
+    } else if (key == "seed") {
+      char* end = nullptr;
+      errno = 0;
+      f.seed = std::strtoull(v.c_str(), &end, 10);
+      if (v.empty() || v[0] == '-' || *end != '\0' || errno == ERANGE)
+        Fail(source, line, "seed '" + v + "': expected a whole number in 0..2^64-1");
+    } else if (key == "command") {
+      f.command = v;
+    } else if (key == "session-episodes") {
+      f.mean_session_episodes = Number(source, line, key, v);
+    } else if (key == "bias") {
+      f.bias = Number(source, line, key, v);
+      have_bias = true;
+    } else if (key == "weights") {
+      weight_count = WholeNumber(source, line, key, v, 0);
+      for (long k = 0; k < weight_count; ++k) {
+        if (++i >= lines.size())
+          Fail(source, static_cast<int>(lines.size()), "file ends after " + std::to_string(k) + " of " +
+                                                           std::to_string(weight_count) + " weights (truncated?)");
+        f.weights.push_back(Number(source, static_cast<int>(i) + 1, "weight " + std::to_string(k + 1), Trim(lines[i])));
+      }
+    } else if (key == "end") {
+      ended = true;
+    } else {
+      Fail(source, line, "unknown key '" + key + "'");
+    }
+  }
+  const int last = static_cast<int>(lines.size());
+  if (!have_kind) Fail(source, last, "no 'kind' line");
+  if (!have_bias || weight_count < 0) Fail(source, last, "no 'bias' or 'weights' line");
+  if (!ended) Fail(source, last, "no 'end' line (truncated file?)");
+  try {
+    f.config.Validate();
+  } catch (const Error& e) {
+    Fail(source, last, e.what());
+  }
+  if (static_cast<int>(f.weights.size()) != f.config.num_weights())
+    Fail(source, last, std::to_string(f.weights.size()) + " weights, expected " +
+                           std::to_string(f.config.num_weights()) + " for this kind, intention and acting size");
+  return f;
+}
+
+TeacherFile ReadTeacherFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open teacher file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return ParseTeacherFile(buffer.str(), path);
+}
+
+std::string FormatTeacherFile(const TeacherFile& f) {
+  auto num = [](double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  std::ostringstream out;
+  out << "ltt-teacher 1\n"
+      << "kind " << TeacherKindName(f.config.kind) << "\n"
+      << "intention " << (f.config.intention_known ? "known" : "unknown") << "\n"
+      << "budget " << f.config.budget << "\n"
+      << "horizon " << f.config.horizon << "\n"
+      << "acting-features " << f.acting_features << "\n"
+      << "acting-size " << f.config.acting_features << "\n"
+      << "alpha " << num(f.config.params.alpha) << "\n"
+      << "lambda " << num(f.config.params.lambda) << "\n"
+      << "gamma " << num(f.config.params.gamma) << "\n"
+      << "sessions " << f.sessions << "\n"
+      << "session-episodes " << num(f.mean_session_episodes) << "\n"
+      << "seed " << f.seed << "\n";
+  if (!f.command.empty()) out << "command " << f.command << "\n";
+  out << "bias " << num(f.bias) << "\n"
+      << "weights " << f.weights.size() << "\n";
+  for (double w : f.weights) out << num(w) << "\n";
+  out << "end\n";
+  return out.str();
+}
+
+void WriteTeacherFile(const std::string& path, const TeacherFile& file) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path + ": cannot write teacher file (is the folder there and writable?)");
+    out << FormatTeacherFile(file);
+    if (!out.flush()) {
+      std::remove(tmp.c_str());
+      throw Error(path + ": writing the teacher file failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw Error(path + ": cannot write teacher file: " + ec.message());
+  }
+}
+
+}  // namespace ltt

@@ -1,0 +1,42 @@
+// Trained-teacher files, versioned like learner policies, so learned teachers are saved,
+// shipped and reused. Format (one "key value" per line, '#' comments, weights last):
+//   ltt-teacher 1
+//   kind qteach-off            qteach-off | qteach-on | zimmer
+//   intention unknown          known | unknown (adds f4)
+//   budget 1000  horizon 500  acting-features custom  acting-size 7
+//   alpha 0.002  lambda 0.9  gamma 0.999
+//   sessions 500  seed 1  command ltt train-teacher ...
+//   bias 0.5
+//   weights 22                 then that many lines; must equal 2 * (state size + 1)
+//   end
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ltt/teach/learned_teacher.h"
+
+namespace ltt {
+
+struct TeacherFile {
+  LearnedTeacherConfig config;
+  std::string acting_features = "custom";
+  int sessions = 0;
+  std::uint64_t seed = 0;
+  std::string command;
+  double mean_session_episodes = 0;  // the paper's "session time"
+  double bias = 0;
+  std::vector<double> weights;
+
+  // A frozen teacher with these weights.
+  LearnedTeacher MakeTeacher() const;
+  static TeacherFile FromTeacher(const LearnedTeacher& teacher, const std::string& acting_features);
+};
+
+TeacherFile ParseTeacherFile(const std::string& text, const std::string& source);
+TeacherFile ReadTeacherFile(const std::string& path);
+std::string FormatTeacherFile(const TeacherFile& file);
+void WriteTeacherFile(const std::string& path, const TeacherFile& file);  // via temp + rename
+
+}  // namespace ltt

@@ -1,0 +1,102 @@
+#include "ltt/teach/teaching_run.h"
+
+#include "ltt/core/summary.h"
+
+namespace ltt {
+namespace {
+
+CurvePoint Evaluation(Environment& env, Student& plain, const TrainingProtocol& protocol,
+                      const RunSeeds& seeds, int point, int episodes_done, Rng& rng) {
+  std::vector<double> scores;
+  scores.reserve(static_cast<std::size_t>(protocol.eval_games));
+  for (int g = 0; g < protocol.eval_games; ++g)
+    scores.push_back(RunEpisode(env, plain, /*test=*/true, seeds.EvaluationGame(point, g), rng).score);
+  const Summary s = Summarize(scores);
+  return {episodes_done, s.mean, s.sd};
+}
+
+}  // namespace
+
+TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int student_view,
+                                     ActingPolicy* acting, Teacher* teacher,
+                                     const TeachingSetup& setup, const RunSeeds& seeds,
+                                     const ProgressFn& progress) {
+  TeachingTrialResult result;
+  Student plain(student, student_view);  // test episodes: never advised
+  Budget budget(setup.budget);
+  std::unique_ptr<AdvisedStudent> advised;
+  if (teacher && acting)
+    advised = std::make_unique<AdvisedStudent>(student, student_view, *acting, *teacher, budget,
+                                               setup.intention_known);
+  Agent& trainee = advised ? static_cast<Agent&>(*advised) : static_cast<Agent&>(plain);
+  Rng rng(seeds.Exploration());
+  const TrainingProtocol& protocol = setup.protocol;
+  const bool curve = protocol.eval_every > 0 && protocol.eval_games > 0;
+  int point = 0;
+  if (curve) result.curve.push_back(Evaluation(env, plain, protocol, seeds, point++, 0, rng));
+  double sum = 0.0;
+  for (int e = 0; e < protocol.episodes; ++e) {
+    if (advised) advised->set_episode(e);
+    const EpisodeResult r = RunEpisode(env, trainee, /*test=*/false, seeds.TrainingEpisode(e), rng);
+    result.episodes.push_back({r.score, r.length, advised ? advised->advice_this_episode() : 0});
+    sum += r.score;
+    if (!student.q().AllFinite()) {
+      result.diverged = true;
+      result.diverged_episode = e + 1;
+      break;
+    }
+    if (curve && (e + 1) % protocol.eval_every == 0)
+      result.curve.push_back(Evaluation(env, plain, protocol, seeds, point++, e + 1, rng));
+    if (progress) progress(e + 1);
+  }
+  result.advice_used = budget.used();
+  if (advised && advised->budget_finish_episode()) result.budget_finish_episode = *advised->budget_finish_episode() + 1;
+  if (!result.episodes.empty()) result.mean_training_score = sum / static_cast<double>(result.episodes.size());
+  if (result.curve.size() > 1) {
+    double total = 0.0;
+    for (std::size_t i = 1; i < result.curve.size(); ++i) total += result.curve[i].mean_score;
+    result.average_score = total / static_cast<double>(result.curve.size() - 1);
+  } else {
+    result.average_score = result.mean_training_score;
+  }
+  return result;
+}
+
+TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_student,
+                                   int student_view, ActingPolicy& acting, LearnedTeacher& teacher,
+                                   const TeacherTrainingSetup& setup, std::uint64_t seed,
+                                   const ProgressFn& progress) {
+  TeacherTrainingResult result;
+  const bool zimmer = teacher.config().kind == TeacherKind::kZimmer;
+  const int span = zimmer ? setup.zimmer_span : setup.horizon;
+  long total = 0;
+  for (int k = 0; k < setup.sessions; ++k) {
+    // one session: a fresh student, a full budget, decaying exploration of the teacher
+    const double epsilon = setup.epsilon_start * (1.0 - static_cast<double>(k) / setup.sessions);
+    teacher.SetTraining(true, epsilon);
+    teacher.BeginSession();
+    std::unique_ptr<Learner> student = make_student();
+    Budget budget(setup.budget);
+    AdvisedStudent advised(*student, student_view, acting, teacher, budget, setup.intention_known);
+    const RunSeeds seeds{DeriveSeed(seed, static_cast<std::uint64_t>(k), 21)};
+    Rng rng(seeds.Exploration());
+    int episodes = 0;
+    for (int e = 0; e < span; ++e) {
+      advised.set_episode(e);
+      RunEpisode(env, advised, /*test=*/false, seeds.TrainingEpisode(e), rng);
+      episodes = e + 1;
+      // Q-Teaching sessions end with the budget; Zimmer's span the whole run
+      if (budget.exhausted() && !zimmer) break;
+    }
+    advised.StopTeaching();
+    result.session_episodes.push_back(episodes);
+    result.budget_finish.push_back(advised.budget_finish_episode() ? *advised.budget_finish_episode() + 1 : 0);
+    total += episodes;
+    if (progress) progress(k + 1);
+  }
+  teacher.SetTraining(false, 0.0);
+  if (setup.sessions > 0) result.mean_session_episodes = static_cast<double>(total) / setup.sessions;
+  return result;
+}
+
+}  // namespace ltt

@@ -1,0 +1,68 @@
+// Whole teaching runs, for any Environment: one advised student's training under the
+// paper's protocol (a trial), and the training of a learned teacher over many sessions.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "ltt/learn/training.h"
+#include "ltt/teach/advised_student.h"
+#include "ltt/teach/learned_teacher.h"
+
+namespace ltt {
+
+struct TeachingSetup {
+  TrainingProtocol protocol;     // 1000 episodes, evaluation every 10 with 30 games
+  int budget = 1000;             // B
+  bool intention_known = false;  // does the student announce its intended action?
+};
+
+struct EpisodeStats {
+  double score = 0;
+  int length = 0;
+  int advice = 0;
+};
+
+struct TeachingTrialResult {
+  std::vector<CurvePoint> curve;
+  std::vector<EpisodeStats> episodes;         // training episodes
+  int advice_used = 0;
+  std::optional<int> budget_finish_episode;   // 1-based training episode, if the budget ran out
+  double average_score = 0;        // G8: mean of the evaluation points after training blocks
+  double mean_training_score = 0;  // mean score of the training episodes
+  bool diverged = false;           // a weight became NaN or infinite (checked every episode)
+  int diverged_episode = 0;
+};
+
+// `teacher` may be null (no advice). The acting policy is consulted only while advice is
+// possible.
+TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int student_view,
+                                     ActingPolicy* acting, Teacher* teacher,
+                                     const TeachingSetup& setup, const RunSeeds& seeds,
+                                     const ProgressFn& progress = {});
+
+struct TeacherTrainingSetup {
+  int sessions = 500;
+  int horizon = 500;            // H: Q-Teaching sessions end at this student episode
+  int zimmer_span = 1000;       // Zimmer: a session spans the student's whole training run
+  int budget = 1000;
+  bool intention_known = false;
+  double epsilon_start = 0.5;   // epsilon_k = epsilon_start * (1 - k / sessions)  (G12)
+};
+
+struct TeacherTrainingResult {
+  std::vector<int> session_episodes;   // student episodes per session
+  std::vector<int> budget_finish;      // 1-based episode the budget ran out, 0 if it lasted
+  double mean_session_episodes = 0;    // the paper's "session time"
+};
+
+using StudentFactory = std::function<std::unique_ptr<Learner>()>;
+
+TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_student,
+                                   int student_view, ActingPolicy& acting, LearnedTeacher& teacher,
+                                   const TeacherTrainingSetup& setup, std::uint64_t seed,
+                                   const ProgressFn& progress = {});
+
+}  // namespace ltt

@@ -1,0 +1,167 @@
+// Q-Teaching's reward, the teaching state, and where sessions end.
+#include <gtest/gtest.h>
+
+#include "ltt/core/error.h"
+#include "ltt/learn/make_learner.h"
+#include "ltt/pacman/pacman_environment.h"
+#include "ltt/teach/learned_teacher.h"
+#include "ltt/teach/teaching_run.h"
+
+namespace ltt {
+namespace {
+
+struct Scripted {
+  Observation acting;
+  ActingValues values;
+  Scripted() {
+    acting.Reset(3, 7);
+    for (int a = 0; a < 3; ++a) {
+      acting.set_action(a, a);
+      auto row = acting.mutable_features(a);
+      for (int k = 0; k < 7; ++k) row[static_cast<std::size_t>(k)] = 0.1 * (a + 1);
+    }
+    values.num_actions = 3;
+    values.q = {50.0, 80.0, 20.0, 0.0};
+    values.best = 1;
+    values.worst = 2;
+    values.gap = 60.0;
+  }
+  AdviceContext Context(std::optional<int> intended) const {
+    return AdviceContext{acting, values, intended, 500, 1000, 100, 3};
+  }
+};
+
+// A teacher whose Q_T makes `advise` (or not) the greedy teaching action.
+LearnedTeacher Forced(TeacherKind kind, bool intention, bool advise) {
+  LearnedTeacherConfig c;
+  c.kind = kind;
+  c.intention_known = intention;
+  LearnedTeacher t(c);
+  std::vector<double> w(static_cast<std::size_t>(c.num_weights()), 0.0);
+  const int block = c.state_size() + 1;
+  w[static_cast<std::size_t>((advise ? 1 : 0) * block + c.state_size())] = 10.0;  // that action's bias
+  t.q_learner().q().SetWeights(0.0, w);
+  t.SetTraining(false, 0.0);
+  t.BeginSession();
+  return t;
+}
+
+Rng rng(2);
+
+TEST(LearnedTeacherTest, OffStudentRewardIsTheGap) {
+  LearnedTeacher t = Forced(TeacherKind::kQTeachOff, false, true);
+  const Scripted s;
+  EXPECT_FALSE(t.needs_intention());
+  EXPECT_TRUE(t.ShouldAdvise(s.Context(std::nullopt), rng));
+  EXPECT_DOUBLE_EQ(t.pending_reward(), 60.0);  // Q(a*) - min Q
+}
+
+TEST(LearnedTeacherTest, OnStudentRewardComparesWithTheIntention) {
+  LearnedTeacher t = Forced(TeacherKind::kQTeachOn, true, true);
+  const Scripted s;
+  EXPECT_TRUE(t.needs_intention());
+  EXPECT_TRUE(t.ShouldAdvise(s.Context(0), rng));
+  EXPECT_DOUBLE_EQ(t.pending_reward(), 30.0);  // Q(a*) - Q(intended)
+  EXPECT_TRUE(t.ShouldAdvise(s.Context(1), rng));
+  EXPECT_DOUBLE_EQ(t.pending_reward(), 0.0);   // the student intended a* already
+}
+
+TEST(LearnedTeacherTest, NoAdviceEarnsNothing) {
+  LearnedTeacher t = Forced(TeacherKind::kQTeachOff, false, false);
+  const Scripted s;
+  EXPECT_FALSE(t.ShouldAdvise(s.Context(std::nullopt), rng));
+  EXPECT_DOUBLE_EQ(t.pending_reward(), 0.0);
+}
+
+TEST(LearnedTeacherTest, ZimmerRewardIsScaledStudentRewardPlusImprovementBonus) {
+  LearnedTeacher t = Forced(TeacherKind::kZimmer, true, false);
+  const Scripted s;
+  t.ShouldAdvise(s.Context(0), rng);
+  t.AfterStudentStep(50.0, false);
+  EXPECT_DOUBLE_EQ(t.pending_reward(), 0.5);
+  t.EndStudentEpisode(1000.0);  // first episode: no bonus
+  EXPECT_DOUBLE_EQ(t.pending_reward(), 0.5);
+  t.ShouldAdvise(s.Context(0), rng);
+  t.EndStudentEpisode(1300.0);  // 300 above the mean of the previous episodes
+  EXPECT_DOUBLE_EQ(t.pending_reward(), 3.0);
+}
+
+TEST(LearnedTeacherTest, ConfigurationsThatNeedIntentionAreRefused) {
+  LearnedTeacherConfig c;
+  c.kind = TeacherKind::kQTeachOn;
+  c.intention_known = false;
+  EXPECT_THROW(LearnedTeacher{c}, Error);
+  c.kind = TeacherKind::kZimmer;
+  EXPECT_THROW(LearnedTeacher{c}, Error);
+}
+
+class SessionTest : public ::testing::Test {
+ protected:
+  std::shared_ptr<const Game> game = std::make_shared<const Game>(Maze::A());
+  PacmanEnvironment env{game, std::make_shared<StandardGhosts>(), {"depth", "custom"}};
+  ActingPolicy acting{ActingQ(), 1};
+  static LinearQ ActingQ() {
+    LinearQ q(7);
+    q.SetWeights(1000.0, {74.0, 36.0, 28.0, 33.0, 147.0, 57.0, 144.0});
+    return q;
+  }
+  TeacherTrainingResult Train(TeacherKind kind, int budget, int horizon, int sessions) {
+    LearnedTeacherConfig c;
+    c.kind = kind;
+    c.intention_known = kind != TeacherKind::kQTeachOff;
+    c.budget = budget;
+    c.horizon = horizon;
+    LearnedTeacher teacher(c);
+    TeacherTrainingSetup setup;
+    setup.sessions = sessions;
+    setup.budget = budget;
+    setup.horizon = horizon;
+    setup.zimmer_span = horizon;
+    setup.intention_known = c.intention_known;
+    return TrainTeacher(env, [] { return MakeLearner("sarsa", 16, LearnerParams::Defaults("sarsa")); }, 0,
+                        acting, teacher, setup, 11);
+  }
+};
+
+TEST_F(SessionTest, QTeachingSessionEndsWhenTheBudgetRunsOut) {
+  const TeacherTrainingResult r = Train(TeacherKind::kQTeachOff, 30, 1000, 3);
+  ASSERT_EQ(r.session_episodes.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_LT(r.session_episodes[k], 1000);
+    EXPECT_EQ(r.budget_finish[k], r.session_episodes[k]);  // it ended in that episode
+  }
+}
+
+TEST_F(SessionTest, QTeachingSessionEndsAtTheHorizon) {
+  const TeacherTrainingResult r = Train(TeacherKind::kQTeachOn, 1000000, 3, 2);
+  for (int episodes : r.session_episodes) EXPECT_EQ(episodes, 3);
+  EXPECT_DOUBLE_EQ(r.mean_session_episodes, 3.0);
+}
+
+TEST_F(SessionTest, ZimmerSessionSpansTheWholeRun) {
+  const TeacherTrainingResult r = Train(TeacherKind::kZimmer, 20, 4, 2);
+  for (int episodes : r.session_episodes) EXPECT_EQ(episodes, 4);
+}
+
+TEST_F(SessionTest, TrainingIsDeterministicAndLearns) {
+  auto weights = [&] {
+    LearnedTeacherConfig c;
+    c.budget = 50;
+    LearnedTeacher teacher(c);
+    TeacherTrainingSetup setup;
+    setup.sessions = 2;
+    setup.budget = 50;
+    setup.horizon = 20;
+    TrainTeacher(env, [] { return MakeLearner("sarsa", 16, LearnerParams::Defaults("sarsa")); }, 0, acting,
+                 teacher, setup, 5);
+    return teacher.q_learner().q().AllWeights();
+  };
+  const auto a = weights(), b = weights();
+  EXPECT_EQ(a, b);
+  bool moved = false;
+  for (double w : a) moved |= w != 0.0;
+  EXPECT_TRUE(moved);
+}
+
+}  // namespace
+}  // namespace ltt

@@ -1,0 +1,83 @@
+// Short end-to-end checks with the shipped acting policy: advice raises a depth-feature
+// student's early score, runs are deterministic, and heuristics spend as expected.
+#include <gtest/gtest.h>
+
+#include "ltt/core/error.h"
+#include "ltt/pacman/pacman_teaching.h"
+
+namespace ltt {
+namespace {
+
+const Policy& Acting() {
+  static const Policy p = ReadPolicy(std::string(LTT_SOURCE_DIR) + "/data/policies/acting-custom-q.policy", "custom");
+  return p;
+}
+
+PacmanTrialConfig Config(const std::string& teacher, int episodes) {
+  PacmanTrialConfig c;
+  c.student = StudentSpec::Parse("sarsa:depth");
+  c.teacher = teacher;
+  c.acting = &Acting();
+  c.setup.protocol.episodes = episodes;
+  c.setup.protocol.eval_every = 0;
+  return c;
+}
+
+TEST(TeachingEndToEndTest, ImportanceAdvisingRaisesEarlyScores) {
+  double advised = 0, alone = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    // t = 100: with the shipped acting policy, gaps above 200 are rare in the first episodes
+    advised += RunPacmanTrial(Config("importance:t=100", 20), seed).mean_training_score;
+    alone += RunPacmanTrial(Config("none", 20), seed).mean_training_score;
+  }
+  EXPECT_GT(advised, alone * 1.5) << "advised " << advised / 3 << " alone " << alone / 3;
+}
+
+TEST(TeachingEndToEndTest, SameSeedSameRun) {
+  const TeachingTrialResult a = RunPacmanTrial(Config("every:n=4", 15), 9);
+  const TeachingTrialResult b = RunPacmanTrial(Config("every:n=4", 15), 9);
+  ASSERT_EQ(a.episodes.size(), b.episodes.size());
+  for (std::size_t i = 0; i < a.episodes.size(); ++i) {
+    EXPECT_EQ(a.episodes[i].score, b.episodes[i].score);
+    EXPECT_EQ(a.episodes[i].advice, b.episodes[i].advice);
+  }
+  EXPECT_EQ(a.advice_used, b.advice_used);
+}
+
+TEST(TeachingEndToEndTest, EarlyAdvisingSpendsTheBudgetFirst) {
+  PacmanTrialConfig c = Config("early", 10);
+  c.setup.budget = 300;
+  const TeachingTrialResult r = RunPacmanTrial(c, 4);
+  EXPECT_EQ(r.advice_used, 300);
+  ASSERT_TRUE(r.budget_finish_episode.has_value());
+  int seen = 0;
+  for (const EpisodeStats& e : r.episodes) {
+    if (seen < 300) {
+      EXPECT_EQ(e.advice, std::min(e.length, 300 - seen));
+    }
+    seen += e.advice;
+  }
+}
+
+TEST(TeachingEndToEndTest, CurveAndAverageScore) {
+  PacmanTrialConfig c = Config("none", 20);
+  c.setup.protocol.eval_every = 10;
+  c.setup.protocol.eval_games = 5;
+  const TeachingTrialResult r = RunPacmanTrial(c, 2);
+  ASSERT_EQ(r.curve.size(), 3u);
+  EXPECT_EQ(r.curve[2].episodes, 20);
+  EXPECT_DOUBLE_EQ(r.average_score, (r.curve[1].mean_score + r.curve[2].mean_score) / 2);
+}
+
+TEST(TeachingEndToEndTest, RefusesBadConfigurations) {
+  PacmanTrialConfig c = Config("mistake:t=100", 2);
+  EXPECT_THROW(RunPacmanTrial(c, 1), Error);  // intention unknown
+  c.setup.intention_known = true;
+  EXPECT_NO_THROW(RunPacmanTrial(c, 1));
+  PacmanTrialConfig no_policy = Config("early", 2);
+  no_policy.acting = nullptr;
+  EXPECT_THROW(RunPacmanTrial(no_policy, 1), Error);
+}
+
+}  // namespace
+}  // namespace ltt
