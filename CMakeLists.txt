@@ -26,6 +26,13 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# the commit the binary was built from, recorded in every results store
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE LTT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT LTT_GIT_COMMIT)
+  set(LTT_GIT_COMMIT "unknown")
+endif()
+
 add_subdirectory(src/ltt/core)
 add_subdirectory(src/ltt/game)
 add_subdirectory(src/ltt/store)
@@ -33,6 +40,7 @@ add_subdirectory(src/ltt/features)
 add_subdirectory(src/ltt/learn)
 add_subdirectory(src/ltt/pacman)
 add_subdirectory(src/ltt/teach)
+add_subdirectory(src/ltt/run)
 add_subdirectory(src/ltt/stats)
 add_subdirectory(apps/ltt)
 

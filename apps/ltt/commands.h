@@ -18,5 +18,6 @@ void AddEvaluate(CLI::App& app);
 void AddWatch(CLI::App& app);
 void AddTeach(CLI::App& app);
 void AddTrainTeacher(CLI::App& app);
+void AddRun(CLI::App& app);
 
 }  // namespace ltt::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   ltt::cli::AddWatch(app);
   ltt::cli::AddTeach(app);
   ltt::cli::AddTrainTeacher(app);
+  ltt::cli::AddRun(app);
   ltt::cli::AddInspect(app);
   ltt::cli::AddReplay(app);
   ltt::cli::AddBench(app);

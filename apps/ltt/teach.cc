@@ -50,7 +50,7 @@ void RunTeach(const TeachOptions& o) {
     std::ofstream out(o.curve);
     if (!out) throw Error(o.curve + ": cannot write the curve file");
     out << "episodes,mean_score,sd_score\n";
-    for (const CurvePoint& p : r.curve) out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
+    for (const EvaluationPoint& p : r.curve) out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
   }
   if (o.json) {
     nlohmann::json j = {{"student", o.student}, {"teacher", o.teacher}, {"intention", o.intention},

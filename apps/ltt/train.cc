@@ -28,13 +28,13 @@ struct TrainOptions {
   std::string command_line;
 };
 
-void WriteCurve(const std::string& path, const std::vector<CurvePoint>& curve) {
+void WriteCurve(const std::string& path, const std::vector<EvaluationPoint>& curve) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
     if (!out) throw Error(path + ": cannot write the curve file (is the folder there and writable?)");
     out << "episodes,mean_score,sd_score\n";
-    for (const CurvePoint& p : curve) out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
+    for (const EvaluationPoint& p : curve) out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot write the curve file");
 }
@@ -97,7 +97,7 @@ void RunTrain(const TrainOptions& o) {
                         {"mean_last_100", last.mean}, {"training_steps", steps}, {"seconds", seconds}};
     if (!result.curve.empty()) {
       nlohmann::json curve = nlohmann::json::array();
-      for (const CurvePoint& p : result.curve) curve.push_back({{"episodes", p.episodes}, {"mean_score", p.mean_score}, {"sd_score", p.sd_score}});
+      for (const EvaluationPoint& p : result.curve) curve.push_back({{"episodes", p.episodes}, {"mean_score", p.mean_score}, {"sd_score", p.sd_score}});
       j["curve"] = curve;
     }
     std::cout << j.dump(2) << "\n";

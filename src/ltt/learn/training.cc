@@ -21,7 +21,7 @@ EpisodeResult RunEpisode(Environment& env, Agent& agent, bool test, std::uint64_
 
 namespace {
 
-CurvePoint EvaluationPoint(Environment& env, Agent& agent, const TrainingProtocol& protocol,
+EvaluationPoint EvaluateAt(Environment& env, Agent& agent, const TrainingProtocol& protocol,
                            const RunSeeds& seeds, int point, int episodes_done, Rng& rng) {
   std::vector<double> scores;
   scores.reserve(static_cast<std::size_t>(protocol.eval_games));
@@ -39,11 +39,11 @@ TrainingResult Train(Environment& env, Agent& agent, const TrainingProtocol& pro
   result.training.reserve(static_cast<std::size_t>(protocol.episodes));
   const bool curve = protocol.eval_every > 0 && protocol.eval_games > 0;
   int point = 0;
-  if (curve) result.curve.push_back(EvaluationPoint(env, agent, protocol, seeds, point++, 0, rng));
+  if (curve) result.curve.push_back(EvaluateAt(env, agent, protocol, seeds, point++, 0, rng));
   for (int e = 0; e < protocol.episodes; ++e) {
     result.training.push_back(RunEpisode(env, agent, /*test=*/false, seeds.TrainingEpisode(e), rng));
     if (curve && (e + 1) % protocol.eval_every == 0)
-      result.curve.push_back(EvaluationPoint(env, agent, protocol, seeds, point++, e + 1, rng));
+      result.curve.push_back(EvaluateAt(env, agent, protocol, seeds, point++, e + 1, rng));
     if (progress) progress(e + 1);
   }
   return result;

@@ -30,7 +30,7 @@ struct RunSeeds {
 EpisodeResult RunEpisode(Environment& env, Agent& agent, bool test, std::uint64_t episode_seed,
                          Rng& rng);
 
-struct CurvePoint {
+struct EvaluationPoint {
   int episodes = 0;        // training episodes done before this evaluation
   double mean_score = 0.0;
   double sd_score = 0.0;
@@ -43,7 +43,7 @@ struct TrainingProtocol {
 };
 
 struct TrainingResult {
-  std::vector<CurvePoint> curve;
+  std::vector<EvaluationPoint> curve;
   std::vector<EpisodeResult> training;  // one per training episode
 };
 

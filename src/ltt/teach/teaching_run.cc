@@ -5,7 +5,7 @@
 namespace ltt {
 namespace {
 
-CurvePoint Evaluation(Environment& env, Student& plain, const TrainingProtocol& protocol,
+EvaluationPoint Evaluation(Environment& env, Student& plain, const TrainingProtocol& protocol,
                       const RunSeeds& seeds, int point, int episodes_done, Rng& rng) {
   std::vector<double> scores;
   scores.reserve(static_cast<std::size_t>(protocol.eval_games));
@@ -69,7 +69,7 @@ TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_
   TeacherTrainingResult result;
   const bool zimmer = teacher.config().kind == TeacherKind::kZimmer;
   const int span = zimmer ? setup.zimmer_span : setup.horizon;
-  long total = 0;
+  long total = 0, active = 0;
   for (int k = 0; k < setup.sessions; ++k) {
     // one session: a fresh student, a full budget, decaying exploration of the teacher
     const double epsilon = setup.epsilon_start * (1.0 - static_cast<double>(k) / setup.sessions);
@@ -86,8 +86,10 @@ TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_
       RunEpisode(env, advised, /*test=*/false, seeds.TrainingEpisode(e), rng);
       episodes = e + 1;
       // Q-Teaching sessions end with the budget; Zimmer's span the whole run
-      if (budget.exhausted() && !zimmer) break;
+      if (budget.exhausted() && (!zimmer || !setup.zimmer_run_after_budget)) break;
     }
+    active += episodes;
+    if (zimmer) episodes = span;  // the session nominally spans the whole run
     advised.StopTeaching();
     result.session_episodes.push_back(episodes);
     result.budget_finish.push_back(advised.budget_finish_episode() ? *advised.budget_finish_episode() + 1 : 0);
@@ -95,7 +97,10 @@ TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_
     if (progress) progress(k + 1);
   }
   teacher.SetTraining(false, 0.0);
-  if (setup.sessions > 0) result.mean_session_episodes = static_cast<double>(total) / setup.sessions;
+  if (setup.sessions > 0) {
+    result.mean_session_episodes = static_cast<double>(total) / setup.sessions;
+    result.mean_active_episodes = static_cast<double>(active) / setup.sessions;
+  }
   return result;
 }
 

@@ -26,7 +26,7 @@ struct EpisodeStats {
 };
 
 struct TeachingTrialResult {
-  std::vector<CurvePoint> curve;
+  std::vector<EvaluationPoint> curve;
   std::vector<EpisodeStats> episodes;         // training episodes
   int advice_used = 0;
   std::optional<int> budget_finish_episode;   // 1-based training episode, if the budget ran out
@@ -47,6 +47,9 @@ struct TeacherTrainingSetup {
   int sessions = 500;
   int horizon = 500;            // H: Q-Teaching sessions end at this student episode
   int zimmer_span = 1000;       // Zimmer: a session spans the student's whole training run
+  // Zimmer's teacher stops learning when the budget is spent (no choice is left), so by
+  // default the rest of the span is not simulated: it cannot change the teacher
+  bool zimmer_run_after_budget = false;
   int budget = 1000;
   bool intention_known = false;
   double epsilon_start = 0.5;   // epsilon_k = epsilon_start * (1 - k / sessions)  (G12)
@@ -55,7 +58,8 @@ struct TeacherTrainingSetup {
 struct TeacherTrainingResult {
   std::vector<int> session_episodes;   // student episodes per session
   std::vector<int> budget_finish;      // 1-based episode the budget ran out, 0 if it lasted
-  double mean_session_episodes = 0;    // the paper's "session time"
+  double mean_session_episodes = 0;    // the paper's "session time" (Zimmer: the span)
+  double mean_active_episodes = 0;     // episodes until the teacher's last decision
 };
 
 using StudentFactory = std::function<std::unique_ptr<Learner>()>;

@@ -1,0 +1,5 @@
+find_package(tomlplusplus REQUIRED)
+find_package(Threads REQUIRED)
+ltt_library(ltt_run
+  SOURCES experiment_config.cc plan.cc job_runner.cc runner.cc
+  DEPS ltt_pacman ltt_store tomlplusplus::tomlplusplus Threads::Threads)

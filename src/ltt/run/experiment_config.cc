@@ -1,0 +1,361 @@
+#include "ltt/run/experiment_config.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "ltt/core/error.h"
+#include "ltt/pacman/student_spec.h"
+#include "ltt/teach/teacher_spec.h"
+
+namespace ltt {
+namespace {
+
+// Reads one table's keys into a struct, checking names, types and ranges.
+class Reader {
+ public:
+  Reader(const std::string& file, const toml::table& table, std::string prefix)
+      : file_(file), table_(table), prefix_(std::move(prefix)) {}
+
+  [[noreturn]] void Fail(const toml::node* node, const std::string& key, const std::string& what) const {
+    std::string where = file_;
+    if (node && node->source().begin.line > 0) where += ":" + std::to_string(node->source().begin.line);
+    else if (!node && table_.source().begin.line > 0) where += ":" + std::to_string(table_.source().begin.line);
+    else where += ":(override)";
+    throw Error(where + ": " + prefix_ + key + ": " + what);
+  }
+
+  void String(const char* key, std::string& out, const std::set<std::string>& allowed = {}) {
+    seen_.insert(key);
+    const toml::node* n = table_.get(key);
+    if (!n) return;
+    const auto v = n->value<std::string>();
+    if (!n->is_string() || !v) Fail(n, key, "expected a string");
+    if (!allowed.empty() && !allowed.count(*v)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      Fail(n, key, "'" + *v + "': expected one of " + list);
+    }
+    out = *v;
+  }
+  void Int(const char* key, int& out, long lo, long hi) {
+    seen_.insert(key);
+    const toml::node* n = table_.get(key);
+    if (!n) return;
+    if (!n->is_integer()) Fail(n, key, "expected a whole number");
+    const auto v = *n->value<std::int64_t>();
+    if (v < lo || v > hi) Fail(n, key, std::to_string(v) + ": expected " + std::to_string(lo) + ".." + std::to_string(hi));
+    out = static_cast<int>(v);
+  }
+  void Seed(const char* key, std::uint64_t& out) {
+    seen_.insert(key);
+    const toml::node* n = table_.get(key);
+    if (!n) return;
+    if (!n->is_integer() || *n->value<std::int64_t>() < 0) Fail(n, key, "expected a whole number >= 0");
+    out = static_cast<std::uint64_t>(*n->value<std::int64_t>());
+  }
+  void Double(const char* key, double& out, double lo, double hi) {
+    seen_.insert(key);
+    const toml::node* n = table_.get(key);
+    if (!n) return;
+    if (!n->is_number()) Fail(n, key, "expected a number");
+    const double v = *n->value<double>();
+    if (!(v >= lo && v <= hi)) {
+      std::ostringstream m;
+      m << v << ": expected a number in " << lo << ".." << hi;
+      Fail(n, key, m.str());
+    }
+    out = v;
+  }
+  void Bool(const char* key, bool& out) {
+    seen_.insert(key);
+    const toml::node* n = table_.get(key);
+    if (!n) return;
+    if (!n->is_boolean()) Fail(n, key, "expected true or false");
+    out = *n->value<bool>();
+  }
+  void Required(const char* key) const {
+    if (!table_.get(key)) Fail(nullptr, key, "missing (required)");
+  }
+  // Anything not read is a typo or a key of a newer version: refuse it.
+  void NoOthers() const {
+    for (auto&& [k, v] : table_) {
+      const std::string key(k.str());
+      if (!seen_.count(key)) {
+        std::string list;
+        for (const auto& s : seen_) list += (list.empty() ? "" : ", ") + s;
+        Fail(&v, key, "unknown key (expected one of " + list + ")");
+      }
+    }
+  }
+
+ private:
+  std::string file_;
+  const toml::table& table_;
+  std::string prefix_;
+  std::set<std::string> seen_;
+};
+
+toml::table ParseFile(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw Error(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+}
+
+// Sets dotted.key = value in the tree; a key naming an array of tables applies to each.
+void Assign(toml::table& root, const std::string& dotted, const toml::node& value, const std::string& origin) {
+  std::vector<std::string> parts;
+  std::istringstream in(dotted);
+  for (std::string p; std::getline(in, p, '.');) parts.push_back(p);
+  if (parts.size() < 2) throw Error(origin + ": '" + dotted + "': expected section.key (e.g. experiment.trials)");
+  toml::node* section = root.get(parts[0]);
+  if (!section) throw Error(origin + ": '" + dotted + "': no section '" + parts[0] + "' in the experiment");
+  const std::string& key = parts.back();
+  std::vector<toml::table*> targets;
+  if (auto* t = section->as_table()) targets.push_back(t);
+  if (auto* a = section->as_array())
+    for (auto& e : *a)
+      if (auto* t = e.as_table()) targets.push_back(t);
+  if (parts.size() == 3) {  // arm.NAME.key: one element of an array of tables by name
+    std::vector<toml::table*> named;
+    for (auto* t : targets)
+      if (auto n = (*t)["name"].value<std::string>(); n && *n == parts[1]) named.push_back(t);
+    if (named.empty()) throw Error(origin + ": '" + dotted + "': no " + parts[0] + " named '" + parts[1] + "'");
+    targets = named;
+  } else if (parts.size() > 3) {
+    throw Error(origin + ": '" + dotted + "': expected section.key or section.name.key");
+  }
+  for (auto* t : targets) {
+    value.visit([&](auto&& v) {
+      using T = std::decay_t<decltype(v)>;
+      if constexpr (toml::is_value<T>) t->insert_or_assign(key, v);
+    });
+  }
+}
+
+toml::table OverrideValue(const std::string& text) {
+  try {
+    return toml::parse("v = " + text);
+  } catch (const toml::parse_error&) {
+    // a bare word: take it as a string
+    toml::table t;
+    t.insert("v", text);
+    return t;
+  }
+}
+
+}  // namespace
+
+std::string HexDigest(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+const ActingBlock* ExperimentConfig::FindActing(const std::string& n) const {
+  for (const auto& a : acting)
+    if (a.name == n) return &a;
+  return nullptr;
+}
+
+const TeacherBlock* ExperimentConfig::FindTeacher(const std::string& n) const {
+  for (const auto& t : teachers)
+    if (t.name == n) return &t;
+  return nullptr;
+}
+
+ExperimentConfig LoadExperiment(const std::string& path, const std::string& scale,
+                                const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such experiment file");
+  toml::table root = ParseFile(path);
+
+  // 1. the scale's overrides, then the command line's
+  if (!scale.empty()) {
+    const toml::table* scales = root["scale"].as_table();
+    const toml::table* chosen = scales ? (*scales)[scale].as_table() : nullptr;
+    if (!chosen) {
+      std::string names;
+      if (scales)
+        for (auto&& [k, _] : *scales) names += (names.empty() ? "" : ", ") + std::string(k.str());
+      throw Error(path + ": scale '" + scale + "' is not defined (defined: " + (names.empty() ? "none" : names) + ")");
+    }
+    for (auto&& [k, v] : *chosen)
+      Assign(root, std::string(k.str()), v, path + ":" + std::to_string(v.source().begin.line));
+  }
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) throw Error("override '" + o + "': expected key=value");
+    const toml::table value = OverrideValue(o.substr(eq + 1));
+    Assign(root, o.substr(0, eq), *value.get("v"), "override '" + o + "'");
+  }
+  root.erase("scale");
+
+  ExperimentConfig c;
+  c.scale = scale;
+  for (auto&& [k, v] : root) {
+    const std::string key(k.str());
+    if (key != "experiment" && key != "protocol" && key != "acting" && key != "teacher" && key != "arm")
+      Reader(path, root, "").Fail(&v, key, "unknown section (expected experiment, protocol, acting, teacher, arm, scale)");
+  }
+  const toml::table* exp = root["experiment"].as_table();
+  if (!exp) throw Error(path + ": [experiment]: missing (required)");
+  {
+    Reader r(path, *exp, "experiment.");
+    r.Required("name");
+    r.String("name", c.name);
+    r.Seed("seed", c.seed);
+    r.Int("trials", c.trials, 1, 100000);
+    r.String("rules", c.rules, {"paper", "human-study"});
+    r.NoOthers();
+  }
+  if (const toml::table* p = root["protocol"].as_table()) {
+    Reader r(path, *p, "protocol.");
+    r.Int("episodes", c.episodes, 1, 100000000);
+    r.Int("eval_every", c.eval_every, 0, 100000000);
+    r.Int("eval_games", c.eval_games, 1, 100000);
+    r.NoOthers();
+  }
+  auto each = [&](const char* section, auto&& fn) {
+    const toml::node* n = root.get(section);
+    if (!n) return;
+    const toml::array* arr = n->as_array();
+    if (!arr) Reader(path, root, "").Fail(n, section, std::string("expected [[") + section + "]] tables");
+    int index = 0;
+    for (const auto& e : *arr) {
+      const toml::table* t = e.as_table();
+      if (!t) Reader(path, root, "").Fail(&e, section, "expected a table");
+      fn(*t, std::string(section) + "[" + std::to_string(index++) + "].");
+    }
+  };
+  std::set<std::string> names;
+  auto unique = [&](Reader& r, const toml::table& t, const std::string& kind, const std::string& name) {
+    if (!names.insert(kind + "/" + name).second) r.Fail(t.get("name"), "name", "'" + name + "' is used twice");
+  };
+  each("acting", [&](const toml::table& t, const std::string& prefix) {
+    ActingBlock a;
+    Reader r(path, t, prefix);
+    r.Required("name");
+    r.String("name", a.name);
+    unique(r, t, "acting", a.name);
+    r.String("file", a.file);
+    r.String("learner", a.learner, {"sarsa", "q", "r"});
+    r.String("features", a.features, {"depth", "custom"});
+    r.Int("episodes", a.episodes, 1, 100000000);
+    r.Int("count", a.count, 1, 100000);
+    r.Int("eval_games", a.eval_games, 1, 1000000);
+    r.Double("alpha", a.alpha, 1e-12, 1);
+    r.Double("epsilon", a.epsilon, 0, 1);
+    r.Double("gamma", a.gamma, 0, 1);
+    r.Double("lambda", a.lambda, 0, 1);
+    r.Double("beta", a.beta, 0, 1);
+    r.NoOthers();
+    if (!a.file.empty()) {
+      // relative to the experiment file, so experiments travel with their policies
+      std::filesystem::path f(a.file);
+      if (f.is_relative()) f = std::filesystem::path(path).parent_path() / f;
+      std::ifstream in(f, std::ios::binary);
+      if (!in) r.Fail(t.get("file"), "file", "'" + a.file + "': cannot open the policy file");
+      std::ostringstream text;
+      text << in.rdbuf();
+      a.file_text = text.str();
+      a.count = 1;
+    }
+    c.acting.push_back(a);
+  });
+  each("teacher", [&](const toml::table& t, const std::string& prefix) {
+    TeacherBlock b;
+    Reader r(path, t, prefix);
+    r.Required("name");
+    r.Required("acting");
+    r.String("name", b.name);
+    unique(r, t, "teacher", b.name);
+    r.String("kind", b.kind, {"qteach-off", "qteach-on", "zimmer"});
+    r.String("intention", b.intention, {"known", "unknown"});
+    r.String("student", b.student);
+    r.String("acting", b.acting);
+    r.Int("sessions", b.sessions, 1, 10000000);
+    r.Int("horizon", b.horizon, 1, 100000000);
+    r.Int("span", b.span, 1, 100000000);
+    r.Int("budget", b.budget, 1, 100000000);
+    r.Double("epsilon", b.epsilon, 0, 1);
+    r.NoOthers();
+    try {
+      StudentSpec::Parse(b.student);
+    } catch (const Error& e) {
+      r.Fail(t.get("student"), "student", e.what());
+    }
+    if (!c.FindActing(b.acting)) r.Fail(t.get("acting"), "acting", "'" + b.acting + "': no [[acting]] with that name");
+    if (b.kind != "qteach-off" && b.intention != "known")
+      r.Fail(t.get("intention"), "intention", b.kind + " needs the student's intended action: use \"known\"");
+    c.teachers.push_back(b);
+  });
+  each("arm", [&](const toml::table& t, const std::string& prefix) {
+    ArmBlock a;
+    Reader r(path, t, prefix);
+    r.Required("name");
+    r.String("name", a.name);
+    unique(r, t, "arm", a.name);
+    r.String("panel", a.panel);
+    r.String("student", a.student);
+    r.String("teacher", a.teacher);
+    r.String("learned", a.learned);
+    r.String("acting", a.acting);
+    r.Bool("acting_per_trial", a.acting_per_trial);
+    r.Int("budget", a.budget, 0, 100000000);
+    r.String("intention", a.intention, {"known", "unknown"});
+    r.Bool("update_acting", a.update_acting);
+    r.NoOthers();
+    try {
+      StudentSpec::Parse(a.student);
+    } catch (const Error& e) {
+      r.Fail(t.get("student"), "student", e.what());
+    }
+    TeacherSpec spec;
+    try {
+      spec = ParseTeacherSpec(a.teacher);
+    } catch (const Error& e) {
+      r.Fail(t.get("teacher"), "teacher", e.what());
+    }
+    if (spec.name != "none") {
+      if (a.acting.empty()) r.Fail(t.get("teacher"), "acting", "missing: teacher '" + a.teacher + "' needs an acting policy");
+      if (!c.FindActing(a.acting)) r.Fail(t.get("acting"), "acting", "'" + a.acting + "': no [[acting]] with that name");
+    }
+    if (spec.learned()) {
+      const TeacherBlock* tb = c.FindTeacher(a.learned);
+      if (!tb) r.Fail(t.get("learned"), "learned", "'" + a.learned + "': teacher '" + a.teacher + "' needs learned = the name of a [[teacher]]");
+      if (tb->kind != spec.name) r.Fail(t.get("learned"), "learned", "'" + a.learned + "' is a " + tb->kind + " teacher, the arm's teacher is " + spec.name);
+    }
+    if ((spec.name == "mistake" || spec.name == "predictive" || spec.name == "qteach-on" || spec.name == "zimmer") && a.intention != "known")
+      r.Fail(t.get("teacher"), "intention", "teacher '" + a.teacher + "' needs the student's intended action: set intention = \"known\"");
+    c.arms.push_back(a);
+  });
+  if (c.arms.empty() && c.acting.empty() && c.teachers.empty())
+    throw Error(path + ": nothing to run: add [[arm]], [[acting]] or [[teacher]] tables");
+
+  // the resolved config, as stored with the results; policy files enter by content
+  toml::table resolved = root;
+  if (auto* arr = resolved["acting"].as_array())
+    for (std::size_t i = 0; i < arr->size(); ++i)
+      if (auto* t = (*arr)[i].as_table(); t && t->contains("file"))
+        t->insert_or_assign("file_digest", HexDigest(c.acting[i].file_text));
+  if (!scale.empty()) resolved["experiment"].as_table()->insert_or_assign("scale", scale);
+  std::ostringstream text;
+  text << resolved;
+  c.resolved_text = text.str() + "\n";
+  c.hash = HexDigest(c.resolved_text);
+  return c;
+}
+
+}  // namespace ltt

@@ -1,0 +1,75 @@
+// Experiment files (TOML): what to train and compare, how often, at what scale.
+// Every key, its default and its meaning are documented in docs/experiments.md; this
+// header mirrors it. Loading applies a named scale ([scale.NAME] tables of dotted-key
+// overrides), then command-line key=value overrides, then validates everything once:
+// unknown keys, wrong types and out-of-range values are errors "file:line: key: what".
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ltt {
+
+struct ActingBlock {       // [[acting]]: an acting policy, trained or given
+  std::string name;
+  std::string file;        // a given policy file (then nothing is trained)
+  std::string file_text;   // its contents, read at load time
+  std::string learner = "q";
+  std::string features = "custom";
+  int episodes = 1000;     // training episodes
+  int count = 1;           // independent instances (different seeds)
+  int eval_games = 500;    // greedy games for mean / SD / CV / TD-error %
+  double alpha = 0.001, epsilon = 0.05, gamma = 0.999, lambda = 0.0, beta = 0.0001;
+};
+
+struct TeacherBlock {      // [[teacher]]: a learned teacher trained before the arms
+  std::string name;
+  std::string kind = "qteach-off";  // qteach-off | qteach-on | zimmer
+  std::string intention = "unknown";
+  std::string student = "sarsa:depth";
+  std::string acting;                // an [[acting]] name (instance 0)
+  int sessions = 500, horizon = 500, span = 1000, budget = 1000;
+  double epsilon = 0.5;
+};
+
+struct ArmBlock {          // [[arm]]: one condition, run for every trial index
+  std::string name;
+  std::string panel = "default";   // arms compared together in the statistics
+  std::string student = "sarsa:depth";
+  std::string teacher = "none";    // teacher spec; learned kinds need `learned`
+  std::string learned;             // a [[teacher]] name
+  std::string acting;              // an [[acting]] name (needed unless teacher = none)
+  bool acting_per_trial = false;   // trial i uses acting instance i (mod count)
+  int budget = 1000;
+  std::string intention = "unknown";
+  bool update_acting = false;      // G15
+};
+
+struct ExperimentConfig {
+  std::string name;
+  std::string scale;               // the scale applied, "" for none
+  std::uint64_t seed = 1;
+  int trials = 30;
+  std::string rules = "paper";
+  int episodes = 1000, eval_every = 10, eval_games = 30;  // [protocol]
+  std::vector<ActingBlock> acting;
+  std::vector<TeacherBlock> teachers;
+  std::vector<ArmBlock> arms;
+
+  std::string resolved_text;       // the fully resolved config, as TOML (stored with results)
+  std::string hash;                // hex digest of resolved_text
+
+  const ActingBlock* FindActing(const std::string& n) const;
+  const TeacherBlock* FindTeacher(const std::string& n) const;
+};
+
+// Loads and validates. `scale` may be empty; overrides are "dotted.key=value" strings whose
+// values are TOML values (numbers, true/false, "strings"; a bare word is taken as a string).
+ExperimentConfig LoadExperiment(const std::string& path, const std::string& scale = "",
+                                const std::vector<std::string>& overrides = {});
+
+std::string HexDigest(const std::string& text);  // 64-bit FNV-1a, 16 hex digits
+
+}  // namespace ltt

@@ -1,0 +1,184 @@
+#include "ltt/run/job_runner.h"
+
+#include <chrono>
+
+#include "ltt/core/error.h"
+#include "ltt/learn/make_learner.h"
+#include "ltt/learn/policy_file.h"
+#include "ltt/learn/training.h"
+#include "ltt/pacman/pacman_environment.h"
+#include "ltt/pacman/pacman_teaching.h"
+
+namespace ltt {
+namespace {
+
+const std::string& Artifact(const std::map<std::string, std::string>& artifacts, const std::string& name) {
+  const auto it = artifacts.find(name);
+  if (it == artifacts.end()) throw Error("needs " + name + ", which is not available (did its job fail?)");
+  return it->second;
+}
+
+JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
+  const ActingBlock& a = c.acting[static_cast<std::size_t>(job.block)];
+  JobOutput out;
+  Policy policy;
+  auto game = std::make_shared<const Game>(Maze::A(), Rules::Named(c.rules));
+  if (!a.file.empty()) {
+    policy = ParsePolicy(a.file_text, a.file);
+  } else {
+    policy.features = a.features;
+  }
+  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {policy.features});
+  std::unique_ptr<Learner> learner;
+  if (!a.file.empty()) {
+    learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm, env.ViewSize(0), policy.params);
+    policy.ApplyTo(*learner);
+  } else {
+    LearnerParams p = LearnerParams::Defaults(a.learner);
+    p.alpha = a.alpha;
+    p.epsilon = a.epsilon;
+    p.gamma = a.gamma;
+    p.lambda = a.lambda;
+    p.beta = a.beta;
+    learner = MakeLearner(a.learner, env.ViewSize(0), p);
+    Student student(*learner, 0);
+    const RunSeeds seeds{job.seed};
+    Rng rng(seeds.Exploration());
+    TrainingProtocol protocol;
+    protocol.episodes = a.episodes;
+    protocol.eval_every = 0;
+    const TrainingResult r = Train(env, student, protocol, seeds, rng);
+    if (!learner->q().AllFinite())
+      throw Error("acting policy " + a.name + "#" + std::to_string(job.trial) + " (seed " + std::to_string(job.seed) +
+                  "): weights became NaN or infinite");
+    for (std::size_t e = 0; e < r.training.size(); ++e)
+      out.record.episodes.push_back({static_cast<int>(e) + 1, r.training[e].score, r.training[e].length, 0});
+    policy = Policy::FromLearner(*learner, a.features);
+    policy.episodes = a.episodes;
+    policy.seed = job.seed;
+    policy.command = "experiment " + c.name + ", [[acting]] " + a.name + " #" + std::to_string(job.trial);
+  }
+  const EvaluationStats s = Evaluate(env, *learner, 0, a.eval_games, DeriveSeed(job.seed, 0, 40));
+  out.record.summary = {{"kind", "acting"},       {"group", a.name},          {"index", job.trial},
+                        {"mean", s.mean},         {"sd", s.sd},               {"cv", s.cv},
+                        {"median", s.median},     {"td_error_pct", s.mean_abs_td_error_pct},
+                        {"mean_length", s.mean_length}, {"gamma", policy.params.gamma},
+                        {"algorithm", policy.algorithm}};
+  out.artifact_name = ActingArtifact(a.name, job.trial);
+  out.artifact_text = FormatPolicy(policy);
+  return out;
+}
+
+JobOutput RunTeacher(const ExperimentConfig& c, const Job& job, const std::map<std::string, std::string>& artifacts) {
+  const TeacherBlock& t = c.teachers[static_cast<std::size_t>(job.block)];
+  const std::string acting_name = ActingArtifact(t.acting, 0);
+  const Policy acting = ParsePolicy(Artifact(artifacts, acting_name), acting_name);
+  PacmanTeacherTraining training;
+  training.student = StudentSpec::Parse(t.student);
+  training.kind = t.kind;
+  training.acting = &acting;
+  training.rules = Rules::Named(c.rules);
+  training.setup.sessions = t.sessions;
+  training.setup.horizon = t.horizon;
+  training.setup.zimmer_span = t.span;
+  training.setup.budget = t.budget;
+  training.setup.intention_known = t.intention == "known";
+  training.setup.epsilon_start = t.epsilon;
+  TeacherFile file = TrainPacmanTeacher(training, job.seed);
+  file.command = "experiment " + c.name + ", [[teacher]] " + t.name;
+  JobOutput out;
+  out.record.summary = {{"kind", "teacher"}, {"name", t.name}, {"teacher_kind", t.kind},
+                        {"intention", t.intention}, {"sessions", t.sessions},
+                        {"mean_session_episodes", file.mean_session_episodes}};
+  out.artifact_name = TeacherArtifact(t.name);
+  out.artifact_text = FormatTeacherFile(file);
+  return out;
+}
+
+JobOutput RunTrial(const ExperimentConfig& c, const Job& job, const std::map<std::string, std::string>& artifacts) {
+  const ArmBlock& arm = c.arms[static_cast<std::size_t>(job.block)];
+  PacmanTrialConfig tc;
+  tc.student = StudentSpec::Parse(arm.student);
+  tc.teacher = arm.teacher;
+  tc.rules = Rules::Named(c.rules);
+  tc.setup.budget = arm.budget;
+  tc.setup.intention_known = arm.intention == "known";
+  tc.setup.protocol.episodes = c.episodes;
+  tc.setup.protocol.eval_every = c.eval_every;
+  tc.setup.protocol.eval_games = c.eval_games;
+  tc.update_acting = arm.update_acting;
+  Policy acting;
+  TeacherFile learned;
+  const int instance = ActingInstance(c, arm, job.trial);
+  if (!arm.acting.empty()) {
+    const std::string name = ActingArtifact(arm.acting, instance);
+    acting = ParsePolicy(Artifact(artifacts, name), name);
+    tc.acting = &acting;
+  }
+  if (!arm.learned.empty()) {
+    const std::string name = TeacherArtifact(arm.learned);
+    learned = ParseTeacherFile(Artifact(artifacts, name), name);
+    tc.learned = &learned;
+  }
+  const TeachingTrialResult r = RunPacmanTrial(tc, job.seed);
+  JobOutput out;
+  TrialRecord& rec = out.record;
+  int advice = 0;
+  std::size_t next_episode = 0;
+  for (const EvaluationPoint& p : r.curve) {
+    while (next_episode < r.episodes.size() && static_cast<int>(next_episode) < p.episodes)
+      advice += r.episodes[next_episode++].advice;
+    rec.curve.push_back({p.episodes, p.mean_score, p.sd_score, advice});
+  }
+  for (std::size_t e = 0; e < r.episodes.size(); ++e)
+    rec.episodes.push_back({static_cast<int>(e) + 1, r.episodes[e].score, r.episodes[e].length, r.episodes[e].advice});
+  rec.summary = {{"kind", "trial"},          {"panel", arm.panel},
+                 {"student", arm.student},   {"teacher", arm.teacher},
+                 {"average_score", r.average_score}, {"mean_training_score", r.mean_training_score},
+                 {"advice_used", r.advice_used},     {"acting_instance", instance}};
+  rec.summary["budget_finish_episode"] =
+      r.budget_finish_episode ? nlohmann::json(*r.budget_finish_episode) : nlohmann::json(nullptr);
+  if (r.diverged) {
+    rec.failed = true;
+    rec.error = "trial " + std::to_string(job.trial) + " of arm " + arm.name + " (seed " + std::to_string(job.seed) +
+                "): a weight became NaN or infinite in episode " + std::to_string(r.diverged_episode);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> JobInputs(const ExperimentConfig& c, const Job& job) {
+  std::vector<std::string> in;
+  if (job.kind == JobKind::kTeacher) in.push_back(ActingArtifact(c.teachers[static_cast<std::size_t>(job.block)].acting, 0));
+  if (job.kind == JobKind::kTrial) {
+    const ArmBlock& arm = c.arms[static_cast<std::size_t>(job.block)];
+    if (!arm.acting.empty()) in.push_back(ActingArtifact(arm.acting, ActingInstance(c, arm, job.trial)));
+    if (!arm.learned.empty()) in.push_back(TeacherArtifact(arm.learned));
+  }
+  return in;
+}
+
+JobOutput RunJob(const ExperimentConfig& c, const Job& job, const std::map<std::string, std::string>& artifacts) {
+  const auto start = std::chrono::steady_clock::now();
+  JobOutput out;
+  try {
+    switch (job.kind) {
+      case JobKind::kActing: out = RunActing(c, job); break;
+      case JobKind::kTeacher: out = RunTeacher(c, job, artifacts); break;
+      case JobKind::kTrial: out = RunTrial(c, job, artifacts); break;
+    }
+  } catch (const std::exception& e) {
+    out = JobOutput{};
+    out.record.failed = true;
+    out.record.error = e.what();
+    out.record.summary = {{"kind", job.kind == JobKind::kTrial ? "trial" : job.kind == JobKind::kActing ? "acting" : "teacher"}};
+  }
+  out.record.arm = job.arm;
+  out.record.trial = job.trial;
+  out.record.seed = job.seed;
+  out.record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace ltt

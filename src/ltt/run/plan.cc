@@ -1,0 +1,70 @@
+#include "ltt/run/plan.h"
+
+#include <cstdlib>
+
+#include "ltt/core/error.h"
+#include "ltt/core/rng.h"
+
+namespace ltt {
+namespace {
+
+std::uint64_t NameKey(const std::string& name) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (char ch : name) {
+    const auto c = static_cast<unsigned char>(ch);
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+}  // namespace
+
+Shard Shard::Parse(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  char* end = nullptr;
+  bool ok = slash != std::string::npos;
+  if (ok) {
+    s.index = static_cast<int>(std::strtol(text.c_str(), &end, 10));
+    ok = end == text.c_str() + slash;
+    s.count = static_cast<int>(std::strtol(text.c_str() + slash + 1, &end, 10));
+    ok = ok && *end == '\0' && slash + 1 < text.size();
+  }
+  if (!ok || s.count < 1 || s.index < 0 || s.index >= s.count)
+    throw Error("--shard '" + text + "': expected i/N with 0 <= i < N (e.g. 0/4)");
+  return s;
+}
+
+std::string ActingArtifact(const std::string& name, int instance) {
+  return "acting/" + name + "#" + std::to_string(instance);
+}
+std::string TeacherArtifact(const std::string& name) { return "teacher/" + name; }
+
+int ActingInstance(const ExperimentConfig& config, const ArmBlock& arm, int trial) {
+  const ActingBlock* a = config.FindActing(arm.acting);
+  if (!a || !arm.acting_per_trial) return 0;
+  return trial % a->count;
+}
+
+std::vector<Job> PlanJobs(const ExperimentConfig& c, const Shard& shard) {
+  std::vector<Job> jobs;
+  for (std::size_t b = 0; b < c.acting.size(); ++b)
+    for (int i = 0; i < c.acting[b].count; ++i)
+      jobs.push_back({JobKind::kActing, "acting/" + c.acting[b].name, i,
+                      DeriveSeed(c.seed ^ NameKey(c.acting[b].name), static_cast<std::uint64_t>(i), 32),
+                      static_cast<int>(b)});
+  for (std::size_t b = 0; b < c.teachers.size(); ++b)
+    jobs.push_back({JobKind::kTeacher, "teacher/" + c.teachers[b].name, 0,
+                    DeriveSeed(c.seed ^ NameKey(c.teachers[b].name), 0, 33), static_cast<int>(b)});
+  // trial seeds depend on the trial index only: every arm sees the same games (paired)
+  int k = 0;
+  for (int t = 0; t < c.trials; ++t)
+    for (std::size_t b = 0; b < c.arms.size(); ++b, ++k)
+      if (k % shard.count == shard.index)
+        jobs.push_back({JobKind::kTrial, c.arms[b].name, t, DeriveSeed(c.seed, static_cast<std::uint64_t>(t), 31),
+                        static_cast<int>(b)});
+  return jobs;
+}
+
+}  // namespace ltt
