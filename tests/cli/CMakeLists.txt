@@ -1,1 +1,7 @@
-
+# Tests that drive the real ltt binary.
+add_test(NAME cli.experiments_validate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments_validate_test.sh $<TARGET_FILE:ltt>
+                 ${PROJECT_SOURCE_DIR}/experiments)
+add_test(NAME cli.reproduce_tiny
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_tiny_test.sh $<TARGET_FILE:ltt>)
+set_tests_properties(cli.experiments_validate cli.reproduce_tiny PROPERTIES LABELS cli TIMEOUT 600)

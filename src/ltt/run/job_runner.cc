@@ -62,7 +62,8 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
   out.record.summary = {{"kind", "acting"},       {"group", a.name},          {"index", job.trial},
                         {"mean", s.mean},         {"sd", s.sd},               {"cv", s.cv},
                         {"median", s.median},     {"td_error_pct", s.mean_abs_td_error_pct},
-                        {"mean_length", s.mean_length}, {"gamma", policy.params.gamma},
+                        {"mean_length", s.mean_length}, {"games", a.eval_games},
+                        {"gamma", policy.params.gamma},
                         {"algorithm", policy.algorithm}};
   out.artifact_name = ActingArtifact(a.name, job.trial);
   out.artifact_text = FormatPolicy(policy);

@@ -1,0 +1,30 @@
+// `ltt report`: reads the results stores of the paper's experiments and writes report.md
+// (every table next to the paper's numbers, significance marks, and the paper's claims
+// marked held / not held), the figures' data as CSV, and the figures themselves by running
+// the embedded matplotlib script with Debian's python3 (skipped, and said so, without it).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ltt {
+
+struct ReportOptions {
+  std::vector<std::string> stores;
+  std::string out_dir;
+  std::string python = "/usr/bin/python3";
+  bool figures = true;
+  std::string title_note;  // e.g. the command and wall time of the run
+};
+
+struct ReportResult {
+  std::string report_path;
+  std::vector<std::string> figures;  // written
+  bool figures_skipped = false;
+  std::string figures_note;
+  int claims_held = 0, claims_total = 0;
+};
+
+ReportResult WriteReport(const ReportOptions& options);
+
+}  // namespace ltt
