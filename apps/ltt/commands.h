@@ -19,5 +19,9 @@ void AddWatch(CLI::App& app);
 void AddTeach(CLI::App& app);
 void AddTrainTeacher(CLI::App& app);
 void AddRun(CLI::App& app);
+void AddReport(CLI::App& app);
+void AddStats(CLI::App& app);
+void AddExport(CLI::App& app);
+void AddMerge(CLI::App& app);
 
 }  // namespace ltt::cli

@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
   ltt::cli::AddTeach(app);
   ltt::cli::AddTrainTeacher(app);
   ltt::cli::AddRun(app);
+  ltt::cli::AddReport(app);
+  ltt::cli::AddStats(app);
+  ltt::cli::AddExport(app);
+  ltt::cli::AddMerge(app);
   ltt::cli::AddInspect(app);
   ltt::cli::AddReplay(app);
   ltt::cli::AddBench(app);

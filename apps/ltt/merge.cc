@@ -1,0 +1,40 @@
+// ltt merge: the stores of an experiment's shards combined into one store.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "commands.h"
+#include "ltt/store/merge.h"
+#include "ltt/store/result_store.h"
+
+namespace ltt::cli {
+namespace {
+
+struct MergeOptions {
+  std::string out;
+  std::vector<std::string> inputs;
+};
+
+void RunMerge(const MergeOptions& o) {
+  MergeStores(o.out, o.inputs);
+  // counted from the written file, so the message reports what is really there
+  const ResultStore merged = ResultStore::OpenReadOnly(o.out);
+  const std::size_t trials = merged.Load().size();
+  const std::size_t finished = merged.Finished().size();
+  fmt::print("{}: {} trials ({} failed), {} artifacts, from {} stores\n", o.out, trials,
+             trials - finished, merged.ArtifactNames().size(), o.inputs.size());
+}
+
+}  // namespace
+
+void AddMerge(CLI::App& app) {
+  auto opts = std::make_shared<MergeOptions>();
+  CLI::App* cmd = app.add_subcommand("merge", "Merge the result stores of an experiment's shards");
+  cmd->add_option("out", opts->out, "Merged store to create (must not exist)")->required();
+  cmd->add_option("inputs", opts->inputs, "Shard stores to merge")->required();
+  cmd->callback([opts] { RunMerge(*opts); });
+}
+
+}  // namespace ltt::cli

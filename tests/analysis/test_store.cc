@@ -1,0 +1,107 @@
+#include "test_store.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "ltt/store/result_store.h"
+
+namespace ltt::testing {
+
+TempDir::TempDir() {
+  static std::atomic<int> counter{0};
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test = info != nullptr ? info->name() : "none";
+  // pid and counter keep parallel ctest processes and repeated tests apart
+  path_ = std::filesystem::temp_directory_path() /
+          ("ltt_analysis_test_" + test + "_" + std::to_string(getpid()) + "_" +
+           std::to_string(counter++));
+  std::filesystem::remove_all(path_);
+  std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+TrialRecord StudentTrial(const std::string& arm, int trial, double score, const std::string& panel,
+                         int advice, std::optional<int> budget_finish) {
+  TrialRecord r;
+  r.arm = arm;
+  r.trial = trial;
+  r.seed = static_cast<std::uint64_t>(1000 + trial);
+  r.curve = {{0, score, 1.0, 0}, {100, score, 1.0, advice}};
+  r.episodes = {{0, score, 100, advice}};
+  r.summary = {{"kind", "trial"},
+               {"student", "sarsa"},
+               {"teacher", arm},
+               {"average_score", score},
+               {"mean_training_score", score / 2},
+               {"advice_used", advice},
+               {"budget_finish_episode", nullptr}};
+  if (!panel.empty()) r.summary["panel"] = panel;
+  if (budget_finish) r.summary["budget_finish_episode"] = *budget_finish;
+  r.seconds = 0.5;
+  return r;
+}
+
+TrialRecord FailedTrial(const std::string& arm, int trial) {
+  TrialRecord r;
+  r.arm = arm;
+  r.trial = trial;
+  r.failed = true;
+  r.error = "student diverged";
+  return r;
+}
+
+TrialRecord ActingRecord(const std::string& group, int index, double mean, double sd, double cv,
+                         double td_error_pct) {
+  TrialRecord r;
+  r.arm = "acting/" + group;
+  r.trial = index;
+  r.summary = {{"kind", "acting"}, {"group", group},     {"index", index},
+               {"mean", mean},     {"sd", sd},           {"cv", cv},
+               {"median", mean},   {"mean_length", 900}, {"td_error_pct", nullptr}};
+  if (!std::isnan(td_error_pct)) r.summary["td_error_pct"] = td_error_pct;
+  return r;
+}
+
+TrialRecord TeacherRecord(const std::string& name, const std::string& kind, double episodes) {
+  TrialRecord r;
+  r.arm = "teacher/" + name;
+  r.summary = {{"kind", "teacher"},
+               {"name", name},
+               {"teacher_kind", kind},
+               {"mean_session_episodes", episodes}};
+  return r;
+}
+
+std::vector<TrialRecord> ThreeArms() {
+  const double a[] = {10, 12, 14, 16, 18};
+  const double b_minus_a[] = {1, 2, 0.5, 1.5, 0};
+  const double c[] = {30, 31, 29, 35, 33};
+  const std::optional<int> finish[] = {200, 300, std::nullopt, 400, std::nullopt};
+  std::vector<TrialRecord> records;
+  for (int t = 0; t < 5; ++t) {
+    const auto i = static_cast<std::size_t>(t);
+    records.push_back(StudentTrial("a", t, a[i], "p", 0));
+    records.push_back(StudentTrial("b", t, a[i] + b_minus_a[i], "p", 100 + t, finish[i]));
+    records.push_back(StudentTrial("c", t, c[i], "p", 50));
+  }
+  records.push_back(FailedTrial("b", 5));
+  return records;
+}
+
+void WriteStore(const std::string& path, const std::vector<TrialRecord>& records) {
+  Manifest m;
+  m.config_text = "[experiment]\nname = \"analysis test\"\n";
+  m.config_hash = "feedbeef";
+  ResultStore store = ResultStore::Open(path, m);
+  for (const TrialRecord& r : records) store.Put(r);
+}
+
+}  // namespace ltt::testing
