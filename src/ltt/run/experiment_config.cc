@@ -109,27 +109,31 @@ toml::table ParseFile(const std::string& path) {
 
 // Sets dotted.key = value in the tree; a key naming an array of tables applies to each.
 void Assign(toml::table& root, const std::string& dotted, const toml::node& value, const std::string& origin) {
-  std::vector<std::string> parts;
-  std::istringstream in(dotted);
-  for (std::string p; std::getline(in, p, '.');) parts.push_back(p);
-  if (parts.size() < 2) throw Error(origin + ": '" + dotted + "': expected section.key (e.g. experiment.trials)");
-  toml::node* section = root.get(parts[0]);
-  if (!section) throw Error(origin + ": '" + dotted + "': no section '" + parts[0] + "' in the experiment");
-  const std::string& key = parts.back();
+  // section.key or section.NAME.key; names may hold dots ("q-gamma-0.9"), sections and keys not
+  const auto first = dotted.find('.'), last = dotted.rfind('.');
+  if (first == std::string::npos) throw Error(origin + ": '" + dotted + "': expected section.key (e.g. experiment.trials)");
+  const std::string section_name = dotted.substr(0, first), key = dotted.substr(last + 1);
+  const bool named = first != last;
+  const std::string name = named ? dotted.substr(first + 1, last - first - 1) : "";
+  toml::node* section = root.get(section_name);
+  // [experiment] and [protocol] are optional tables: their keys can be set even when absent
+  if (!section && !named && (section_name == "experiment" || section_name == "protocol"))
+    section = root.insert(section_name, toml::table{}).first->second.as_table();
+  if (!section) throw Error(origin + ": '" + dotted + "': no section '" + section_name + "' in the experiment");
   std::vector<toml::table*> targets;
   if (auto* t = section->as_table()) targets.push_back(t);
   if (auto* a = section->as_array())
     for (auto& e : *a)
       if (auto* t = e.as_table()) targets.push_back(t);
-  if (parts.size() == 3) {  // arm.NAME.key: one element of an array of tables by name
-    std::vector<toml::table*> named;
+  if (named) {  // arm.NAME.key: one element of an array of tables by name
+    std::vector<toml::table*> matching;
     for (auto* t : targets)
-      if (auto n = (*t)["name"].value<std::string>(); n && *n == parts[1]) named.push_back(t);
-    if (named.empty()) throw Error(origin + ": '" + dotted + "': no " + parts[0] + " named '" + parts[1] + "'");
-    targets = named;
-  } else if (parts.size() > 3) {
-    throw Error(origin + ": '" + dotted + "': expected section.key or section.name.key");
+      if (auto n = (*t)["name"].value<std::string>(); n && *n == name) matching.push_back(t);
+    if (matching.empty()) throw Error(origin + ": '" + dotted + "': no " + section_name + " named '" + name + "'");
+    targets = matching;
   }
+  // no key takes an array or a table: refuse them rather than silently keep the old value
+  if (!value.is_value()) throw Error(origin + ": '" + dotted + "': expected a number, true/false or a string");
   for (auto* t : targets) {
     value.visit([&](auto&& v) {
       using T = std::decay_t<decltype(v)>;
@@ -191,8 +195,14 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
         for (auto&& [k, _] : *scales) names += (names.empty() ? "" : ", ") + std::string(k.str());
       throw Error(path + ": scale '" + scale + "' is not defined (defined: " + (names.empty() ? "none" : names) + ")");
     }
-    for (auto&& [k, v] : *chosen)
-      Assign(root, std::string(k.str()), v, path + ":" + std::to_string(v.source().begin.line));
+    // a table's keys come sorted, not in file order: apply section.key before section.NAME.key
+    // so the more specific one wins wherever it is written
+    for (const bool named : {false, true})
+      for (auto&& [k, v] : *chosen) {
+        const std::string dotted(k.str());
+        if ((dotted.find('.') != dotted.rfind('.')) == named)
+          Assign(root, dotted, v, path + ":" + std::to_string(v.source().begin.line));
+      }
   }
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
@@ -307,6 +317,9 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Required("name");
     r.String("name", a.name);
     unique(r, t, "arm", a.name);
+    // the store keys prerequisite jobs as acting/NAME and teacher/NAME: an arm must not collide
+    if (a.name.rfind("acting/", 0) == 0 || a.name.rfind("teacher/", 0) == 0)
+      r.Fail(t.get("name"), "name", "'" + a.name + "': arm names may not start with acting/ or teacher/");
     r.String("panel", a.panel);
     r.String("student", a.student);
     r.String("teacher", a.teacher);
@@ -328,10 +341,13 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     } catch (const Error& e) {
       r.Fail(t.get("teacher"), "teacher", e.what());
     }
-    if (spec.name != "none") {
-      if (a.acting.empty()) r.Fail(t.get("teacher"), "acting", "missing: teacher '" + a.teacher + "' needs an acting policy");
-      if (!c.FindActing(a.acting)) r.Fail(t.get("acting"), "acting", "'" + a.acting + "': no [[acting]] with that name");
-    }
+    if (spec.name != "none" && a.acting.empty())
+      r.Fail(t.get("teacher"), "acting", "missing: teacher '" + a.teacher + "' needs an acting policy");
+    // checked for every teacher: a trial loads the named policy even when it gives no advice
+    if (!a.acting.empty() && !c.FindActing(a.acting))
+      r.Fail(t.get("acting"), "acting", "'" + a.acting + "': no [[acting]] with that name");
+    if (!spec.learned() && !a.learned.empty() && !c.FindTeacher(a.learned))
+      r.Fail(t.get("learned"), "learned", "'" + a.learned + "': no [[teacher]] with that name");
     if (spec.learned()) {
       const TeacherBlock* tb = c.FindTeacher(a.learned);
       if (!tb) r.Fail(t.get("learned"), "learned", "'" + a.learned + "': teacher '" + a.teacher + "' needs learned = the name of a [[teacher]]");

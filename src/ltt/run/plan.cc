@@ -1,6 +1,7 @@
 #include "ltt/run/plan.h"
 
-#include <cstdlib>
+#include <charconv>
+#include <string_view>
 
 #include "ltt/core/error.h"
 #include "ltt/core/rng.h"
@@ -21,16 +22,16 @@ std::uint64_t NameKey(const std::string& name) {
 }  // namespace
 
 Shard Shard::Parse(const std::string& text) {
+  // digits only on both sides: strtol would also take "/2" as 0/2, " 1/2", "+1/2" and overflow
+  auto number = [](std::string_view part, int& out) {
+    const char* end = part.data() + part.size();
+    const auto [ptr, ec] = std::from_chars(part.data(), end, out);
+    return !part.empty() && part[0] != '-' && ec == std::errc() && ptr == end;
+  };
   const auto slash = text.find('/');
   Shard s;
-  char* end = nullptr;
-  bool ok = slash != std::string::npos;
-  if (ok) {
-    s.index = static_cast<int>(std::strtol(text.c_str(), &end, 10));
-    ok = end == text.c_str() + slash;
-    s.count = static_cast<int>(std::strtol(text.c_str() + slash + 1, &end, 10));
-    ok = ok && *end == '\0' && slash + 1 < text.size();
-  }
+  const bool ok = slash != std::string::npos && number(std::string_view(text).substr(0, slash), s.index) &&
+                  number(std::string_view(text).substr(slash + 1), s.count);
   if (!ok || s.count < 1 || s.index < 0 || s.index >= s.count)
     throw Error("--shard '" + text + "': expected i/N with 0 <= i < N (e.g. 0/4)");
   return s;

@@ -39,9 +39,20 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   const std::vector<Job> plan = PlanJobs(config, options.shard);
   RunSummary summary;
   summary.planned = static_cast<int>(plan.size());
+  // Every shard runs the prerequisite jobs (its trials need their artifacts), but only shard 0
+  // stores their records: each shard's copy would differ in `seconds`, and merging refuses
+  // records that differ. The other shards skip a prerequisite whose artifact is stored.
+  const bool store_prerequisites = options.shard.index == 0;
+  auto stored = [&](const Job& job) {
+    if (job.kind == JobKind::kTrial || store_prerequisites) return store.Has(job.arm, job.trial);
+    const std::string artifact =
+        job.kind == JobKind::kActing ? ActingArtifact(config.acting[static_cast<std::size_t>(job.block)].name, job.trial)
+                                     : TeacherArtifact(config.teachers[static_cast<std::size_t>(job.block)].name);
+    return store.GetArtifact(artifact).has_value();
+  };
   std::vector<const Job*> todo[3];
   for (const Job& job : plan) {
-    if (store.Has(job.arm, job.trial)) {
+    if (stored(job)) {
       ++summary.skipped;
       continue;
     }
@@ -64,7 +75,7 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
         JobOutput out = RunJob(config, job, artifacts);
         // the artifact first: a crash between the two writes only redoes this job
         if (!out.record.failed && !out.artifact_name.empty()) store.PutArtifact(out.artifact_name, out.artifact_text);
-        store.Put(out.record);
+        if (job.kind == JobKind::kTrial || store_prerequisites) store.Put(out.record);
         std::lock_guard<std::mutex> lock(mutex);
         ++summary.ran;
         if (out.record.failed) {

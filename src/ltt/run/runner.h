@@ -2,6 +2,8 @@
 // transaction as soon as it finishes. Running again on the same store resumes: finished
 // jobs are skipped (failed ones are retried), and a store made by another config is
 // refused. Stages run in order because later stages read earlier stages' artifacts.
+// Every shard runs the prerequisite jobs, but only shard 0 stores their records (the others
+// keep just the artifacts), so the shards' stores merge without conflicting copies.
 #pragma once
 
 #include <functional>

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The checks CI runs after the test suite: every test under AddressSanitizer and
+# UndefinedBehaviorSanitizer, the runner's tests under ThreadSanitizer, the formatting check
+# and a brief run of every fuzzer. Each stage builds in its own folder.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="$(nproc)"
+
+stage() { echo; echo "=== $* ($(date +%T))"; }
+
+stage "AddressSanitizer + UndefinedBehaviorSanitizer: all tests"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLTT_SANITIZE=address,undefined -DLTT_WITH_MPI=OFF >/dev/null
+cmake --build build-asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+
+stage "ThreadSanitizer: the runner's tests"
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLTT_SANITIZE=thread -DLTT_WITH_MPI=OFF >/dev/null
+cmake --build build-tsan -j "$jobs" --target ltt ltt_run_test
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/run/ltt_run_test
+
+stage "clang-format"
+find src apps tests fuzz -name '*.cc' -o -name '*.h' 2>/dev/null | xargs clang-format --dry-run --Werror
+echo "formatting ok"
+
+if command -v clang++-14 >/dev/null && [ -x scripts/fuzz.sh ]; then
+  stage "fuzzing (briefly)"
+  scripts/fuzz.sh 8
+fi
