@@ -1,15 +1,38 @@
 #include "ltt/features/custom_features.h"
 
 #include <algorithm>
+#include <limits>
+
+#include "ltt/features/per_maze.h"
 
 namespace ltt {
+namespace {
 
-CustomFeatures::CustomFeatures(std::shared_ptr<const Maze> maze) : maze_(std::move(maze)) {}
+void SetBit(std::vector<std::uint64_t>& set, int i) {
+  set[static_cast<std::size_t>(i) / 64] |= std::uint64_t{1} << (static_cast<unsigned>(i) % 64);
+}
 
-void CustomFeatures::BeginState(const GameState& state) {
-  state_ = &state;
-  for (std::size_t g = 0; g < kNumGhosts; ++g)
-    pacman_to_ghost_[g] = maze_->distance(state.pacman_node, state.ghosts[g].node);
+}  // namespace
+
+CustomFeatures::CustomFeatures(std::shared_ptr<const Maze> maze)
+    : maze_(std::move(maze)),
+      ghost_distance_(PerMaze<GhostDistanceIndex>(maze_)),
+      corridors_(PerMaze<CorridorMap>(maze_)),
+      junction_distances_(PerMaze<JunctionDistances>(maze_)) {
+  const auto corridors = static_cast<std::size_t>(corridors_->num_corridors());
+  const auto words = static_cast<std::size_t>(corridors_->words());
+  const auto nodes = static_cast<std::size_t>(maze_->num_nodes());
+  ghosts_on_.assign(corridors, 0);
+  ghost_at_.assign(corridors * kNumGhosts, 0);
+  placed_.fill(kNoNode);
+  edible_corridors_.assign(words, 0);
+  enemy_corridors_.assign(words, 0);
+  junction_nearest_.assign(maze_->junctions().size(), 0);
+  nearest_.assign(nodes, 0);
+  nearest_stamp_.assign(nodes, 0);
+  powers_on_.assign(corridors, 0);
+  pills_on_.assign(corridors, 0);
+  pills_stamp_.assign(corridors, 0);
 }
 
 void CustomFeatures::Extract(const GameState& state, Move move, std::span<double> out) {
@@ -30,12 +53,114 @@ void CustomFeatures::ExtractAll(const GameState& state, const MoveList& moves,
   }
 }
 
+void CustomFeatures::BeginState(const GameState& state) {
+  state_ = &state;
+  if (++stamp_ == 0) {  // wrapped: forget every old stamp
+    std::fill(nearest_stamp_.begin(), nearest_stamp_.end(), 0);
+    stamp_ = 1;
+  }
+  if (pills_epoch_ == 0 || !(state.pills == pills_seen_)) {
+    pills_seen_ = state.pills;
+    if (++pills_epoch_ == 0) {
+      std::fill(pills_stamp_.begin(), pills_stamp_.end(), 0);
+      pills_epoch_ = 1;
+    }
+  }
+  if (!powers_valid_ || state.power_pills != powers_placed_) PlacePowerPills();
+  PlaceGhosts();
+  FindNearestAtJunctions();
+}
+
+void CustomFeatures::PlaceGhosts() {
+  const Maze& maze = *maze_;
+  const CorridorMap& map = *corridors_;
+  const GameState& state = *state_;
+  for (const int node : placed_) {
+    if (node == kNoNode) continue;
+    for (const CorridorMap::Place& p : map.places(node))
+      ghosts_on_[static_cast<std::size_t>(p.corridor)] = 0;
+  }
+  enemies_ = edible_ = on_maze_ = 0;
+  std::fill(edible_corridors_.begin(), edible_corridors_.end(), 0);
+  std::fill(enemy_corridors_.begin(), enemy_corridors_.end(), 0);
+  for (std::size_t g = 0; g < kNumGhosts; ++g) {
+    const GhostState& ghost = state.ghosts[g];
+    const auto bit = static_cast<std::uint8_t>(1u << g);
+    Ghost& info = ghosts_[g];
+    const bool threat = !ghost.edible() && ghost.node != maze.lair();
+    info.limit = threat ? maze.distance(state.pacman_node, ghost.node) : kIdle;
+    if (threat) info.origin = ghost_distance_->From(ghost.node, ghost.last_move);
+    (ghost.edible() ? edible_ : enemies_) |= bit;
+    placed_[g] = ghost.node;
+    std::vector<std::uint64_t>& set = ghost.edible() ? edible_corridors_ : enemy_corridors_;
+    for (const CorridorMap::Place& p : map.places(ghost.node)) {
+      const auto c = static_cast<std::size_t>(p.corridor);
+      ghosts_on_[c] |= bit;
+      ghost_at_[c * kNumGhosts + g] = static_cast<std::int16_t>(p.position);
+      SetBit(set, p.corridor);
+      on_maze_ |= bit;
+    }
+  }
+}
+
+void CustomFeatures::PlacePowerPills() {
+  const Maze& maze = *maze_;
+  std::fill(powers_on_.begin(), powers_on_.end(), 0);
+  for (int k = 0; k < maze.num_power_pills(); ++k) {
+    if (!state_->power_pill_present(k)) continue;
+    for (const CorridorMap::Place& p : corridors_->places(maze.power_pill_node(k)))
+      powers_on_[static_cast<std::size_t>(p.corridor)] = 1;
+  }
+  powers_placed_ = state_->power_pills;
+  powers_valid_ = true;
+}
+
+// Every junction at once: most of them are asked for anyway, and this way the ghost
+// distance is one table row per ghost (GhostDistanceIndex::DistanceToJunction, unrolled) in
+// 16-bit lanes. All values are small: maze distances, ghost distances, MAXD.
+void CustomFeatures::FindNearestAtJunctions() {
+  const auto count = junction_nearest_.size();
+  std::int16_t* nearest = junction_nearest_.data();
+  const std::int16_t* from_pacman = junction_distances_->row(state_->pacman_node);
+  std::fill(junction_nearest_.begin(), junction_nearest_.end(),
+            std::numeric_limits<std::int16_t>::max());
+  constexpr auto kFar = static_cast<std::int16_t>(kMaxD);
+  bool idle = false;  // a ghost that cannot threaten counts MAXD everywhere
+  for (const Ghost& ghost : ghosts_) {
+    const GhostDistanceIndex::Origin& o = ghost.origin;
+    if (ghost.limit == kIdle) {
+      idle = true;
+      continue;
+    }
+    const auto limit = static_cast<std::int16_t>(ghost.limit);
+    if (o.stuck) {  // no neighbours: every ghost distance is 0
+      for (std::size_t j = 0; j < count; ++j)
+        nearest[j] = std::min(nearest[j], from_pacman[j] < limit ? std::int16_t{0} : kFar);
+      continue;
+    }
+    const auto length = static_cast<std::int16_t>(o.length);
+    const std::int16_t* best = o.best;
+    // the junction ending the start path (or the ghost's own) is at the path's length: it
+    // is set apart, so the loop below stays branch-free
+    const auto end = static_cast<std::size_t>(ghost_distance_->junction_id(o.junction));
+    const std::int16_t nearest_end =
+        std::min(nearest[end], from_pacman[end] < limit ? length : kFar);
+    for (std::size_t j = 0; j < count; ++j) {
+      const auto via = static_cast<std::int16_t>(length + best[j]);
+      nearest[j] = std::min(nearest[j], from_pacman[j] < limit ? via : kFar);
+    }
+    nearest[end] = nearest_end;
+  }
+  if (idle)
+    for (std::size_t j = 0; j < count; ++j) nearest[j] = std::min(nearest[j], kFar);
+}
+
 void CustomFeatures::ExtractMove(Move move, std::span<double> out) {
-  const int pacman = state_->pacman_node;
+  const CorridorMap::Start start = corridors_->start(state_->pacman_node, move);
   depth_best_.fill(-1);
   power_depth_ = kDepth;
   pill_depth_ = kDepth;
-  ExploreJunctions(pacman, move, 0, 0);
+  ExploreJunctions(start.corridor, start.position, 0, 0);
 
   // safety at depth 0, and no deeper safety may exceed it
   const int safety0 = std::max(0, depth_best_[0]);
@@ -43,147 +168,66 @@ void CustomFeatures::ExtractMove(Move move, std::span<double> out) {
   for (std::size_t k = 1; k < kDepth; ++k)
     out[k] = std::min(safety0, std::max(0, depth_best_[k])) / 200.0;
   out[4] = (kDepth - pill_depth_) / 4.0;
-  const Distances start = {kMaxD, kMaxD, kMaxD, kMaxD};
-  out[5] = Score(ExploreFeast(pacman, move, 0, 0, start)) / 2500.0;
+  // a walk that meets no edible ghost finds nothing: score(200, 200, 200, 200) = 0
+  const Distances none = {kMaxD, kMaxD, kMaxD, kMaxD};
+  const bool feast =
+      CorridorMap::Meet(corridors_->reach(start.corridor, kFeastDepth), edible_corridors_);
+  out[5] = (feast ? Score(ExploreFeast(start.corridor, start.position, 0, 0, none)) : 0.0) / 2500.0;
 }
 
 double CustomFeatures::FutureFeast() {
   const int pacman = state_->pacman_node;
-  const Distances start = {kMaxD, kMaxD, kMaxD, kMaxD};
-  double best = 0.0;
-  for (Move q : maze_->legal(pacman)) best = std::max(best, Score(ExploreEnemies(pacman, q, 0, 0, start)));
+  const Distances none = {kMaxD, kMaxD, kMaxD, kMaxD};
+  double best = 0.0;  // a walk that meets no enemy scores 0
+  for (Move q : maze_->legal(pacman)) {
+    const CorridorMap::Start start = corridors_->start(pacman, q);
+    if (CorridorMap::Meet(corridors_->reach(start.corridor, kEnemyDepth), enemy_corridors_))
+      best = std::max(best, Score(ExploreEnemies(start.corridor, start.position, 0, 0, none)));
+  }
   return best;
 }
 
-// E_G(x): how far ghost G is from x, by the ghost distance; MAXD when it cannot threaten x
-// (edible, in the lair, or not farther from Pac-Man than x is).
-int CustomFeatures::EnemyDistance(std::size_t g, int node) const {
-  const GhostState& ghost = state_->ghosts[g];
-  if (ghost.edible() || ghost.node == maze_->lair()) return kMaxD;
-  if (maze_->distance(state_->pacman_node, node) >= pacman_to_ghost_[g]) return kMaxD;
-  return maze_->ghost_distance(ghost.node, node, ghost.last_move);
+// min over the ghosts of E_G(x): how far ghost G is from x by the ghost distance; MAXD when
+// it cannot threaten x (edible, in the lair, or not farther from Pac-Man than x is).
+int CustomFeatures::NearestEnemy(int node) {
+  const GhostDistanceIndex& index = *ghost_distance_;
+  if (const int id = index.junction_id(node); id >= 0)
+    return junction_nearest_[static_cast<std::size_t>(id)];
+  const auto n = static_cast<std::size_t>(node);
+  if (nearest_stamp_[n] == stamp_) return nearest_[n];
+  const int from_pacman = maze_->distance(state_->pacman_node, node);
+  auto enemy = [&](const Ghost& ghost) {
+    if (from_pacman >= ghost.limit) return kMaxD;
+    return index.Distance(ghost.origin, node);
+  };
+  int nearest = enemy(ghosts_[0]);
+  for (std::size_t g = 1; g < kNumGhosts; ++g) nearest = std::min(nearest, enemy(ghosts_[g]));
+  nearest_stamp_[n] = stamp_;
+  nearest_[n] = nearest;
+  return nearest;
 }
 
-int CustomFeatures::Safety(int node, int walked) const {
-  int nearest = EnemyDistance(0, node);
-  for (std::size_t g = 1; g < kNumGhosts; ++g) nearest = std::min(nearest, EnemyDistance(g, node));
-  return nearest - walked - kEat;
-}
-
-bool CustomFeatures::ApproachingGhostOn(int node, Move heading) const {
-  for (const GhostState& ghost : state_->ghosts)
-    if (ghost.node == node && !ghost.edible() && ghost.last_move != heading) return true;
+bool CustomFeatures::PowerPillAhead(const Corridor& c, int from) const {
+  for (const CorridorMap::Item& p : corridors_->powers(c))
+    if (p.position >= from && state_->power_pill_present(p.index)) return true;
   return false;
 }
 
-double CustomFeatures::Score(const Distances& p) {
-  double sum = 0.0;
-  for (int d : p) {
-    const double closeness = (kMaxD - d) / 4.0;
-    sum += closeness * closeness;
+bool CustomFeatures::PillAhead(int corridor, int from) {
+  const Corridor& c = corridors_->corridor(corridor);
+  auto any = [&] {
+    for (const CorridorMap::Item& p : corridors_->pills(c))
+      if (p.position >= from && state_->pills.test(p.index)) return true;
+    return false;
+  };
+  if (from > 0) return any();
+  // whole corridors are asked again by other branches, moves and states
+  const auto i = static_cast<std::size_t>(corridor);
+  if (pills_stamp_[i] != pills_epoch_) {
+    pills_stamp_[i] = pills_epoch_;
+    pills_on_[i] = any();
   }
-  return sum / 4.0;
-}
-
-// §2.1: walk corridor by corridor, recording the best safety of each junction reached,
-// and the depth of the first segment that has a pill and no power pill.
-void CustomFeatures::ExploreJunctions(int node, Move move, int depth, int walked) {
-  if (depth >= kDepth) return;
-  const Maze& maze = *maze_;
-  bool pill_seen = false, power_seen = false;
-  while (true) {
-    node = maze.neighbour(node, move);
-    ++walked;
-    if (ApproachingGhostOn(node, move)) return;
-    const int power = maze.power_pill_index(node);
-    if (power >= 0 && state_->power_pill_present(power)) {
-      if (Safety(node, walked) <= 0) return;
-      power_seen = true;
-      power_depth_ = std::min(power_depth_, depth);
-    }
-    const int pill = maze.pill_index(node);
-    if (pill >= 0 && state_->pills.test(pill)) pill_seen = true;
-    if (maze.is_junction(node)) {
-      const int safety = Safety(node, walked);
-      if (safety <= 0) return;
-      // the reference keeps a junction -> best safety map per depth and later takes its
-      // maximum; that maximum is simply the largest safety recorded at the depth
-      auto& best = depth_best_[static_cast<std::size_t>(depth)];
-      best = std::max(best, safety);
-      if (!power_seen && pill_seen && depth < pill_depth_) pill_depth_ = depth;
-      for (Move next : maze.legal(node, move)) ExploreJunctions(node, next, depth + 1, walked);
-      return;
-    }
-    if (maze.neighbour(node, move) == kNoNode) move = maze.legal(node, move)[0];
-  }
-}
-
-// §2.2: the closest way to each edible ghost along safe corridors; at a junction the
-// branch with the best score wins (the first one on ties).
-CustomFeatures::Distances CustomFeatures::ExploreFeast(int node, Move move, int depth, int walked,
-                                                       Distances p) const {
-  if (depth >= kDepth + 1) return p;
-  const Maze& maze = *maze_;
-  while (true) {
-    node = maze.neighbour(node, move);
-    ++walked;
-    const int power = maze.power_pill_index(node);
-    if (power >= 0 && state_->power_pill_present(power)) return p;
-    for (std::size_t g = 0; g < kNumGhosts; ++g) {
-      const GhostState& ghost = state_->ghosts[g];
-      if (ghost.node != node) continue;
-      if (!ghost.edible()) {
-        if (ghost.last_move != move) return p;
-        continue;
-      }
-      if (Safety(node, walked) <= 0) return p;
-      if (walked < p[g]) p[g] = walked;
-    }
-    if (maze.is_junction(node)) {
-      Distances best = p;
-      double best_score = Score(p);
-      for (Move next : maze.legal(node, move)) {
-        const Distances r = ExploreFeast(node, next, depth + 1, walked, p);
-        const double s = Score(r);
-        if (s > best_score) {
-          best = r;
-          best_score = s;
-        }
-      }
-      return best;
-    }
-    if (maze.neighbour(node, move) == kNoNode) move = maze.legal(node, move)[0];
-  }
-}
-
-// §2.3: the closest approaching (non-edible) ghost of each kind, three segments deep.
-CustomFeatures::Distances CustomFeatures::ExploreEnemies(int node, Move move, int depth,
-                                                         int walked, Distances p) const {
-  if (depth >= 3) return p;
-  const Maze& maze = *maze_;
-  while (true) {
-    node = maze.neighbour(node, move);
-    ++walked;
-    for (std::size_t g = 0; g < kNumGhosts; ++g) {
-      const GhostState& ghost = state_->ghosts[g];
-      if (ghost.node == node && !ghost.edible() && ghost.last_move != move && walked < p[g])
-        p[g] = walked;
-    }
-    if (maze.is_junction(node)) {
-      Distances best = p;
-      double best_score = Score(p);
-      for (Move next : maze.legal(node, move)) {
-        const Distances r = ExploreEnemies(node, next, depth + 1, walked, p);
-        const double s = Score(r);
-        if (s > best_score) {
-          best = r;
-          best_score = s;
-        }
-      }
-      return best;
-    }
-    if (maze.neighbour(node, move) == kNoNode) move = maze.legal(node, move)[0];
-  }
+  return pills_on_[i] != 0;
 }
 
 }  // namespace ltt

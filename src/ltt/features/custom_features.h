@@ -2,11 +2,22 @@
 // safety of the junctions ahead at depths 0..3, how soon a pill is reached, the value of
 // chasing edible ghosts (feast) and of ghosts that may be eaten after the next power pill
 // (future feast).
+//
+// The values are those of the node-by-node procedure of the spec, bit for bit, but the
+// explorations walk whole corridors (CorridorMap) and look at single nodes only where a ghost
+// or a power pill is; walks that cannot meet the ghosts they look for are not taken; and the
+// nearest enemy of every junction is worked out once per state (GhostDistanceIndex).
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
 
+#include "ltt/features/corridor_map.h"
 #include "ltt/features/feature_set.h"
+#include "ltt/features/junction_distances.h"
+#include "ltt/game/ghost_distance_index.h"
 
 namespace ltt {
 
@@ -21,25 +32,85 @@ class CustomFeatures final : public FeatureSet {
   void ExtractAll(const GameState& state, const MoveList& moves, std::span<double> out) override;
 
  private:
-  static constexpr int kDepth = 4;
+  static constexpr int kDepth = 4;       // junction exploration: depths 0..3
+  static constexpr int kFeastDepth = 5;  // feast exploration: depths 0..4
+  static constexpr int kEnemyDepth = 3;  // enemy exploration: depths 0..2
   static constexpr int kMaxD = 200;
   static constexpr int kEat = 2;
   using Distances = std::array<int, kNumGhosts>;  // one per ghost
+  using Corridor = CorridorMap::Corridor;
 
+  // What the explorations ask of one ghost in the current state.
+  struct Ghost {
+    // E_G(x) is MAXD unless d(Pac-Man, x) < limit: d(Pac-Man, G) for a ghost that threatens
+    // (neither edible nor in the lair), kIdle for one that does not
+    int limit = 0;
+    GhostDistanceIndex::Origin origin;
+  };
+  static constexpr int kIdle = -1;
+
+  // per state
   void BeginState(const GameState& state);
-  void ExtractMove(Move move, std::span<double> out);
+  void PlaceGhosts();
+  void PlacePowerPills();
+  void FindNearestAtJunctions();
   double FutureFeast();
-  int EnemyDistance(std::size_t ghost, int node) const;
-  int Safety(int node, int walked) const;
-  bool ApproachingGhostOn(int node, Move heading) const;
-  static double Score(const Distances& p);
-  void ExploreJunctions(int node, Move move, int depth, int walked);
-  Distances ExploreFeast(int node, Move move, int depth, int walked, Distances p) const;
-  Distances ExploreEnemies(int node, Move move, int depth, int walked, Distances p) const;
+  // per move
+  void ExtractMove(Move move, std::span<double> out);
+  void ExploreJunctions(int corridor, int from, int depth, int walked);
+  Distances ExploreFeast(int corridor, int from, int depth, int walked, Distances p);
+  Distances ExploreEnemies(int corridor, int from, int depth, int walked, Distances p) const;
+
+  int NearestEnemy(int node);
+  int Safety(int node, int walked) { return NearestEnemy(node) - walked - kEat; }
+  bool PowerPillAhead(const Corridor& c, int from) const;
+  bool PillAhead(int corridor, int from);
+  // score(p) = (1/4) sum over the ghosts of ((MAXD - p_G) / 4)^2
+  static double Score(const Distances& p) {
+    double sum = 0.0;
+    for (int d : p) {
+      const double closeness = (kMaxD - d) / 4.0;
+      sum += closeness * closeness;
+    }
+    return sum / 4.0;
+  }
 
   std::shared_ptr<const Maze> maze_;
+  // shared per maze
+  std::shared_ptr<const GhostDistanceIndex> ghost_distance_;
+  std::shared_ptr<const CorridorMap> corridors_;
+  std::shared_ptr<const JunctionDistances> junction_distances_;
+
+  // the current state, and what is worked out once for it
   const GameState* state_ = nullptr;
-  std::array<int, kNumGhosts> pacman_to_ghost_{};  // d(Pac-Man, ghost), -1 for the lair
+  std::array<Ghost, kNumGhosts> ghosts_{};
+  std::uint8_t enemies_ = 0;              // bit g: ghost g is not edible
+  std::uint8_t edible_ = 0;               // bit g: ghost g is edible
+  std::uint8_t on_maze_ = 0;              // bit g: ghost g is on a corridor (not in the lair)
+  std::vector<std::uint8_t> ghosts_on_;   // per corridor: the bits of the ghosts on it
+  std::vector<std::int16_t> ghost_at_;    // [corridor][ghost]: its position, where its bit is set
+  std::array<int, kNumGhosts> placed_{};  // the ghost nodes whose corridors have bits set
+  // the corridors with an edible / a non-edible ghost on them, as CorridorMap sets
+  std::vector<std::uint64_t> edible_corridors_, enemy_corridors_;
+  // min over the ghosts of E_G(x), for every junction (by id) and for other nodes on demand
+  // (valid where nearest_stamp_ == stamp_)
+  std::vector<std::int16_t> junction_nearest_;
+  std::vector<int> nearest_;
+  std::vector<std::uint32_t> nearest_stamp_;
+  std::uint32_t stamp_ = 0;
+  // These depend only on the pills or only on the power pills, so they are kept from state
+  // to state while those stay the same (as they mostly do along a game).
+  // per corridor: a power pill is left on it
+  std::vector<std::uint8_t> powers_on_;
+  std::uint8_t powers_placed_ = 0;
+  bool powers_valid_ = false;
+  // per corridor: a pill is left on it, valid where pills_stamp_ == pills_epoch_
+  PillSet pills_seen_;
+  std::vector<std::uint8_t> pills_on_;
+  std::vector<std::uint32_t> pills_stamp_;
+  std::uint32_t pills_epoch_ = 0;
+
+  // the current move
   std::array<int, kDepth> depth_best_{};  // best junction safety per depth, -1 when none
   int power_depth_ = kDepth;
   int pill_depth_ = kDepth;

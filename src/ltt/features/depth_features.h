@@ -1,11 +1,13 @@
 // The 16 "depth" features (the paper's low-asymptote student; spec/features.md §1): counts
 // of pills, power pills, ghosts and edible ghosts reachable from Pac-Man's move, by the
 // number of straight segments (turns, not junctions) needed to reach them, depth 0..3.
+// The walks depend on the maze alone and are looked up (DepthReach); extraction only counts
+// the objects a state still has along them.
 #pragma once
 
-#include <cstdint>
-#include <vector>
+#include <memory>
 
+#include "ltt/features/depth_reach.h"
 #include "ltt/features/feature_set.h"
 
 namespace ltt {
@@ -21,18 +23,8 @@ class DepthFeatures final : public FeatureSet {
   void Extract(const GameState& state, Move move, std::span<double> out) override;
 
  private:
-  enum Kind { kPill = 0, kPower = 1, kGhost = 2, kEdible = 3 };
-  void Count(int node, Move move, int depth);
-  void Record(int node, int depth);
-
   std::shared_ptr<const Maze> maze_;
-  const GameState* state_ = nullptr;
-  std::array<int, kNumGhosts> ghost_node_{};  // effective nodes: the lair counts as the ghost start
-  int counts_[kDepth][4] = {};
-  // node -> smallest depth reached in this extraction; valid where stamp_ == stamp
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::int8_t> depth_of_;
-  std::uint32_t stamp_now_ = 0;
+  std::shared_ptr<const DepthReach> reach_;  // where the walks go; shared per maze
 };
 
 }  // namespace ltt

@@ -7,7 +7,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/maze_a_text.cc
      @ONLY)
 
 ltt_library(ltt_game
-  SOURCES move.cc maze.cc maze_text.cc ghost_distance.cc maze_a.cc
+  SOURCES move.cc maze.cc maze_text.cc ghost_distance.cc ghost_distance_index.cc maze_a.cc
           ${CMAKE_CURRENT_BINARY_DIR}/maze_a_text.cc
           rules.cc game.cc ghosts.cc pacman_controllers.cc state_string.cc playout.cc render.cc
           engine_replay.cc

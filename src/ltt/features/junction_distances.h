@@ -1,0 +1,25 @@
+// The maze distance d(n, J) from every node to every junction, one contiguous row of 16-bit
+// values per node in the order of Maze::junctions(), so a per-state pass over all junctions
+// reads one row instead of gathering from the all-pairs table.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "ltt/game/maze.h"
+
+namespace ltt {
+
+class JunctionDistances {
+ public:
+  explicit JunctionDistances(const Maze& maze);
+  const std::int16_t* row(int node) const {
+    return values_.data() + static_cast<std::size_t>(node) * static_cast<std::size_t>(count_);
+  }
+
+ private:
+  int count_ = 0;
+  std::vector<std::int16_t> values_;  // [node][junction id]
+};
+
+}  // namespace ltt
