@@ -3,13 +3,13 @@
 // Every rank parses the same command line; only rank 0 prints. The store it fills is the one
 // `ltt run` would fill (up to trial times), and a run resumes the same way. No --shard: the
 // ranks of one job already share the whole plan.
+#include <fmt/core.h>
+#include <mpi.h>
+
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 #include <sstream>
-
-#include <CLI/CLI.hpp>
-#include <fmt/core.h>
-#include <mpi.h>
 
 #include "ltt/core/error.h"
 #include "ltt/run/mpi_runner.h"
@@ -22,7 +22,8 @@ struct RunCliOptions {
 };
 
 void RunRun(const RunCliOptions& o, int rank, int ranks) {
-  const ltt::ExperimentConfig config = ltt::LoadExperimentOnAllRanks(MPI_COMM_WORLD, o.experiment, o.scale, o.overrides);
+  const ltt::ExperimentConfig config =
+      ltt::LoadExperimentOnAllRanks(MPI_COMM_WORLD, o.experiment, o.scale, o.overrides);
   ltt::RunOptions options;
   options.store_path = o.store;
   if (options.store_path.empty())
@@ -31,11 +32,13 @@ void RunRun(const RunCliOptions& o, int rank, int ranks) {
   options.git_commit = LTT_GIT_COMMIT;
   const ltt::RunSummary s = ltt::RunExperimentMpi(MPI_COMM_WORLD, config, options);
   if (rank != 0) return;
-  fmt::print("{}: {} jobs planned, {} already stored, {} run ({} failed) in {:.1f} s on {} ranks -> {}\n",
-             config.name, s.planned, s.skipped, s.ran, s.failed, s.seconds, ranks, options.store_path);
+  fmt::print(
+      "{}: {} jobs planned, {} already stored, {} run ({} failed) in {:.1f} s on {} ranks -> {}\n",
+      config.name, s.planned, s.skipped, s.ran, s.failed, s.seconds, ranks, options.store_path);
   for (const std::string& e : s.errors) fmt::print(stderr, "failed: {}\n", e);
   if (s.failed > 0)
-    throw ltt::Error(fmt::format("{} of {} jobs failed (stored as failed; run again to retry them)", s.failed, s.ran));
+    throw ltt::Error(fmt::format("{} of {} jobs failed (stored as failed; run again to retry them)",
+                                 s.failed, s.ran));
 }
 
 int Main(int argc, char** argv, int rank, int ranks) {
@@ -43,11 +46,15 @@ int Main(int argc, char** argv, int rank, int ranks) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "ltt-mpi " LTT_VERSION);
   auto o = std::make_shared<RunCliOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "Run an experiment file into a results store (resumes), as ltt run");
-  cmd->add_option("experiment", o->experiment, "Experiment file (TOML), readable by every rank")->required();
-  cmd->add_option("overrides", o->overrides, "key=value overrides, e.g. experiment.trials=5 protocol.episodes=200");
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run an experiment file into a results store (resumes), as ltt run");
+  cmd->add_option("experiment", o->experiment, "Experiment file (TOML), readable by every rank")
+      ->required();
+  cmd->add_option("overrides", o->overrides,
+                  "key=value overrides, e.g. experiment.trials=5 protocol.episodes=200");
   cmd->add_option("--scale", o->scale, "Apply the experiment's [scale.NAME] overrides");
-  cmd->add_option("--store", o->store, "Results store, written by rank 0 only (default: NAME[-SCALE].db)");
+  cmd->add_option("--store", o->store,
+                  "Results store, written by rank 0 only (default: NAME[-SCALE].db)");
   cmd->callback([o, rank, ranks] { RunRun(*o, rank, ranks); });
   // every rank parses (they all need the options) but only rank 0 speaks
   std::ostringstream quiet;

@@ -1,11 +1,11 @@
 // ltt bench: steps per second of named workloads on one thread.
+#include <fmt/core.h>
+
 #include <chrono>
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
-
-#include <fmt/core.h>
 
 #include "commands.h"
 #include "ltt/core/error.h"
@@ -44,15 +44,15 @@ struct Workload {
 
 std::vector<Workload> AllWorkloads() {
   std::vector<Workload> all;
-  all.push_back({"engine", "standard ghosts, uniformly random legal Pac-Man moves",
-                 [](double seconds) {
-                   const Game game(Maze::A());
-                   StandardGhosts ghosts;
-                   RandomLegalPacman pacman;
-                   return StepsPerSecond(seconds, [&](std::uint64_t g) {
-                     return static_cast<long>(PlayGame(game, ghosts, pacman, GameSeeds::For(1, g)).length);
-                   });
-                 }});
+  all.push_back(
+      {"engine", "standard ghosts, uniformly random legal Pac-Man moves", [](double seconds) {
+         const Game game(Maze::A());
+         StandardGhosts ghosts;
+         RandomLegalPacman pacman;
+         return StepsPerSecond(seconds, [&](std::uint64_t g) {
+           return static_cast<long>(PlayGame(game, ghosts, pacman, GameSeeds::For(1, g)).length);
+         });
+       }});
   // learning steps with feature extraction for every legal move; epsilon 0.05
   auto learning = [](const std::string& features, bool learn) {
     return [features, learn](double seconds) {
@@ -68,13 +68,17 @@ std::vector<Workload> AllWorkloads() {
         Train(env, student, warm, RunSeeds{9}, rng);
       }
       return StepsPerSecond(seconds, [&](std::uint64_t g) {
-        return static_cast<long>(RunEpisode(env, student, /*test=*/!learn, DeriveSeed(5, g), rng).length);
+        return static_cast<long>(
+            RunEpisode(env, student, /*test=*/!learn, DeriveSeed(5, g), rng).length);
       });
     };
   };
-  all.push_back({"sarsa-custom", "Sarsa(lambda) learning, custom features, epsilon 0.05", learning("custom", true)});
-  all.push_back({"sarsa-depth", "Sarsa(lambda) learning, depth features, epsilon 0.05", learning("depth", true)});
-  all.push_back({"eval-custom", "greedy play without learning, custom features", learning("custom", false)});
+  all.push_back({"sarsa-custom", "Sarsa(lambda) learning, custom features, epsilon 0.05",
+                 learning("custom", true)});
+  all.push_back({"sarsa-depth", "Sarsa(lambda) learning, depth features, epsilon 0.05",
+                 learning("depth", true)});
+  all.push_back(
+      {"eval-custom", "greedy play without learning, custom features", learning("custom", false)});
   return all;
 }
 
@@ -98,7 +102,8 @@ void RunBench(const BenchOptions& o) {
   for (const Workload* w : chosen) {
     const double sps = w->run(o.seconds);
     if (o.json)
-      j["workloads"].push_back({{"name", w->name}, {"steps_per_second", sps}, {"description", w->description}});
+      j["workloads"].push_back(
+          {{"name", w->name}, {"steps_per_second", sps}, {"description", w->description}});
     else
       fmt::print("{:<14} {:>14.0f} steps/s   ({})\n", w->name, sps, w->description);
   }
@@ -109,7 +114,8 @@ void RunBench(const BenchOptions& o) {
 
 void AddBench(CLI::App& app) {
   auto opts = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "Time named workloads (steps per second, one thread)");
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Time named workloads (steps per second, one thread)");
   cmd->add_option("workloads", opts->workloads, "Workloads to run (default: all)");
   cmd->add_option("--seconds", opts->seconds, "Minimum time per workload")
       ->check(CLI::Range(0.01, 3600.0))

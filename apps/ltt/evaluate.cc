@@ -1,9 +1,9 @@
 // ltt evaluate: greedy, non-learning games with a saved policy; the model-selection
 // statistics of the paper (mean, SD, CV, mean |TD-error %|).
+#include <fmt/core.h>
+
 #include <iostream>
 #include <nlohmann/json.hpp>
-
-#include <fmt/core.h>
 
 #include "commands.h"
 #include "ltt/learn/make_learner.h"
@@ -31,16 +31,23 @@ void RunEvaluate(const EvaluateOptions& o) {
   policy.ApplyTo(*learner);
   const EvaluationStats s = Evaluate(env, *learner, 0, o.episodes, o.seed);
   if (o.json) {
-    nlohmann::json j = {{"policy", o.policy}, {"features", policy.features}, {"episodes", o.episodes},
-                        {"seed", o.seed}, {"mean", s.mean}, {"sd", s.sd}, {"median", s.median},
-                        {"cv", s.cv}, {"mean_abs_td_error_pct", s.mean_abs_td_error_pct},
+    nlohmann::json j = {{"policy", o.policy},
+                        {"features", policy.features},
+                        {"episodes", o.episodes},
+                        {"seed", o.seed},
+                        {"mean", s.mean},
+                        {"sd", s.sd},
+                        {"median", s.median},
+                        {"cv", s.cv},
+                        {"mean_abs_td_error_pct", s.mean_abs_td_error_pct},
                         {"mean_length", s.mean_length}};
     std::cout << j.dump(2) << "\n";
     return;
   }
   fmt::print("policy {} ({} features, {}), {} greedy games, seed {}\n", o.policy, policy.features,
              algorithm, o.episodes, o.seed);
-  fmt::print("score   mean {:.2f}  sd {:.2f}  median {:.1f}  cv {:.3f}\n", s.mean, s.sd, s.median, s.cv);
+  fmt::print("score   mean {:.2f}  sd {:.2f}  median {:.1f}  cv {:.3f}\n", s.mean, s.sd, s.median,
+             s.cv);
   fmt::print("TD error  mean |delta/Q| {:.3f} %\n", s.mean_abs_td_error_pct);
   fmt::print("length  mean {:.1f} steps\n", s.mean_length);
 }
@@ -50,8 +57,12 @@ void RunEvaluate(const EvaluateOptions& o) {
 void AddEvaluate(CLI::App& app) {
   auto o = std::make_shared<EvaluateOptions>();
   CLI::App* cmd = app.add_subcommand("evaluate", "Evaluate a saved policy greedily");
-  cmd->add_option("--policy", o->policy, "Policy file (ltt or plain reference format)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--episodes", o->episodes, "Games")->check(CLI::Range(1, 100000000))->capture_default_str();
+  cmd->add_option("--policy", o->policy, "Policy file (ltt or plain reference format)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--episodes", o->episodes, "Games")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Root seed")->capture_default_str();
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] { RunEvaluate(*o); });

@@ -1,9 +1,9 @@
 // ltt export: a result store as tidy CSV files, for analysis outside ltt.
+#include <fmt/core.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
-
-#include <fmt/core.h>
 
 #include "commands.h"
 #include "ltt/store/export_csv.h"

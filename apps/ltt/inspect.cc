@@ -1,17 +1,17 @@
 // ltt inspect: draw a state given as a reference state string and list its legal moves.
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "ltt/features/custom_features.h"
 #include "ltt/features/depth_features.h"
 #include "ltt/game/game.h"
-#include "ltt/learn/linear_q.h"
-#include "ltt/learn/policy_file.h"
 #include "ltt/game/render.h"
 #include "ltt/game/state_string.h"
+#include "ltt/learn/linear_q.h"
+#include "ltt/learn/policy_file.h"
 
 namespace ltt::cli {
 namespace {
@@ -55,8 +55,10 @@ void RunInspect(const InspectOptions& o) {
     nlohmann::json j;
     j["legal"] = nlohmann::json::array();
     for (Move m : legal) j["legal"].push_back(MoveName(m));
-    j["pacman"] = {{"node", s.pacman_node}, {"x", maze.x(s.pacman_node)},
-                   {"y", maze.y(s.pacman_node)}, {"last_move", MoveName(s.pacman_last_move)}};
+    j["pacman"] = {{"node", s.pacman_node},
+                   {"x", maze.x(s.pacman_node)},
+                   {"y", maze.y(s.pacman_node)},
+                   {"last_move", MoveName(s.pacman_last_move)}};
     j["moves"] = nlohmann::json::array();
     for (const MoveFacts& f : moves) {
       nlohmann::json m = {{"move", MoveName(f.move)}, {"depth", f.depth}, {"custom", f.custom}};
@@ -81,14 +83,15 @@ void RunInspect(const InspectOptions& o) {
     return;
   }
   std::cout << DrawState(maze, s);
-  std::cout << "time " << s.total_time << "  score " << s.score << "  pills left "
-            << s.pills_left() << "  power pills left " << s.power_pills_left() << "\n";
+  std::cout << "time " << s.total_time << "  score " << s.score << "  pills left " << s.pills_left()
+            << "  power pills left " << s.power_pills_left() << "\n";
   std::cout << "Ms. Pac-Man (M) on node " << s.pacman_node << " (x " << maze.x(s.pacman_node)
             << ", y " << maze.y(s.pacman_node) << "), last move " << MoveName(s.pacman_last_move)
             << "\n";
   for (int g = 0; g < kNumGhosts; ++g) {
     const GhostState& ghost = s.ghosts[static_cast<std::size_t>(g)];
-    std::cout << kGhostNames[g] << " (" << "BPIS"[g] << ") node " << ghost.node << ", last move "
+    std::cout << kGhostNames[g] << " ("
+              << "BPIS"[g] << ") node " << ghost.node << ", last move "
               << MoveName(ghost.last_move);
     if (ghost.in_lair()) std::cout << ", in the lair for " << ghost.lair_time << " more steps";
     if (ghost.edible()) std::cout << ", edible for " << ghost.edible_time << " steps";
@@ -114,7 +117,8 @@ void AddInspect(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("inspect", "Draw a game state and list its legal moves");
   cmd->add_option("--state", opts->state, "Reference state string (28 comma-separated fields)")
       ->required();
-  cmd->add_option("--policy", opts->policy, "Also give each move's Q under this policy")->check(CLI::ExistingFile);
+  cmd->add_option("--policy", opts->policy, "Also give each move's Q under this policy")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts] { RunInspect(*opts); });
 }

@@ -1,12 +1,13 @@
 // ltt merge: the stores of an experiment's shards combined into one store.
+#include "ltt/store/merge.h"
+
+#include <fmt/core.h>
+
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <fmt/core.h>
-
 #include "commands.h"
-#include "ltt/store/merge.h"
 #include "ltt/store/result_store.h"
 
 namespace ltt::cli {

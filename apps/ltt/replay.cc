@@ -49,7 +49,8 @@ void AddReplay(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("replay", "Replay recorded reference trajectories exactly");
   cmd->add_option("--engine", opts->engine, "Engine trajectory file (TRAJECTORY/START/STEP/END)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--learner", opts->learner, "Learner trajectory file (engine + features + learner)")
+  cmd->add_option("--learner", opts->learner,
+                  "Learner trajectory file (engine + features + learner)")
       ->check(CLI::ExistingFile)
       ->excludes("--engine");
   cmd->callback([opts, cmd] {

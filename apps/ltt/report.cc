@@ -1,15 +1,16 @@
 // ltt report: the paper's tables and figures from results stores;
 // ltt reproduce: run the paper's four experiments in order (resuming) and write the report.
+#include "ltt/report/report.h"
+
+#include <fmt/core.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <thread>
 
-#include <fmt/core.h>
-
 #include "commands.h"
 #include "ltt/core/error.h"
-#include "ltt/report/report.h"
 #include "ltt/run/runner.h"
 #include "progress.h"
 
@@ -24,9 +25,12 @@ struct ReportCliOptions {
 };
 
 void PrintResult(const ReportResult& r) {
-  fmt::print("report written to {} ({} of {} paper claims held)\n", r.report_path, r.claims_held, r.claims_total);
-  if (r.figures_skipped) fmt::print("{}\n", r.figures_note);
-  else fmt::print("{} figures written\n", r.figures.size());
+  fmt::print("report written to {} ({} of {} paper claims held)\n", r.report_path, r.claims_held,
+             r.claims_total);
+  if (r.figures_skipped)
+    fmt::print("{}\n", r.figures_note);
+  else
+    fmt::print("{} figures written\n", r.figures.size());
 }
 
 // The experiments folder: given, or beside the working directory, or of the source tree
@@ -42,9 +46,11 @@ std::string FindExperiments(const std::string& given) {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     const fs::path candidate = exe.parent_path() / ".." / ".." / ".." / "experiments";
-    if (fs::is_regular_file(candidate / "teachers.toml", ec)) return fs::weakly_canonical(candidate).string();
+    if (fs::is_regular_file(candidate / "teachers.toml", ec))
+      return fs::weakly_canonical(candidate).string();
   }
-  throw Error("cannot find the experiments folder (run from the repository, or pass --experiments DIR)");
+  throw Error(
+      "cannot find the experiments folder (run from the repository, or pass --experiments DIR)");
 }
 
 struct ReproduceOptions {
@@ -57,13 +63,17 @@ void RunReproduce(const ReproduceOptions& o) {
   const std::string dir = FindExperiments(o.experiments);
   const std::string out = o.out.empty() ? "reproduction-" + o.scale : o.out;
   std::filesystem::create_directories(out + "/stores");
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::string scale = o.scale == "full" ? "" : o.scale;
   std::vector<std::string> stores;
-  std::string note = fmt::format("Command: `ltt reproduce --scale {}` with {} threads. Wall time per experiment (this run):", o.scale, jobs);
+  std::string note = fmt::format(
+      "Command: `ltt reproduce --scale {}` with {} threads. Wall time per experiment (this run):",
+      o.scale, jobs);
   const auto start = std::chrono::steady_clock::now();
   // in dependency order: teachers first (their table), then the experiments that use them
-  for (const std::string name : {"teachers", "advice-quality", "teacher-selection", "advice-distribution"}) {
+  for (const std::string name :
+       {"teachers", "advice-quality", "teacher-selection", "advice-distribution"}) {
     const ExperimentConfig config = LoadExperiment(dir + "/" + name + ".toml", scale);
     RunOptions options;
     options.store_path = out + "/stores/" + name + ".db";
@@ -77,13 +87,16 @@ void RunReproduce(const ReproduceOptions& o) {
     };
     const RunSummary s = RunExperiment(config, options);
     bar.reset();
-    fmt::print("{:<20} {:>4} jobs ({} already stored, {} failed) in {:.1f} s\n", name, s.planned, s.skipped, s.failed, s.seconds);
+    fmt::print("{:<20} {:>4} jobs ({} already stored, {} failed) in {:.1f} s\n", name, s.planned,
+               s.skipped, s.failed, s.seconds);
     for (const auto& e : s.errors) fmt::print(stderr, "failed: {}\n", e);
     note += fmt::format(" {} {:.0f} s;", name, s.seconds);
     stores.push_back(options.store_path);
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  note += fmt::format(" total {:.0f} s ({:.1f} min). Commit {}.", total, total / 60, LTT_GIT_COMMIT);
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  note +=
+      fmt::format(" total {:.0f} s ({:.1f} min). Commit {}.", total, total / 60, LTT_GIT_COMMIT);
   ReportOptions r;
   r.stores = stores;
   r.out_dir = out;
@@ -97,10 +110,12 @@ void RunReproduce(const ReproduceOptions& o) {
 
 void AddReport(CLI::App& app) {
   auto o = std::make_shared<ReportCliOptions>();
-  CLI::App* cmd = app.add_subcommand("report", "Write report.md (tables, claims, figures) from results stores");
+  CLI::App* cmd =
+      app.add_subcommand("report", "Write report.md (tables, claims, figures) from results stores");
   cmd->add_option("stores", o->stores, "Results stores of the paper's experiments")->required();
   cmd->add_option("--out", o->out, "Report folder")->capture_default_str();
-  cmd->add_option("--python", o->python, "python3 with matplotlib, for the figures")->capture_default_str();
+  cmd->add_option("--python", o->python, "python3 with matplotlib, for the figures")
+      ->capture_default_str();
   cmd->add_flag("--no-figures", o->no_figures, "Tables only");
   cmd->callback([o] {
     ReportOptions r;
@@ -112,14 +127,19 @@ void AddReport(CLI::App& app) {
   });
 
   auto p = std::make_shared<ReproduceOptions>();
-  CLI::App* rep = app.add_subcommand("reproduce", "Run the paper's four experiments (resuming) and write the report");
-  rep->add_option("--scale", p->scale, "quick (minutes), full (the paper's sizes) or tiny (a smoke test)")
+  CLI::App* rep = app.add_subcommand(
+      "reproduce", "Run the paper's four experiments (resuming) and write the report");
+  rep->add_option("--scale", p->scale,
+                  "quick (minutes), full (the paper's sizes) or tiny (a smoke test)")
       ->check(CLI::IsMember({"tiny", "quick", "full"}))
       ->capture_default_str();
   rep->add_option("--out", p->out, "Output folder (default: reproduction-SCALE)");
-  rep->add_option("--jobs,-j", p->jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
-  rep->add_option("--experiments", p->experiments, "Folder of the experiment files (default: found beside the build)");
-  rep->add_option("--python", p->python, "python3 with matplotlib, for the figures")->capture_default_str();
+  rep->add_option("--jobs,-j", p->jobs, "Worker threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  rep->add_option("--experiments", p->experiments,
+                  "Folder of the experiment files (default: found beside the build)");
+  rep->add_option("--python", p->python, "python3 with matplotlib, for the figures")
+      ->capture_default_str();
   rep->add_flag("--no-figures", p->no_figures, "Tables only");
   rep->callback([p] { RunReproduce(*p); });
 }

@@ -1,11 +1,12 @@
 // ltt run: an experiment file's plan, on all cores, into a results store that resumes.
+#include <fmt/core.h>
+
 #include <iostream>
 #include <thread>
 
-#include <fmt/core.h>
-
 #include "commands.h"
 #include "ltt/core/error.h"
+#include "ltt/learn/policy_file.h"
 #include "ltt/run/runner.h"
 #include "progress.h"
 
@@ -25,6 +26,15 @@ const char* KindName(JobKind k) {
 
 void RunRun(const RunCliOptions& o) {
   const ExperimentConfig config = LoadExperiment(o.experiment, o.scale, o.overrides);
+  // a bad given policy is the experiment's error: say so before a store holds failed trials
+  for (const ActingBlock& a : config.acting) {
+    if (a.file.empty()) continue;
+    try {
+      ParsePolicy(a.file_text, a.file);
+    } catch (const Error& e) {
+      throw Error(o.experiment + ": [[acting]] " + a.name + ": " + e.what());
+    }
+  }
   const Shard shard = Shard::Parse(o.shard);
   const std::vector<Job> plan = PlanJobs(config, shard);
   std::string store = o.store;
@@ -33,12 +43,14 @@ void RunRun(const RunCliOptions& o) {
     fmt::print("experiment {} (scale {}), config {}, {} jobs{}\n", config.name,
                config.scale.empty() ? "none" : config.scale, config.hash, plan.size(),
                shard.count > 1 ? fmt::format(" in shard {}/{}", shard.index, shard.count) : "");
-    for (const Job& j : plan) fmt::print("  {:<8} {:<32} #{:<4} seed {}\n", KindName(j.kind), j.arm, j.trial, j.seed);
+    for (const Job& j : plan)
+      fmt::print("  {:<8} {:<32} #{:<4} seed {}\n", KindName(j.kind), j.arm, j.trial, j.seed);
     return;
   }
   RunOptions options;
   options.store_path = store;
-  options.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.shard = shard;
   options.ltt_version = LTT_VERSION;
   options.git_commit = LTT_GIT_COMMIT;
@@ -50,24 +62,32 @@ void RunRun(const RunCliOptions& o) {
   };
   const RunSummary s = RunExperiment(config, options);
   bar.reset();
-  fmt::print("{}: {} jobs planned, {} already stored, {} run ({} failed) in {:.1f} s with {} threads -> {}\n",
-             config.name, s.planned, s.skipped, s.ran, s.failed, s.seconds, options.jobs, store);
+  fmt::print(
+      "{}: {} jobs planned, {} already stored, {} run ({} failed) in {:.1f} s with {} threads -> "
+      "{}\n",
+      config.name, s.planned, s.skipped, s.ran, s.failed, s.seconds, options.jobs, store);
   for (const std::string& e : s.errors) fmt::print(stderr, "failed: {}\n", e);
   if (s.failed > 0)
-    throw Error(fmt::format("{} of {} jobs failed (stored as failed; run again to retry them)", s.failed, s.ran));
+    throw Error(fmt::format("{} of {} jobs failed (stored as failed; run again to retry them)",
+                            s.failed, s.ran));
 }
 
 }  // namespace
 
 void AddRun(CLI::App& app) {
   auto o = std::make_shared<RunCliOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "Run an experiment file into a results store (resumes)");
+  CLI::App* cmd =
+      app.add_subcommand("run", "Run an experiment file into a results store (resumes)");
   cmd->add_option("experiment", o->experiment, "Experiment file (TOML)")->required();
-  cmd->add_option("overrides", o->overrides, "key=value overrides, e.g. experiment.trials=5 protocol.episodes=200");
+  cmd->add_option("overrides", o->overrides,
+                  "key=value overrides, e.g. experiment.trials=5 protocol.episodes=200");
   cmd->add_option("--scale", o->scale, "Apply the experiment's [scale.NAME] overrides");
-  cmd->add_option("--jobs,-j", o->jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  cmd->add_option("--jobs,-j", o->jobs, "Worker threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
   cmd->add_option("--store", o->store, "Results store (default: NAME[-SCALE].db)");
-  cmd->add_option("--shard", o->shard, "Run only shard i of N (i/N); merge the stores with ltt merge")->capture_default_str();
+  cmd->add_option("--shard", o->shard,
+                  "Run only shard i of N (i/N); merge the stores with ltt merge")
+      ->capture_default_str();
   cmd->add_flag("--dry-run", o->dry_run, "Print the plan (jobs and seeds) and stop");
   cmd->callback([o] { RunRun(*o); });
 }

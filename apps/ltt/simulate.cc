@@ -1,10 +1,10 @@
 // ltt simulate: play N games with a simple Pac-Man controller and summarise the scores.
+#include <fmt/core.h>
+
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
-
-#include <fmt/core.h>
 
 #include "commands.h"
 #include "ltt/core/summary.h"
@@ -33,7 +33,8 @@ void RunSimulate(const SimulateOptions& o) {
   Progress progress("simulate", o.games);
   const auto start = std::chrono::steady_clock::now();
   for (long g = 0; g < o.games; ++g) {
-    const GameOutcome out = PlayGame(game, *ghosts, *pacman, GameSeeds::For(o.seed, static_cast<std::uint64_t>(g)));
+    const GameOutcome out =
+        PlayGame(game, *ghosts, *pacman, GameSeeds::For(o.seed, static_cast<std::uint64_t>(g)));
     scores.push_back(out.score);
     lengths.push_back(out.length);
     steps += out.length;
@@ -42,26 +43,34 @@ void RunSimulate(const SimulateOptions& o) {
     time_limit += out.end == GameEnd::kTimeLimit;
     progress.Update(g + 1);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const Summary s = Summarize(scores);
   const Summary len = Summarize(lengths);
   const double sps = seconds > 0 ? static_cast<double>(steps) / seconds : 0.0;
   if (o.json) {
-    nlohmann::json j = {{"games", o.games},        {"pacman", o.pacman},
-                        {"ghosts", o.ghosts},      {"rules", o.rules},
-                        {"seed", o.seed},          {"mean_score", s.mean},
-                        {"sd_score", s.sd},        {"median_score", s.median},
-                        {"min_score", s.min},      {"max_score", s.max},
-                        {"mean_length", len.mean}, {"steps", steps},
-                        {"steps_per_second", sps},
-                        {"endings", {{"caught", caught}, {"cleared", cleared}, {"time_limit", time_limit}}}};
+    nlohmann::json j = {
+        {"games", o.games},
+        {"pacman", o.pacman},
+        {"ghosts", o.ghosts},
+        {"rules", o.rules},
+        {"seed", o.seed},
+        {"mean_score", s.mean},
+        {"sd_score", s.sd},
+        {"median_score", s.median},
+        {"min_score", s.min},
+        {"max_score", s.max},
+        {"mean_length", len.mean},
+        {"steps", steps},
+        {"steps_per_second", sps},
+        {"endings", {{"caught", caught}, {"cleared", cleared}, {"time_limit", time_limit}}}};
     std::cout << j.dump(2) << "\n";
     return;
   }
   fmt::print("games         {}  (pacman {}, ghosts {}, rules {}, seed {})\n", o.games, o.pacman,
              o.ghosts, o.rules, o.seed);
-  fmt::print("score         mean {:.2f}  sd {:.2f}  median {:.1f}  min {:.0f}  max {:.0f}\n", s.mean,
-             s.sd, s.median, s.min, s.max);
+  fmt::print("score         mean {:.2f}  sd {:.2f}  median {:.1f}  min {:.0f}  max {:.0f}\n",
+             s.mean, s.sd, s.median, s.min, s.max);
   fmt::print("length        mean {:.1f} steps\n", len.mean);
   fmt::print("endings       caught {}  cleared {}  time limit {}\n", caught, cleared, time_limit);
   fmt::print("speed         {:.0f} steps/s ({} steps in {:.3f} s)\n", sps, steps, seconds);
@@ -81,8 +90,11 @@ void AddSimulate(CLI::App& app) {
   cmd->add_option("--rules", opts->rules, "Rule preset")
       ->check(CLI::IsMember({"paper", "human-study"}))
       ->capture_default_str();
-  cmd->add_option("--games", opts->games, "Number of games")->check(CLI::Range(1L, 100000000L))->capture_default_str();
-  cmd->add_option("--seed", opts->seed, "Root seed (game g uses streams derived from it)")->capture_default_str();
+  cmd->add_option("--games", opts->games, "Number of games")
+      ->check(CLI::Range(1L, 100000000L))
+      ->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "Root seed (game g uses streams derived from it)")
+      ->capture_default_str();
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts] { RunSimulate(*opts); });
 }

@@ -1,11 +1,11 @@
 // ltt teach: one student's training run with advice under the paper's protocol;
 // ltt train-teacher: train a learned teacher (Q-Teaching or Zimmer) and save it.
+#include <fmt/core.h>
+
 #include <chrono>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-
-#include <fmt/core.h>
 
 #include "commands.h"
 #include "ltt/core/error.h"
@@ -31,7 +31,8 @@ void RunTeach(const TeachOptions& o) {
   const TeacherSpec spec = ParseTeacherSpec(o.teacher);  // fail early on a bad name
   Policy acting;
   if (spec.name != "none") {
-    if (o.acting_policy.empty()) throw Error("--teacher " + o.teacher + " needs --acting-policy FILE");
+    if (o.acting_policy.empty())
+      throw Error("--teacher " + o.teacher + " needs --acting-policy FILE");
     acting = ReadPolicy(o.acting_policy);
     c.acting = &acting;
   }
@@ -41,29 +42,47 @@ void RunTeach(const TeachOptions& o) {
   c.setup.protocol.eval_every = o.eval_every;
   c.setup.protocol.eval_games = o.eval_games;
   c.update_acting = o.update_acting;
+  if (!o.curve.empty()) {  // fail before training, not after
+    const std::string probe = o.curve + ".tmp";
+    if (!std::ofstream(probe))
+      throw Error(o.curve + ": cannot write the curve file (is the folder there and writable?)");
+    std::remove(probe.c_str());
+  }
   Progress progress("teach", o.episodes);
   const auto start = std::chrono::steady_clock::now();
   const TeachingTrialResult r = RunPacmanTrial(c, o.seed, [&](int done) { progress.Update(done); });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (r.diverged) throw Error(fmt::format("training diverged (NaN or infinite weight) in episode {} (seed {})", r.diverged_episode, o.seed));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (r.diverged)
+    throw Error(fmt::format("training diverged (NaN or infinite weight) in episode {} (seed {})",
+                            r.diverged_episode, o.seed));
   if (!o.curve.empty()) {
     std::ofstream out(o.curve);
     if (!out) throw Error(o.curve + ": cannot write the curve file");
     out << "episodes,mean_score,sd_score\n";
-    for (const EvaluationPoint& p : r.curve) out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
+    for (const EvaluationPoint& p : r.curve)
+      out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
   }
   if (o.json) {
-    nlohmann::json j = {{"student", o.student}, {"teacher", o.teacher}, {"intention", o.intention},
-                        {"budget", o.budget}, {"episodes", o.episodes}, {"seed", o.seed},
-                        {"average_score", r.average_score}, {"mean_training_score", r.mean_training_score},
-                        {"advice_used", r.advice_used}, {"seconds", seconds}};
-    j["budget_finish_episode"] = r.budget_finish_episode ? nlohmann::json(*r.budget_finish_episode) : nlohmann::json(nullptr);
+    nlohmann::json j = {{"student", o.student},
+                        {"teacher", o.teacher},
+                        {"intention", o.intention},
+                        {"budget", o.budget},
+                        {"episodes", o.episodes},
+                        {"seed", o.seed},
+                        {"average_score", r.average_score},
+                        {"mean_training_score", r.mean_training_score},
+                        {"advice_used", r.advice_used},
+                        {"seconds", seconds}};
+    j["budget_finish_episode"] = r.budget_finish_episode ? nlohmann::json(*r.budget_finish_episode)
+                                                         : nlohmann::json(nullptr);
     std::cout << j.dump(2) << "\n";
     return;
   }
   fmt::print("student {} taught by {} (intention {}), budget {}, {} episodes, seed {}\n", o.student,
              o.teacher, o.intention, o.budget, o.episodes, o.seed);
-  fmt::print("average score   {:.2f}  (mean of the evaluation points after training blocks)\n", r.average_score);
+  fmt::print("average score   {:.2f}  (mean of the evaluation points after training blocks)\n",
+             r.average_score);
   fmt::print("training score  {:.2f}  (mean over training episodes)\n", r.mean_training_score);
   fmt::print("advice used     {} of {}", r.advice_used, o.budget);
   if (r.budget_finish_episode)
@@ -74,7 +93,8 @@ void RunTeach(const TeachOptions& o) {
 }
 
 struct TrainTeacherOptions {
-  std::string teacher = "qteach-off", student = "sarsa:depth", acting_policy, intention = "unknown", out;
+  std::string teacher = "qteach-off", student = "sarsa:depth", acting_policy, intention = "unknown",
+              out;
   int sessions = 500, budget = 1000, horizon = 500, span = 1000;
   double epsilon = 0.5;
   std::uint64_t seed = 1;
@@ -101,16 +121,21 @@ void RunTrainTeacher(const TrainTeacherOptions& o) {
   Progress progress("train-teacher", o.sessions);
   const auto start = std::chrono::steady_clock::now();
   TeacherFile file = TrainPacmanTeacher(c, o.seed, [&](int done) { progress.Update(done); });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  file.command = fmt::format("ltt train-teacher --teacher {} --intention {} --student {} --acting-policy {} "
-                             "--sessions {} --budget {} --horizon {} --span {} --seed {}",
-                             o.teacher, o.intention, o.student, o.acting_policy, o.sessions, o.budget,
-                             o.horizon, o.span, o.seed);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  file.command = fmt::format(
+      "ltt train-teacher --teacher {} --intention {} --student {} --acting-policy {} "
+      "--sessions {} --budget {} --horizon {} --span {} --seed {}",
+      o.teacher, o.intention, o.student, o.acting_policy, o.sessions, o.budget, o.horizon, o.span,
+      o.seed);
   WriteTeacherFile(o.out, file);
   if (o.json) {
-    std::cout << nlohmann::json({{"teacher", o.teacher}, {"sessions", o.sessions},
+    std::cout << nlohmann::json({{"teacher", o.teacher},
+                                 {"sessions", o.sessions},
                                  {"mean_session_episodes", file.mean_session_episodes},
-                                 {"seconds", seconds}, {"out", o.out}}).dump(2)
+                                 {"seconds", seconds},
+                                 {"out", o.out}})
+                     .dump(2)
               << "\n";
     return;
   }
@@ -124,20 +149,34 @@ void RunTrainTeacher(const TrainTeacherOptions& o) {
 
 void AddTeach(CLI::App& app) {
   auto o = std::make_shared<TeachOptions>();
-  CLI::App* cmd = app.add_subcommand("teach", "Train one student with advice (the paper's protocol)");
-  cmd->add_option("--student", o->student, "ALGORITHM:FEATURES[:k=v,...], e.g. sarsa:depth")->capture_default_str();
-  cmd->add_option("--teacher", o->teacher, "none, early, every[:n=4], importance[:t=200], mistake[:t=100], predictive[:t=200], qteach-off|qteach-on|zimmer:policy=FILE")
+  CLI::App* cmd =
+      app.add_subcommand("teach", "Train one student with advice (the paper's protocol)");
+  cmd->add_option("--student", o->student, "ALGORITHM:FEATURES[:k=v,...], e.g. sarsa:depth")
       ->capture_default_str();
-  cmd->add_option("--acting-policy", o->acting_policy, "The teacher's acting policy (policy file)")->check(CLI::ExistingFile);
-  cmd->add_option("--budget", o->budget, "Pieces of advice")->check(CLI::Range(0, 100000000))->capture_default_str();
-  cmd->add_option("--episodes", o->episodes, "Training episodes")->check(CLI::Range(1, 100000000))->capture_default_str();
-  cmd->add_option("--eval-every", o->eval_every, "Evaluate every k training episodes (0: never)")->check(CLI::Range(0, 100000000))->capture_default_str();
-  cmd->add_option("--eval-games", o->eval_games, "Greedy games per evaluation")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--teacher", o->teacher,
+                  "none, early, every[:n=4], importance[:t=200], mistake[:t=100], "
+                  "predictive[:t=200], qteach-off|qteach-on|zimmer:policy=FILE")
+      ->capture_default_str();
+  cmd->add_option("--acting-policy", o->acting_policy, "The teacher's acting policy (policy file)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--budget", o->budget, "Pieces of advice")
+      ->check(CLI::Range(0, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--episodes", o->episodes, "Training episodes")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--eval-every", o->eval_every, "Evaluate every k training episodes (0: never)")
+      ->check(CLI::Range(0, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--eval-games", o->eval_games, "Greedy games per evaluation")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Root seed")->capture_default_str();
   cmd->add_option("--intention", o->intention, "Does the student announce its intended move?")
       ->check(CLI::IsMember({"known", "unknown"}))
       ->capture_default_str();
-  cmd->add_flag("--update-acting", o->update_acting, "Q-learning updates of the acting policy while teaching (G15)");
+  cmd->add_flag("--update-acting", o->update_acting,
+                "Q-learning updates of the acting policy while teaching (G15)");
   cmd->add_option("--curve", o->curve, "Write the learning curve (CSV) here");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] { RunTeach(*o); });
@@ -145,18 +184,34 @@ void AddTeach(CLI::App& app) {
 
 void AddTrainTeacher(CLI::App& app) {
   auto o = std::make_shared<TrainTeacherOptions>();
-  CLI::App* cmd = app.add_subcommand("train-teacher", "Train a learned teacher (Q-Teaching or Zimmer) and save it");
+  CLI::App* cmd = app.add_subcommand("train-teacher",
+                                     "Train a learned teacher (Q-Teaching or Zimmer) and save it");
   cmd->add_option("--teacher", o->teacher, "qteach-off, qteach-on or zimmer")
       ->check(CLI::IsMember({"qteach-off", "qteach-on", "zimmer"}))
       ->capture_default_str();
-  cmd->add_option("--student", o->student, "ALGORITHM:FEATURES of the students taught")->capture_default_str();
-  cmd->add_option("--acting-policy", o->acting_policy, "The acting policy (policy file)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--intention", o->intention, "known or unknown")->check(CLI::IsMember({"known", "unknown"}))->capture_default_str();
-  cmd->add_option("--sessions", o->sessions, "Teaching sessions (one fresh student each)")->check(CLI::Range(1, 10000000))->capture_default_str();
-  cmd->add_option("--budget", o->budget, "Advice budget per session")->check(CLI::Range(1, 100000000))->capture_default_str();
-  cmd->add_option("--horizon", o->horizon, "Q-Teaching: a session ends at this student episode")->check(CLI::Range(1, 100000000))->capture_default_str();
-  cmd->add_option("--span", o->span, "Zimmer: student episodes per session")->check(CLI::Range(1, 100000000))->capture_default_str();
-  cmd->add_option("--epsilon", o->epsilon, "Initial teaching exploration (decays linearly to 0)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--student", o->student, "ALGORITHM:FEATURES of the students taught")
+      ->capture_default_str();
+  cmd->add_option("--acting-policy", o->acting_policy, "The acting policy (policy file)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--intention", o->intention, "known or unknown")
+      ->check(CLI::IsMember({"known", "unknown"}))
+      ->capture_default_str();
+  cmd->add_option("--sessions", o->sessions, "Teaching sessions (one fresh student each)")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  cmd->add_option("--budget", o->budget, "Advice budget per session")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--horizon", o->horizon, "Q-Teaching: a session ends at this student episode")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--span", o->span, "Zimmer: student episodes per session")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--epsilon", o->epsilon, "Initial teaching exploration (decays linearly to 0)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Root seed")->capture_default_str();
   cmd->add_option("--out", o->out, "Teacher file to write")->required();
   cmd->add_flag("--json", o->json, "Print one JSON object");

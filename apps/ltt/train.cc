@@ -1,11 +1,11 @@
 // ltt train: train a learner on Ms. Pac-Man and save its policy (optionally with the
 // paper's learning curve: 30 greedy test games before training and every 10 episodes).
+#include <fmt/core.h>
+
 #include <chrono>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-
-#include <fmt/core.h>
 
 #include "commands.h"
 #include "ltt/core/error.h"
@@ -32,11 +32,14 @@ void WriteCurve(const std::string& path, const std::vector<EvaluationPoint>& cur
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
-    if (!out) throw Error(path + ": cannot write the curve file (is the folder there and writable?)");
+    if (!out)
+      throw Error(path + ": cannot write the curve file (is the folder there and writable?)");
     out << "episodes,mean_score,sd_score\n";
-    for (const EvaluationPoint& p : curve) out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
+    for (const EvaluationPoint& p : curve)
+      out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot write the curve file");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw Error(path + ": cannot write the curve file");
 }
 
 void CheckWritable(const std::string& path) {
@@ -70,10 +73,13 @@ void RunTrain(const TrainOptions& o) {
   protocol.eval_every = o.curve.empty() ? 0 : 10;
   Progress progress("train", o.episodes);
   const auto start = std::chrono::steady_clock::now();
-  const TrainingResult result = Train(env, student, protocol, seeds, rng, [&](int done) { progress.Update(done); });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const TrainingResult result =
+      Train(env, student, protocol, seeds, rng, [&](int done) { progress.Update(done); });
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!learner->q().AllFinite())
-    throw Error("training diverged: a weight is NaN or infinite (seed " + std::to_string(o.seed) + ")");
+    throw Error("training diverged: a weight is NaN or infinite (seed " + std::to_string(o.seed) +
+                ")");
 
   Policy policy = Policy::FromLearner(*learner, o.features);
   policy.episodes = o.episodes;
@@ -92,19 +98,27 @@ void RunTrain(const TrainOptions& o) {
   const std::size_t tail = std::min<std::size_t>(100, scores.size());
   const Summary last = Summarize(std::span<const double>(scores).last(tail));
   if (o.json) {
-    nlohmann::json j = {{"learner", o.learner}, {"features", o.features}, {"episodes", o.episodes},
-                        {"seed", o.seed}, {"policy", o.out}, {"mean_training_score", s.mean},
-                        {"mean_last_100", last.mean}, {"training_steps", steps}, {"seconds", seconds}};
+    nlohmann::json j = {{"learner", o.learner},
+                        {"features", o.features},
+                        {"episodes", o.episodes},
+                        {"seed", o.seed},
+                        {"policy", o.out},
+                        {"mean_training_score", s.mean},
+                        {"mean_last_100", last.mean},
+                        {"training_steps", steps},
+                        {"seconds", seconds}};
     if (!result.curve.empty()) {
       nlohmann::json curve = nlohmann::json::array();
-      for (const EvaluationPoint& p : result.curve) curve.push_back({{"episodes", p.episodes}, {"mean_score", p.mean_score}, {"sd_score", p.sd_score}});
+      for (const EvaluationPoint& p : result.curve)
+        curve.push_back(
+            {{"episodes", p.episodes}, {"mean_score", p.mean_score}, {"sd_score", p.sd_score}});
       j["curve"] = curve;
     }
     std::cout << j.dump(2) << "\n";
     return;
   }
-  fmt::print("trained {} on {} features for {} episodes (seed {}) in {:.1f} s\n", o.learner, o.features,
-             o.episodes, o.seed, seconds);
+  fmt::print("trained {} on {} features for {} episodes (seed {}) in {:.1f} s\n", o.learner,
+             o.features, o.episodes, o.seed, seconds);
   fmt::print("training score: mean {:.1f}, last {} episodes {:.1f}\n", s.mean, tail, last.mean);
   if (!result.curve.empty())
     fmt::print("curve: {} points, first {:.1f}, last {:.1f} -> {}\n", result.curve.size(),
@@ -120,21 +134,27 @@ void AddTrain(CLI::App& app) {
   cmd->add_option("--learner", o->learner, "sarsa, q (Watkins Q(lambda)) or r (R-learning)")
       ->check(CLI::IsMember({"sarsa", "q", "r"}))
       ->capture_default_str();
-  cmd->add_option("--features", o->features, "Feature set")->check(CLI::IsMember({"depth", "custom"}))->capture_default_str();
+  cmd->add_option("--features", o->features, "Feature set")
+      ->check(CLI::IsMember({"depth", "custom"}))
+      ->capture_default_str();
   cmd->add_option("--alpha", o->alpha, "Step size (default 0.001)");
   cmd->add_option("--epsilon", o->epsilon, "Exploration probability (default 0.05)");
   cmd->add_option("--gamma", o->gamma, "Discount (default 0.999)");
   cmd->add_option("--lambda", o->lambda, "Trace decay (default: sarsa 0.9, q 0.7, r 0)");
   cmd->add_option("--beta", o->beta, "Average-reward step size for R-learning (default 0.0001)");
-  cmd->add_option("--episodes", o->episodes, "Training episodes")->check(CLI::Range(1, 100000000))->capture_default_str();
+  cmd->add_option("--episodes", o->episodes, "Training episodes")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Root seed")->capture_default_str();
   cmd->add_option("--out", o->out, "Policy file to write")->required();
-  cmd->add_option("--curve", o->curve, "Write the learning curve (CSV) here, using the paper's protocol");
+  cmd->add_option("--curve", o->curve,
+                  "Write the learning curve (CSV) here, using the paper's protocol");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o, &app] {
     // record how to regenerate the policy in the file itself
     o->command_line = "ltt train --learner " + o->learner + " --features " + o->features +
-                      " --episodes " + std::to_string(o->episodes) + " --seed " + std::to_string(o->seed);
+                      " --episodes " + std::to_string(o->episodes) + " --seed " +
+                      std::to_string(o->seed);
     auto add = [&](const char* name, const std::optional<double>& v) {
       if (v) o->command_line += fmt::format(" --{} {}", name, *v);
     };

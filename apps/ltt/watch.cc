@@ -25,7 +25,8 @@ void RunWatch(const WatchOptions& o) {
   const Policy policy = ReadPolicy(o.policy);
   auto game = std::make_shared<const Game>(Maze::A());
   PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {policy.features});
-  auto learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm, env.ViewSize(0), policy.params);
+  auto learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm,
+                             env.ViewSize(0), policy.params);
   policy.ApplyTo(*learner);
   Rng rng(o.seed);
   Observation obs;
@@ -37,8 +38,8 @@ void RunWatch(const WatchOptions& o) {
   while (!env.terminal() && (o.max_steps == 0 || env.episode_steps() < o.max_steps)) {
     const Move move = MoveFromIndex(learner->current().action(learner->executed()));
     if (tty) std::cout << "\033[H\033[2J";
-    std::cout << DrawState(game->maze(), env.state()) << "step " << env.episode_steps() << "  score "
-              << env.state().score << "  next move " << MoveName(move) << "\n";
+    std::cout << DrawState(game->maze(), env.state()) << "step " << env.episode_steps()
+              << "  score " << env.state().score << "  next move " << MoveName(move) << "\n";
     std::cout.flush();
     const double reward = env.Step(Index(move));
     if (env.terminal()) {
@@ -51,7 +52,10 @@ void RunWatch(const WatchOptions& o) {
   }
   const StepEvents& ev = env.last_events();
   std::cout << "game over after " << env.episode_steps() << " steps: score " << env.state().score
-            << (ev.caught ? " (caught)" : ev.level_cleared ? " (level cleared)" : ev.time_limit ? " (time limit)" : "")
+            << (ev.caught          ? " (caught)"
+                : ev.level_cleared ? " (level cleared)"
+                : ev.time_limit    ? " (time limit)"
+                                   : "")
             << "\n";
 }
 
@@ -65,7 +69,8 @@ void AddWatch(CLI::App& app) {
   cmd->add_option("--speed", o->speed, "Frames per second on a terminal (0: as fast as possible)")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
-  cmd->add_option("--max-steps", o->max_steps, "Stop after this many steps (0: whole game)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--max-steps", o->max_steps, "Stop after this many steps (0: whole game)")
+      ->check(CLI::Range(0, 100000));
   cmd->callback([o] { RunWatch(*o); });
 }
 

@@ -1,16 +1,14 @@
 // Runs the real `ltt` binary on a synthetic store: stats --json, export --csv, merge, and
 // the one-line error of a missing store.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "ltt/store/records.h"
 #include "test_store.h"

@@ -70,8 +70,9 @@ TEST(StoreStatsErrorsTest, RecordsThatBreakTheContractAreNamed) {
   records[4].summary.erase("average_score");  // b/1
   StatsOptions o;
   o.store = "s.db";
-  EXPECT_TRUE(ThrowsWith([&] { ComputeStoreStats(records, o); },
-                         {"s.db", "record b/1", "'average_score' is missing", "expected a number"}));
+  EXPECT_TRUE(
+      ThrowsWith([&] { ComputeStoreStats(records, o); },
+                 {"s.db", "record b/1", "'average_score' is missing", "expected a number"}));
   records = testing::ThreeArms();
   records[0].summary["advice_used"] = "lots";
   EXPECT_TRUE(ThrowsWith([&] { ComputeStoreStats(records, o); },
@@ -83,8 +84,8 @@ TEST(StoreStatsErrorsTest, RecordsThatBreakTheContractAreNamed) {
   records = testing::ThreeArms();
   records[0].curve.clear();
   o.metric = "auc";
-  EXPECT_TRUE(ThrowsWith([&] { ComputeStoreStats(records, o); },
-                         {"record a/0 has no learning curve"}));
+  EXPECT_TRUE(
+      ThrowsWith([&] { ComputeStoreStats(records, o); }, {"record a/0 has no learning curve"}));
 }
 
 }  // namespace

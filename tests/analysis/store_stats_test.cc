@@ -20,8 +20,8 @@ using testing::ThreeArms;
 constexpr double kT975Df4 = 2.7764451051977987;  // t quantile 0.975 with 4 df
 
 const ArmStats& Arm(const StoreStats& s, const std::string& name) {
-  const auto it = std::find_if(s.arms.begin(), s.arms.end(),
-                               [&](const ArmStats& a) { return a.arm == name; });
+  const auto it =
+      std::find_if(s.arms.begin(), s.arms.end(), [&](const ArmStats& a) { return a.arm == name; });
   if (it == s.arms.end()) throw std::runtime_error("no arm " + name);
   return *it;
 }

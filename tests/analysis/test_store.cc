@@ -1,11 +1,10 @@
 #include "test_store.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 #include "ltt/store/result_store.h"
 

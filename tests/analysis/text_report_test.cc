@@ -29,9 +29,9 @@ TEST(TextReportTest, HasEverySection) {
   records.push_back(testing::ActingRecord("g", 0, 1, 2, 3, 4));
   records.push_back(testing::TeacherRecord("qt", "q-teaching", 3));
   const std::string text = FormatStoreStats(ComputeStoreStats(records, o));
-  for (const char* part : {"store  s.db", "student arms (metric average_score)", "panel p: 3 arms",
-                           "Bonferroni x3", "improvement over baseline a", "acting policies",
-                           "learned teachers", "q-teaching"}) {
+  for (const char* part :
+       {"store  s.db", "student arms (metric average_score)", "panel p: 3 arms", "Bonferroni x3",
+        "improvement over baseline a", "acting policies", "learned teachers", "q-teaching"}) {
     EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
   }
 }

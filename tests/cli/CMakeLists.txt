@@ -4,4 +4,7 @@ add_test(NAME cli.experiments_validate
                  ${PROJECT_SOURCE_DIR}/experiments)
 add_test(NAME cli.reproduce_tiny
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_tiny_test.sh $<TARGET_FILE:ltt>)
-set_tests_properties(cli.experiments_validate cli.reproduce_tiny PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME cli.bad_inputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.sh $<TARGET_FILE:ltt>)
+set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.bad_inputs
+                     PROPERTIES LABELS cli TIMEOUT 600)

@@ -57,8 +57,10 @@ std::vector<StateCase> ReadFull() {
   std::ifstream in(testing::ReferenceFile("feature-vectors-full.txt"));
   std::vector<StateCase> cases;
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("STATE ", 0) == 0) cases.push_back({line.substr(6), {}});
-    else if (line.rfind("F ", 0) == 0) cases.back().rows.push_back(ParseRow(line.substr(2)));
+    if (line.rfind("STATE ", 0) == 0)
+      cases.push_back({line.substr(6), {}});
+    else if (line.rfind("F ", 0) == 0)
+      cases.back().rows.push_back(ParseRow(line.substr(2)));
   }
   return cases;
 }
@@ -95,7 +97,8 @@ void CheckCases(const std::vector<StateCase>& cases) {
   const auto maze = Maze::A();
   DepthFeatures depth(maze);
   CustomFeatures custom(maze);
-  const Policy teacher = ReadPolicy(testing::ReferenceFile("teacher-policies/customQ.txt"), "custom");
+  const Policy teacher =
+      ReadPolicy(testing::ReferenceFile("teacher-policies/customQ.txt"), "custom");
   LinearQ teacher_q(7);
   teacher_q.SetWeights(teacher.bias, teacher.weights);
   int pairs = 0;

@@ -19,11 +19,11 @@ TEST(FeatureRulesTest, InitialStateMoveRight) {
   std::vector<double> d(16), c(7);
   depth.Extract(s, Move::kRight, d);
   custom.Extract(s, Move::kRight, c);
-  const std::vector<double> expected_depth = {1 / 220.0, 6 / 220.0, 9 / 220.0, 18 / 220.0, 0, 0, 0, 0,
-                                              0, 0, 0, 0, 0, 0, 0, 0};
+  const std::vector<double> expected_depth = {
+      1 / 220.0, 6 / 220.0, 9 / 220.0, 18 / 220.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
   EXPECT_EQ(d, expected_depth);
   const std::vector<double> expected_custom = {192 / 200.0, 180 / 200.0, 168 / 200.0, 156 / 200.0,
-                                               1.0, 0.0, 0.0};
+                                               1.0,         0.0,         0.0};
   EXPECT_EQ(c, expected_custom);
   // the maze is mirror-symmetric here: LEFT gives the same vectors
   std::vector<double> d_left(16), c_left(7);
@@ -56,7 +56,8 @@ TEST(FeatureRulesTest, ValuesStayInRangeAlongAGame) {
       }
     }
     const MoveList& legal = game.LegalMoves(s);
-    game.Step(s, legal[static_cast<int>(rng.Below(static_cast<std::uint32_t>(legal.size())))], none, rng);
+    game.Step(s, legal[static_cast<int>(rng.Below(static_cast<std::uint32_t>(legal.size())))], none,
+              rng);
   }
 }
 

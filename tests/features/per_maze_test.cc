@@ -1,5 +1,7 @@
 // The per-maze table cache: one table per maze, shared by every caller and thread, and a
 // fresh one for a new maze even where an old one lived.
+#include "ltt/features/per_maze.h"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -7,7 +9,6 @@
 #include <vector>
 
 #include "ltt/features/corridor_map.h"
-#include "ltt/features/per_maze.h"
 
 namespace ltt {
 namespace {

@@ -1,7 +1,8 @@
 // Every recorded reference engine step, replayed with exact state-string equality.
+#include "ltt/game/engine_replay.h"
+
 #include <gtest/gtest.h>
 
-#include "ltt/game/engine_replay.h"
 #include "reference.h"
 
 namespace ltt {

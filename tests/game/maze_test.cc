@@ -69,9 +69,9 @@ TEST_F(MazeATest, PowerPillsAndTunnels) {
 }
 
 TEST_F(MazeATest, JunctionList) {
-  const std::vector<int> expected = {153, 165, 177, 189, 201, 213, 225, 237, 348, 361,
-                                     386, 399, 456, 480, 516, 540, 598, 599, 691, 716,
-                                     728, 753, 810, 834, 859, 883, 936, 948, 960, 972,
+  const std::vector<int> expected = {153, 165, 177,  189,  201,  213,  225,  237, 348, 361,
+                                     386, 399, 456,  480,  516,  540,  598,  599, 691, 716,
+                                     728, 753, 810,  834,  859,  883,  936,  948, 960, 972,
                                      984, 996, 1008, 1020, 1211, 1223, 1259, 1271};
   EXPECT_EQ(maze.junctions(), expected);
 }
@@ -80,7 +80,9 @@ TEST_F(MazeATest, GraphIsSymmetricAndPillsFollowNodeOrder) {
   for (int n = 0; n < maze.num_nodes(); ++n)
     for (Move d : kDirections) {
       const int b = maze.neighbour(n, d);
-      if (b != kNoNode) { EXPECT_EQ(maze.neighbour(b, Opposite(d)), n); }
+      if (b != kNoNode) {
+        EXPECT_EQ(maze.neighbour(b, Opposite(d)), n);
+      }
     }
   int last = -1;
   for (int k = 0; k < maze.num_pills(); ++k) {
@@ -98,7 +100,9 @@ TEST_F(MazeATest, Distances) {
   EXPECT_EQ(maze.distance(1292, 1292), 0);
   EXPECT_EQ(maze.distance(336, 411), 1);  // through the tunnel
   for (int a = 0; a < maze.num_nodes(); a += 97)
-    for (int b = 0; b < maze.num_nodes(); b += 89) { EXPECT_EQ(maze.distance(a, b), maze.distance(b, a)); }
+    for (int b = 0; b < maze.num_nodes(); b += 89) {
+      EXPECT_EQ(maze.distance(a, b), maze.distance(b, a));
+    }
 }
 
 TEST_F(MazeATest, LegalMovesInDirectionOrder) {
@@ -110,7 +114,9 @@ TEST_F(MazeATest, LegalMovesInDirectionOrder) {
   ASSERT_EQ(no_reverse.size(), 1);
   EXPECT_EQ(no_reverse[0], Move::kLeft);
   EXPECT_EQ(maze.legal(978, Move::kNeutral).size(), 2);
-  for (int j : maze.junctions()) { EXPECT_GE(maze.legal(j).size(), 3); }
+  for (int j : maze.junctions()) {
+    EXPECT_GE(maze.legal(j).size(), 3);
+  }
 }
 
 TEST_F(MazeATest, GreedyMovesBreakTiesInDirectionOrder) {
@@ -121,8 +127,7 @@ TEST_F(MazeATest, GreedyMovesBreakTiesInDirectionOrder) {
   const int d_right = maze.distance(499, target), d_left = maze.distance(497, target);
   if (d_right == d_left) {
     EXPECT_EQ(towards, Move::kRight);
-  }
-  else
+  } else
     EXPECT_EQ(towards, d_right < d_left ? Move::kRight : Move::kLeft);
   // never the reverse of the last move
   EXPECT_EQ(maze.GreedyMove(498, 497, Move::kRight, true), Move::kRight);

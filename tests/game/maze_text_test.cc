@@ -96,8 +96,19 @@ TEST(MazeTextTest, UnreachableCorridorCell) {
 TEST(MazeTextTest, BadDirectives) {
   EXPECT_EQ(ErrorOf("@colour red\n#######\n#P_._G#\n#_#_#o#\n#_____#\n#######\nL######\n"),
             "bad.maze:1:2: unknown directive 'colour' (expected name or junction-path)");
-  EXPECT_EQ(ErrorOf("@junction-path 1 UP 2 5\n#######\n#P_._G#\n#_#_#o#\n#_____#\n#######\nL######\n"),
-            "bad.maze:1:1: junction-path: 1 is not a junction node");
+  EXPECT_EQ(
+      ErrorOf("@junction-path 1 UP 2 5\n#######\n#P_._G#\n#_#_#o#\n#_____#\n#######\nL######\n"),
+      "bad.maze:1:1: junction-path: 1 is not a junction node");
+}
+
+TEST(MazeTextTest, TooManyJunctions) {
+  // an open 24 x 24 field: its junction tables would take minutes and gigabytes to build
+  std::string text = "P" + std::string(23, '_') + "\n";
+  for (int r = 1; r < 23; ++r) text += "#" + std::string(23, '_') + "\n";
+  text += "#G" + std::string(21, '_') + "L\n";
+  EXPECT_NE(ErrorOf(text).find("junctions (cells with three or four neighbours), at most 500"),
+            std::string::npos)
+      << ErrorOf(text);
 }
 
 TEST(MazeTextTest, EmptyFileAndMissingFile) {

@@ -18,14 +18,18 @@ void CheckGame(const Game& game, const GhostController& ghosts, PacmanController
     ASSERT_EQ(copy, s);
     const GhostCommands commands = ghosts.Decide(game, s, ghost_rng);
     for (std::size_t g = 0; g < kNumGhosts; ++g)
-      if (!game.NeedsDecision(s.ghosts[g])) { ASSERT_EQ(commands[g], Move::kNeutral); }
+      if (!game.NeedsDecision(s.ghosts[g])) {
+        ASSERT_EQ(commands[g], Move::kNeutral);
+      }
     const StepEvents ev = game.Step(s, pacman.Decide(game, s, pac_rng), commands, engine);
     // score never falls and is the sum of the rewards
     ASSERT_GE(s.score, before.score);
     ASSERT_EQ(ev.reward, s.score - before.score);
     // pills never come back
     for (int k = 0; k < maze.num_pills(); ++k)
-      if (!before.pills.test(k)) { ASSERT_FALSE(s.pills.test(k)); }
+      if (!before.pills.test(k)) {
+        ASSERT_FALSE(s.pills.test(k));
+      }
     ASSERT_EQ(s.power_pills & ~before.power_pills, 0);
     // everyone on a valid node
     ASSERT_GE(s.pacman_node, 0);
@@ -42,7 +46,9 @@ void CheckGame(const Game& game, const GhostController& ghosts, PacmanController
       if (moved_outside && IsDirection(was.last_move) && !ev.power_pill_eaten) {
         ASSERT_NE(now.last_move, Opposite(was.last_move)) << FormatState(maze, before);
       }
-      if (moved_outside) { ASSERT_EQ(maze.distance(was.node, now.node), 1); }
+      if (moved_outside) {
+        ASSERT_EQ(maze.distance(was.node, now.node), 1);
+      }
     }
     ASSERT_EQ(s.total_time, before.total_time + 1);
     ASSERT_LE(s.level_time, game.rules().level_limit);
@@ -62,7 +68,8 @@ TEST(RandomPlayoutTest, InvariantsHoldEveryStep) {
     CheckGame(game, standard, first_legal, GameSeeds::For(5, g));
   }
   const Game human(Maze::A(), Rules::HumanStudy());
-  for (std::uint64_t g = 0; g < 5; ++g) CheckGame(human, standard, random_enum, GameSeeds::For(6, g));
+  for (std::uint64_t g = 0; g < 5; ++g)
+    CheckGame(human, standard, random_enum, GameSeeds::For(6, g));
 }
 
 TEST(RandomPlayoutTest, StepCapEndsTheGame) {

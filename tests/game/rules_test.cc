@@ -155,9 +155,9 @@ TEST_F(RulesTest, EatingAnEdibleGhostSendsItToTheLair) {
 
 TEST_F(RulesTest, CaptureEndsTheContactCheck) {
   GameState s = StartAt(14);
-  Place(s, 0, 16, Move::kLeft);                // moves to 15: catches Pac-Man
-  Place(s, 1, 17, Move::kLeft, /*edible=*/9);  // moves to 16: would be eaten
-  Place(s, 2, 5, Move::kRight, /*edible=*/11); // far away, edible
+  Place(s, 0, 16, Move::kLeft);                 // moves to 15: catches Pac-Man
+  Place(s, 1, 17, Move::kLeft, /*edible=*/9);   // moves to 16: would be eaten
+  Place(s, 2, 5, Move::kRight, /*edible=*/11);  // far away, edible
   const StepEvents ev = game.Step(s, Move::kNeutral, none, rng);
   EXPECT_TRUE(ev.caught);
   EXPECT_EQ(ev.ghosts_eaten, 0);

@@ -19,7 +19,8 @@ Summary Scores(PacmanController& pacman, int games, std::uint64_t seed) {
   StandardGhosts ghosts;
   std::vector<double> scores;
   for (int g = 0; g < games; ++g)
-    scores.push_back(PlayGame(game, ghosts, pacman, GameSeeds::For(seed, static_cast<std::uint64_t>(g))).score);
+    scores.push_back(
+        PlayGame(game, ghosts, pacman, GameSeeds::For(seed, static_cast<std::uint64_t>(g))).score);
   return Summarize(scores);
 }
 

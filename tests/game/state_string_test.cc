@@ -1,11 +1,12 @@
 // State strings: exact round trips, and malformed strings that name the bad field.
+#include "ltt/game/state_string.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "ltt/core/error.h"
 #include "ltt/game/playout.h"
-#include "ltt/game/state_string.h"
 #include "reference.h"
 
 namespace ltt {
@@ -13,7 +14,8 @@ namespace {
 
 const std::string kInitial =
     "0,0,0,0,0,978,LEFT,1,false,1292,0,40,NEUTRAL,1292,0,60,NEUTRAL,1292,0,80,NEUTRAL,1292,0,"
-    "100,NEUTRAL," + std::string(220, '1') + ",1111,-1";
+    "100,NEUTRAL," +
+    std::string(220, '1') + ",1111,-1";
 
 TEST(StateStringTest, InitialStateMatchesTheReferenceForm) {
   const Game game(Maze::A());

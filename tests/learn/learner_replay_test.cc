@@ -1,8 +1,9 @@
 // Both recorded learner trajectories replayed through engine + features + learner:
 // every choice and every recorded weight must match exactly.
+#include "ltt/pacman/learner_replay.h"
+
 #include <gtest/gtest.h>
 
-#include "ltt/pacman/learner_replay.h"
 #include "reference.h"
 
 namespace ltt {

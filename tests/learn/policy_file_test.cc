@@ -1,11 +1,12 @@
 // Policy files: exact round trip, the reference's plain format, and malformed files.
+#include "ltt/learn/policy_file.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "ltt/core/error.h"
-#include "ltt/learn/policy_file.h"
 #include "reference.h"
 
 namespace ltt {
@@ -69,7 +70,8 @@ TEST(PolicyFileTest, PlainReferenceFormat) {
   EXPECT_EQ(p.features, "custom");
   EXPECT_EQ(p.bias, 1.5);
   EXPECT_EQ(p.weights.size(), 7u);
-  EXPECT_EQ(ErrorOf("1\n2\n3\n"), "p.policy:3: 2 weights after the bias: expected 7 (custom) or 16 (depth)");
+  EXPECT_EQ(ErrorOf("1\n2\n3\n"),
+            "p.policy:3: 2 weights after the bias: expected 7 (custom) or 16 (depth)");
   EXPECT_EQ(ErrorOf("1\n2\nnan\n"), "p.policy:3: weight 'nan' is not finite");
   EXPECT_EQ(ErrorOf("1\n2\nabc\n"), "p.policy:3: weight 'abc' is not a number");
 }
@@ -96,11 +98,14 @@ TEST(PolicyFileTest, MalformedFiles) {
   EXPECT_EQ(ErrorOf(replace("12345.678", "inf")), "p.policy:18: weight 4 'inf' is not finite");
   EXPECT_EQ(ErrorOf(replace("features custom", "features pixels")),
             "p.policy:2: features 'pixels': expected depth or custom");
-  EXPECT_NE(ErrorOf(replace("weights 7", "weights 6")).find("unknown key '-7.5'"), std::string::npos);
+  EXPECT_NE(ErrorOf(replace("weights 7", "weights 6")).find("unknown key '-7.5'"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(replace("ltt-policy 1", "ltt-policy 9")).find("expected 'ltt-policy 1'"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(replace("seed 18446744073709551615", "seed -4")).find("seed '-4'"), std::string::npos);
-  EXPECT_NE(ErrorOf(replace("rho 0.125", "colour blue")).find("unknown key 'colour'"), std::string::npos);
+  EXPECT_NE(ErrorOf(replace("seed 18446744073709551615", "seed -4")).find("seed '-4'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace("rho 0.125", "colour blue")).find("unknown key 'colour'"),
+            std::string::npos);
   EXPECT_EQ(ErrorOf(good, std::string("depth")),
             "p.policy:1: policy is for feature set 'custom', expected 'depth'");
   EXPECT_NE(ErrorOf(replace("alpha 0.001", "alpha 7")).find("alpha"), std::string::npos);

@@ -43,7 +43,10 @@ class Chain final : public Environment {
     if (action == 1) ++s_;
     if (s_ == n_ - 1) {
       r = 1.0;
-      if (continuing_) s_ = 0; else done_ = true;
+      if (continuing_)
+        s_ = 0;
+      else
+        done_ = true;
     }
     if (continuing_ && steps_ >= horizon_) done_ = true;
     ret_ += r;
@@ -61,7 +64,9 @@ class Chain final : public Environment {
 };
 
 // With one-hot features the bias is shared by all pairs; Q(s, a) = b + w[s, a].
-double QOf(const Learner& l, int s, int a) { return l.q().bias() + l.q().weights()[static_cast<std::size_t>(2 * s + a)]; }
+double QOf(const Learner& l, int s, int a) {
+  return l.q().bias() + l.q().weights()[static_cast<std::size_t>(2 * s + a)];
+}
 
 TEST(ToyMdpTest, QLearningFindsTheDiscountedValues) {
   // a 4-state chain, gamma 0.9: Q*(s, right) = 0.9^(2 - s); Q*(s, stay) = 0.9 Q*(s, right)
@@ -176,7 +181,7 @@ TEST(ToyMdpTest, SarsaBootstrapsOnTheExecutedAction) {
   chain.Observe(0, obs);
   learner.StartEpisode(obs, false, rng);
   ASSERT_EQ(learner.chosen(), 0);  // greedy: stay (Q 4 > 0)
-  learner.Override(1);              // advice: move right
+  learner.Override(1);             // advice: move right
   const double r1 = chain.Step(1);
   chain.Observe(0, obs);
   learner.AfterStep(r1, &obs, rng);  // now in state 1, chooses by its own Q (0 vs 0 -> stay)

@@ -24,12 +24,15 @@ std::string Key(ltt::TrialRecord r) {
 int Compare(const std::string& path_a, const std::string& path_b) {
   const ltt::ResultStore a = ltt::ResultStore::OpenReadOnly(path_a);
   const ltt::ResultStore b = ltt::ResultStore::OpenReadOnly(path_b);
-  if (a.manifest().config_hash != b.manifest().config_hash || a.manifest().config_text != b.manifest().config_text)
+  if (a.manifest().config_hash != b.manifest().config_hash ||
+      a.manifest().config_text != b.manifest().config_text)
     return Differ("config " + a.manifest().config_hash + " vs " + b.manifest().config_hash);
   const std::vector<ltt::TrialRecord> ra = a.Load(), rb = b.Load();
-  if (ra.size() != rb.size()) return Differ(std::to_string(ra.size()) + " vs " + std::to_string(rb.size()) + " records");
+  if (ra.size() != rb.size())
+    return Differ(std::to_string(ra.size()) + " vs " + std::to_string(rb.size()) + " records");
   for (std::size_t i = 0; i < ra.size(); ++i)
-    if (Key(ra[i]) != Key(rb[i])) return Differ("record " + ra[i].arm + " #" + std::to_string(ra[i].trial));
+    if (Key(ra[i]) != Key(rb[i]))
+      return Differ("record " + ra[i].arm + " #" + std::to_string(ra[i].trial));
   if (a.ArtifactNames() != b.ArtifactNames()) return Differ("artifact names");
   for (const std::string& name : a.ArtifactNames())
     if (a.GetArtifact(name) != b.GetArtifact(name)) return Differ("artifact " + name);

@@ -2,12 +2,12 @@
 // those of `ltt run`.
 #include "ltt/run/job_wire.h"
 
+#include <gtest/gtest.h>
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
 
@@ -15,8 +15,16 @@ namespace ltt {
 namespace {
 
 // Doubles that a decimal round trip with too few digits, a float, or an int would change.
-const double kHard[] = {0.1, 1.0 / 3.0, -0.0, 5e-324, 2.2250738585072014e-308, std::numeric_limits<double>::max(),
-                        -1e300, 3.141592653589793, 9007199254740993.0, 123456.78901234567};
+const double kHard[] = {0.1,
+                        1.0 / 3.0,
+                        -0.0,
+                        5e-324,
+                        2.2250738585072014e-308,
+                        std::numeric_limits<double>::max(),
+                        -1e300,
+                        3.141592653589793,
+                        9007199254740993.0,
+                        123456.78901234567};
 
 TrialRecord HardRecord() {
   TrialRecord r;
@@ -30,8 +38,9 @@ TrialRecord HardRecord() {
     r.episodes.push_back({i + 1, x, 2000 - i, 3 * i});
     ++i;
   }
-  r.summary = {{"average_score", 0.1}, {"seed", 0x8000000000000001ull}, {"third", 1.0 / 3.0},
-               {"budget_finish_episode", nullptr}, {"name", "zimmer"}, {"negative", -7}};
+  r.summary = {{"average_score", 0.1}, {"seed", 0x8000000000000001ull},
+               {"third", 1.0 / 3.0},   {"budget_finish_episode", nullptr},
+               {"name", "zimmer"},     {"negative", -7}};
   r.seconds = 1.0 / 7.0;
   return r;
 }
@@ -60,7 +69,10 @@ TEST(JobWireTest, NanKeepsItsBits) {
 }
 
 TEST(JobWireTest, JobMessageRoundTrips) {
-  JobMessage m{417, "high/mistake", 12, {{"acting/shared#0", "policy text\n"}, {"teacher/x", std::string(100000, 'w')}}};
+  JobMessage m{417,
+               "high/mistake",
+               12,
+               {{"acting/shared#0", "policy text\n"}, {"teacher/x", std::string(100000, 'w')}}};
   const JobMessage back = DecodeJobMessage(EncodeJobMessage(m));
   EXPECT_EQ(back.index, m.index);
   EXPECT_EQ(back.arm, m.arm);

@@ -2,11 +2,10 @@
 // resumed each time, ends with the store an uninterrupted run makes, and never redoes (or
 // loses) a trial it had stored before a kill.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -39,7 +38,8 @@ constexpr const char* kCrashExperiment =
     "[protocol]\nepisodes = 200\neval_every = 100\neval_games = 3\n"
     "[[acting]]\nname = \"q\"\ncount = 2\nepisodes = 100\neval_games = 3\n"
     "[[arm]]\nname = \"none\"\nstudent = \"sarsa:custom\"\n"
-    "[[arm]]\nname = \"every\"\nstudent = \"sarsa:custom\"\nteacher = \"every:n=4\"\nacting = \"q\"\n"
+    "[[arm]]\nname = \"every\"\nstudent = \"sarsa:custom\"\nteacher = \"every:n=4\"\nacting = "
+    "\"q\"\n"
     "acting_per_trial = true\nbudget = 200\n";
 constexpr int kCrashJobs = 2 + 16;
 
@@ -74,7 +74,9 @@ class Child {
   bool started() const { return pid_ > 0; }
   // Waits until `ready()` (polled) and then for `delay`, and kills the child unless it ended
   // first; true when the kill ended it.
-  bool KillAfter(std::chrono::duration<double> delay, const std::function<bool()>& ready = [] { return true; }) {
+  bool KillAfter(
+      std::chrono::duration<double> delay,
+      const std::function<bool()>& ready = [] { return true; }) {
     while (!ready()) {
       if (Poll()) return false;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -124,7 +126,8 @@ std::map<Key, TrialRecord> FinishedRecords(const std::string& store) {
   std::map<Key, TrialRecord> out;
   try {
     std::error_code ec;
-    if (!std::filesystem::exists(store, ec) || std::filesystem::file_size(store, ec) == 0) return out;
+    if (!std::filesystem::exists(store, ec) || std::filesystem::file_size(store, ec) == 0)
+      return out;
     for (TrialRecord& r : ResultStore::OpenReadOnly(store).Load())
       if (!r.failed) out.emplace(Key{r.arm, r.trial}, std::move(r));
   } catch (const Error&) {
@@ -154,7 +157,8 @@ TEST(CrashTest, KilledRunsResumeToTheUninterruptedStore) {
   ASSERT_TRUE(reference.started());
   ASSERT_EQ(reference.Finish(), 0) << testing::ReadBytes(log);
   const double uninterrupted = std::chrono::duration<double>(Clock::now() - start).count();
-  ASSERT_EQ(RecordsWithoutSeconds(dir.File("reference.db")).size(), static_cast<std::size_t>(kCrashJobs));
+  ASSERT_EQ(RecordsWithoutSeconds(dir.File("reference.db")).size(),
+            static_cast<std::size_t>(kCrashJobs));
 
   // Every other kill comes at a random moment in proportion to the uninterrupted time (the
   // first one early enough to hit the store's creation); the others just after the run has
@@ -168,7 +172,7 @@ TEST(CrashTest, KilledRunsResumeToTheUninterruptedStore) {
   while (kills < 8) {
     const bool after_progress = kills % 2 == 1;
     // not below 50 ms, which covers starting the process and opening the store
-    const double delay = kills == 0      ? 0.01
+    const double delay = kills == 0       ? 0.01
                          : after_progress ? jitter(rng)
                                           : std::max(0.05, fraction(rng) * uninterrupted);
     const std::size_t before = finished_at_last_kill;
@@ -185,15 +189,19 @@ TEST(CrashTest, KilledRunsResumeToTheUninterruptedStore) {
     const std::map<Key, TrialRecord> now = FinishedRecords(store);
     for (const auto& [key, record] : witnessed) {
       const auto it = now.find(key);
-      ASSERT_NE(it, now.end()) << key.first << " #" << key.second << " was lost after kill " << kills;
-      EXPECT_EQ(it->second, record) << key.first << " #" << key.second << " changed after kill " << kills;
+      ASSERT_NE(it, now.end()) << key.first << " #" << key.second << " was lost after kill "
+                               << kills;
+      EXPECT_EQ(it->second, record)
+          << key.first << " #" << key.second << " changed after kill " << kills;
     }
     witnessed.insert(now.begin(), now.end());
     finished_at_last_kill = now.size();
   }
   EXPECT_GE(kills, 5);
-  EXPECT_LT(finished_at_last_kill, static_cast<std::size_t>(kCrashJobs)) << "the kills must interrupt work";
-  EXPECT_GE(witnessed.size(), static_cast<std::size_t>(progress_kills)) << "a stored record survives its kill";
+  EXPECT_LT(finished_at_last_kill, static_cast<std::size_t>(kCrashJobs))
+      << "the kills must interrupt work";
+  EXPECT_GE(witnessed.size(), static_cast<std::size_t>(progress_kills))
+      << "a stored record survives its kill";
 
   Child last(experiment, store, log);
   ASSERT_TRUE(last.started());
@@ -205,13 +213,16 @@ TEST(CrashTest, KilledRunsResumeToTheUninterruptedStore) {
   // a redone trial would carry a new `seconds`: every witnessed record is exactly as it was
   const ResultStore final_store = ResultStore::OpenReadOnly(store);
   for (const auto& [key, record] : witnessed)
-    EXPECT_EQ(final_store.Get(key.first, key.second), record) << key.first << " #" << key.second << " was redone";
+    EXPECT_EQ(final_store.Get(key.first, key.second), record)
+        << key.first << " #" << key.second << " was redone";
   RecordProperty("kills", kills);
   RecordProperty("runs", runs);
   RecordProperty("witnessed", static_cast<int>(witnessed.size()));
-  std::printf("crash test: %d kills (%d after progress), %d runs, %zu records witnessed, uninterrupted run %.2f s, total %.2f s\n",
-              kills, progress_kills, runs, witnessed.size(), uninterrupted,
-              std::chrono::duration<double>(Clock::now() - start).count());
+  std::printf(
+      "crash test: %d kills (%d after progress), %d runs, %zu records witnessed, uninterrupted run "
+      "%.2f s, total %.2f s\n",
+      kills, progress_kills, runs, witnessed.size(), uninterrupted,
+      std::chrono::duration<double>(Clock::now() - start).count());
 }
 
 }  // namespace

@@ -37,20 +37,22 @@ class ConfigErrorTest : public ::testing::Test {
 std::string FileLine() { return "file = \"" + ShippedPolicyPath() + "\"\n"; }
 
 TEST_F(ConfigErrorTest, UnknownKeyNamesTheKeysThatExist) {
-  EXPECT_EQ(ErrorFor("[experiment]\n"
-                     "name = \"x\"\n"
-                     "[protocol]\n"
-                     "episodes = 3\n"
-                     "episods = 4\n"
-                     "[[arm]]\n"
-                     "name = \"a\"\n"),
-            "FILE:5: protocol.episods: unknown key (expected one of episodes, eval_every, eval_games)");
+  EXPECT_EQ(
+      ErrorFor("[experiment]\n"
+               "name = \"x\"\n"
+               "[protocol]\n"
+               "episodes = 3\n"
+               "episods = 4\n"
+               "[[arm]]\n"
+               "name = \"a\"\n"),
+      "FILE:5: protocol.episods: unknown key (expected one of episodes, eval_every, eval_games)");
   EXPECT_EQ(ErrorFor("[experiment]\n"
                      "name = \"x\"\n"
                      "[[arm]]\n"
                      "name = \"a\"\n"
                      "teachr = \"early\"\n"),
-            "FILE:5: arm[0].teachr: unknown key (expected one of acting, acting_per_trial, budget, intention, "
+            "FILE:5: arm[0].teachr: unknown key (expected one of acting, acting_per_trial, budget, "
+            "intention, "
             "learned, name, panel, student, teacher, update_acting)");
 }
 
@@ -63,12 +65,14 @@ TEST_F(ConfigErrorTest, WrongTypesSayWhatWasExpected) {
             "FILE:5: arm[0].update_acting: expected true or false");
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\nalpha = \"big\"\n"),
             "FILE:5: acting[0].alpha: expected a number");
-  EXPECT_EQ(ErrorFor("arm = 3\n[experiment]\nname = \"x\"\n"), "FILE:1: arm: expected [[arm]] tables");
+  EXPECT_EQ(ErrorFor("arm = 3\n[experiment]\nname = \"x\"\n"),
+            "FILE:1: arm: expected [[arm]] tables");
 }
 
 TEST_F(ConfigErrorTest, OutOfRangeValuesGiveTheRange) {
-  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[protocol]\nepisodes = 0\n[[arm]]\nname = \"a\"\n"),
-            "FILE:4: protocol.episodes: 0: expected 1..100000000");
+  EXPECT_EQ(
+      ErrorFor("[experiment]\nname = \"x\"\n[protocol]\nepisodes = 0\n[[arm]]\nname = \"a\"\n"),
+      "FILE:4: protocol.episodes: 0: expected 1..100000000");
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\nepsilon = 1.5\n"),
             "FILE:5: acting[0].epsilon: 1.5: expected a number in 0..1");
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\nseed = -1\n[[arm]]\nname = \"a\"\n"),
@@ -78,8 +82,10 @@ TEST_F(ConfigErrorTest, OutOfRangeValuesGiveTheRange) {
 }
 
 TEST_F(ConfigErrorTest, UnknownSection) {
-  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[protcol]\nepisodes = 3\n[[arm]]\nname = \"a\"\n"),
-            "FILE:3: protcol: unknown section (expected experiment, protocol, acting, teacher, arm, scale)");
+  EXPECT_EQ(
+      ErrorFor("[experiment]\nname = \"x\"\n[protcol]\nepisodes = 3\n[[arm]]\nname = \"a\"\n"),
+      "FILE:3: protcol: unknown section (expected experiment, protocol, acting, teacher, arm, "
+      "scale)");
 }
 
 TEST_F(ConfigErrorTest, ExperimentAndItsNameAreRequired) {
@@ -119,45 +125,58 @@ TEST_F(ConfigErrorTest, UnknownActingOrTeacherNames) {
   // even where the teacher gives no advice: the run would otherwise fail at the trial
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[arm]]\nname = \"a\"\nacting = \"nosuch\"\n"),
             "FILE:5: arm[0].acting: 'nosuch': no [[acting]] with that name");
-  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[teacher]]\nname = \"t\"\nacting = \"nosuch\"\n"),
-            "FILE:5: teacher[0].acting: 'nosuch': no [[acting]] with that name");
+  EXPECT_EQ(
+      ErrorFor("[experiment]\nname = \"x\"\n[[teacher]]\nname = \"t\"\nacting = \"nosuch\"\n"),
+      "FILE:5: teacher[0].acting: 'nosuch': no [[acting]] with that name");
   const std::string acting = "[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\n" + FileLine();
   EXPECT_EQ(ErrorFor(acting + "[[arm]]\nname = \"a\"\nteacher = \"qteach-off\"\nacting = \"p\"\n"
                               "learned = \"nosuch\"\n"),
-            "FILE:10: arm[0].learned: 'nosuch': teacher 'qteach-off' needs learned = the name of a [[teacher]]");
-  EXPECT_EQ(ErrorFor(acting + "[[arm]]\nname = \"a\"\nteacher = \"qteach-off\"\nacting = \"p\"\n"),
-            "FILE:6: arm[0].learned: '': teacher 'qteach-off' needs learned = the name of a [[teacher]]");
-  EXPECT_EQ(ErrorFor(acting + "[[arm]]\nname = \"a\"\nteacher = \"early\"\nacting = \"p\"\nlearned = \"nosuch\"\n"),
-            "FILE:10: arm[0].learned: 'nosuch': no [[teacher]] with that name");
+            "FILE:10: arm[0].learned: 'nosuch': teacher 'qteach-off' needs learned = the name of a "
+            "[[teacher]]");
+  EXPECT_EQ(
+      ErrorFor(acting + "[[arm]]\nname = \"a\"\nteacher = \"qteach-off\"\nacting = \"p\"\n"),
+      "FILE:6: arm[0].learned: '': teacher 'qteach-off' needs learned = the name of a [[teacher]]");
+  EXPECT_EQ(
+      ErrorFor(
+          acting +
+          "[[arm]]\nname = \"a\"\nteacher = \"early\"\nacting = \"p\"\nlearned = \"nosuch\"\n"),
+      "FILE:10: arm[0].learned: 'nosuch': no [[teacher]] with that name");
 }
 
 TEST_F(ConfigErrorTest, LearnedTeacherKindMustMatchTheArmsTeacher) {
-  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\n" + FileLine() +
-                     "[[teacher]]\nname = \"t\"\nkind = \"qteach-off\"\nacting = \"p\"\n"
-                     "[[arm]]\nname = \"a\"\nteacher = \"zimmer\"\nintention = \"known\"\nacting = \"p\"\n"
-                     "learned = \"t\"\n"),
-            "FILE:15: arm[0].learned: 't' is a qteach-off teacher, the arm's teacher is zimmer");
+  EXPECT_EQ(
+      ErrorFor(
+          "[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\n" + FileLine() +
+          "[[teacher]]\nname = \"t\"\nkind = \"qteach-off\"\nacting = \"p\"\n"
+          "[[arm]]\nname = \"a\"\nteacher = \"zimmer\"\nintention = \"known\"\nacting = \"p\"\n"
+          "learned = \"t\"\n"),
+      "FILE:15: arm[0].learned: 't' is a qteach-off teacher, the arm's teacher is zimmer");
 }
 
 TEST_F(ConfigErrorTest, IntentionRequiringTeachersNeedKnownIntention) {
   const std::string acting = "[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\n" + FileLine();
-  EXPECT_EQ(ErrorFor(acting + "[[arm]]\nname = \"a\"\nteacher = \"mistake:t=100\"\nacting = \"p\"\n"),
-            "FILE:8: arm[0].intention: teacher 'mistake:t=100' needs the student's intended action: "
-            "set intention = \"known\"");
+  EXPECT_EQ(
+      ErrorFor(acting + "[[arm]]\nname = \"a\"\nteacher = \"mistake:t=100\"\nacting = \"p\"\n"),
+      "FILE:8: arm[0].intention: teacher 'mistake:t=100' needs the student's intended action: "
+      "set intention = \"known\"");
   EXPECT_EQ(ErrorFor(acting + "[[arm]]\nname = \"a\"\nteacher = \"predictive\"\nacting = \"p\"\n"
                               "intention = \"unknown\"\n"),
             "FILE:8: arm[0].intention: teacher 'predictive' needs the student's intended action: "
             "set intention = \"known\"");
-  EXPECT_EQ(ErrorFor(acting + "[[teacher]]\nname = \"t\"\nkind = \"qteach-on\"\nacting = \"p\"\n"),
-            "FILE:6: teacher[0].intention: qteach-on needs the student's intended action: use \"known\"");
+  EXPECT_EQ(
+      ErrorFor(acting + "[[teacher]]\nname = \"t\"\nkind = \"qteach-on\"\nacting = \"p\"\n"),
+      "FILE:6: teacher[0].intention: qteach-on needs the student's intended action: use \"known\"");
 }
 
 TEST_F(ConfigErrorTest, BadSpecsAndPolicyFiles) {
-  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\nfile = \"missing.policy\"\n"),
-            "FILE:5: acting[0].file: 'missing.policy': cannot open the policy file");
-  const std::string student = ErrorFor("[experiment]\nname = \"x\"\n[[arm]]\nname = \"a\"\nstudent = \"sarsa\"\n");
+  EXPECT_EQ(
+      ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\nfile = \"missing.policy\"\n"),
+      "FILE:5: acting[0].file: 'missing.policy': cannot open the policy file");
+  const std::string student =
+      ErrorFor("[experiment]\nname = \"x\"\n[[arm]]\nname = \"a\"\nstudent = \"sarsa\"\n");
   EXPECT_EQ(student.rfind("FILE:5: arm[0].student: ", 0), 0u) << student;
-  const std::string teacher = ErrorFor("[experiment]\nname = \"x\"\n[[arm]]\nname = \"a\"\nteacher = \"wizard\"\n");
+  const std::string teacher =
+      ErrorFor("[experiment]\nname = \"x\"\n[[arm]]\nname = \"a\"\nteacher = \"wizard\"\n");
   EXPECT_EQ(teacher.rfind("FILE:5: arm[0].teacher: ", 0), 0u) << teacher;
 }
 
@@ -171,17 +190,22 @@ TEST_F(ConfigErrorTest, UndefinedScale) {
 TEST_F(ConfigErrorTest, BadOverrides) {
   const std::string base = "[experiment]\nname = \"x\"\n[[arm]]\nname = \"a\"\n";
   // an override has no line of its own
-  EXPECT_EQ(ErrorFor(base, "", {"experiment.trials=abc"}), "FILE:(override): experiment.trials: expected a whole number");
+  EXPECT_EQ(ErrorFor(base, "", {"experiment.trials=abc"}),
+            "FILE:(override): experiment.trials: expected a whole number");
   EXPECT_EQ(ErrorFor(base, "", {"experiment.trails=3"}),
-            "FILE:(override): experiment.trails: unknown key (expected one of name, rules, seed, trials)");
+            "FILE:(override): experiment.trails: unknown key (expected one of name, rules, seed, "
+            "trials)");
   EXPECT_EQ(ErrorFor(base, "", {"nosuch.key=1"}),
             "override 'nosuch.key=1': 'nosuch.key': no section 'nosuch' in the experiment");
   EXPECT_EQ(ErrorFor(base, "", {"trials=3"}),
             "override 'trials=3': 'trials': expected section.key (e.g. experiment.trials)");
-  EXPECT_EQ(ErrorFor(base, "", {"experiment.trials"}), "override 'experiment.trials': expected key=value");
-  EXPECT_EQ(ErrorFor(base, "", {"arm.b.budget=3"}), "override 'arm.b.budget=3': 'arm.b.budget': no arm named 'b'");
+  EXPECT_EQ(ErrorFor(base, "", {"experiment.trials"}),
+            "override 'experiment.trials': expected key=value");
+  EXPECT_EQ(ErrorFor(base, "", {"arm.b.budget=3"}),
+            "override 'arm.b.budget=3': 'arm.b.budget': no arm named 'b'");
   EXPECT_EQ(ErrorFor(base, "", {"experiment.trials=[1, 2]"}),
-            "override 'experiment.trials=[1, 2]': 'experiment.trials': expected a number, true/false or a string");
+            "override 'experiment.trials=[1, 2]': 'experiment.trials': expected a number, "
+            "true/false or a string");
   // a scale's keys must be quoted: unquoted, TOML reads them as nested tables
   EXPECT_EQ(ErrorFor(base + "[scale.s]\narm.budget = 3\n", "s"),
             "FILE:6: 'arm': expected section.key (e.g. experiment.trials)");
@@ -244,21 +268,23 @@ TEST(ConfigResolveTest, ScaleChangesValuesAndNamedKeysWin) {
   EXPECT_EQ(tiny.trials, 2);
   EXPECT_EQ(tiny.episodes, 3);
   EXPECT_EQ(tiny.acting[0].episodes, 5);
-  EXPECT_EQ(tiny.acting[1].episodes, 7) << "section.NAME.key must beat section.key, whatever the order";
+  EXPECT_EQ(tiny.acting[1].episodes, 7)
+      << "section.NAME.key must beat section.key, whatever the order";
   EXPECT_EQ(tiny.arms[0].budget, 50);
   EXPECT_EQ(tiny.arms[1].budget, 9) << "names may contain dots";
   EXPECT_NE(full.hash, tiny.hash);
   EXPECT_NE(full.resolved_text, tiny.resolved_text);
   EXPECT_NE(tiny.resolved_text.find("scale = 'tiny'"), std::string::npos) << tiny.resolved_text;
-  EXPECT_EQ(tiny.resolved_text.find("[scale"), std::string::npos) << "the scales themselves are not part of it";
+  EXPECT_EQ(tiny.resolved_text.find("[scale"), std::string::npos)
+      << "the scales themselves are not part of it";
 }
 
 TEST(ConfigResolveTest, OverridesApplyAfterTheScaleInOrder) {
   TempDir dir;
-  const ExperimentConfig c = LoadText(dir, Resolvable(), "tiny",
-                                      {"experiment.trials=4", "arm.budget=11", "arm.none.budget=12",
-                                       "experiment.rules=human-study", "acting.q.gamma=0.5",
-                                       "experiment.seed=77"});
+  const ExperimentConfig c =
+      LoadText(dir, Resolvable(), "tiny",
+               {"experiment.trials=4", "arm.budget=11", "arm.none.budget=12",
+                "experiment.rules=human-study", "acting.q.gamma=0.5", "experiment.seed=77"});
   EXPECT_EQ(c.trials, 4);
   EXPECT_EQ(c.arms[0].budget, 12);
   EXPECT_EQ(c.arms[1].budget, 11) << "the command line comes after the scale";
@@ -267,14 +293,15 @@ TEST(ConfigResolveTest, OverridesApplyAfterTheScaleInOrder) {
   EXPECT_DOUBLE_EQ(c.acting[1].gamma, 0.9);
   EXPECT_EQ(c.seed, 77u);
   EXPECT_EQ(c.episodes, 3);
-  const ExperimentConfig later = LoadText(dir, Resolvable(), "tiny", {"arm.none.budget=12", "arm.budget=11"});
+  const ExperimentConfig later =
+      LoadText(dir, Resolvable(), "tiny", {"arm.none.budget=12", "arm.budget=11"});
   EXPECT_EQ(later.arms[0].budget, 11) << "command-line overrides apply in the order given";
 }
 
 TEST(ConfigResolveTest, OverridingAnAbsentOptionalSectionCreatesIt) {
   TempDir dir;
-  const ExperimentConfig c =
-      LoadText(dir, "[experiment]\nname = \"d\"\n[[arm]]\nname = \"a\"\n", "", {"protocol.episodes=7"});
+  const ExperimentConfig c = LoadText(dir, "[experiment]\nname = \"d\"\n[[arm]]\nname = \"a\"\n",
+                                      "", {"protocol.episodes=7"});
   EXPECT_EQ(c.episodes, 7);
   EXPECT_EQ(c.eval_games, 30);
 }
@@ -291,7 +318,8 @@ TEST(ConfigResolveTest, HashFollowsTheResolvedValuesOnly) {
   // comments and layout are not part of the config; values are
   const ExperimentConfig commented = LoadText(dir, "# a comment\n\n" + Resolvable());
   EXPECT_EQ(commented.hash, a.hash);
-  EXPECT_EQ(LoadExperiment(path, "", {"experiment.trials=30"}).hash, a.hash) << "an override equal to the file";
+  EXPECT_EQ(LoadExperiment(path, "", {"experiment.trials=30"}).hash, a.hash)
+      << "an override equal to the file";
   const ExperimentConfig changed = LoadExperiment(path, "", {"experiment.trials=31"});
   EXPECT_NE(changed.hash, a.hash);
   EXPECT_NE(changed.resolved_text.find("trials = 31"), std::string::npos);
@@ -304,8 +332,9 @@ TEST(ConfigResolveTest, PolicyFilesResolveBesideTheExperimentAndEnterTheHashByCo
   std::filesystem::create_directories(dir.path() / "policies");
   const std::string policy = testing::ReadBytes(ShippedPolicyPath());
   WriteFile(dir, "policies/p.policy", policy);
-  const std::string text = "[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\nfile = \"policies/p.policy\"\n"
-                           "count = 4\n";
+  const std::string text =
+      "[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\nfile = \"policies/p.policy\"\n"
+      "count = 4\n";
   const ExperimentConfig c = LoadText(dir, text);
   ASSERT_EQ(c.acting.size(), 1u);
   EXPECT_EQ(c.acting[0].file_text, policy);

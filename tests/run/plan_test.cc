@@ -24,18 +24,23 @@ using testing::TempDir;
 std::string PlanText() {
   return "[experiment]\nname = \"plan\"\nseed = 7\ntrials = 4\n"
          "[[acting]]\nname = \"trained\"\ncount = 3\n"
-         "[[acting]]\nname = \"given\"\nfile = \"" + ShippedPolicyPath() + "\"\ncount = 5\n"
+         "[[acting]]\nname = \"given\"\nfile = \"" +
+         ShippedPolicyPath() +
+         "\"\ncount = 5\n"
          "[[teacher]]\nname = \"off\"\nacting = \"given\"\n"
          "[[arm]]\nname = \"none\"\n"
-         "[[arm]]\nname = \"every\"\nteacher = \"every:n=4\"\nacting = \"trained\"\nacting_per_trial = true\n"
-         "[[arm]]\nname = \"learned\"\nteacher = \"qteach-off\"\nacting = \"given\"\nlearned = \"off\"\n";
+         "[[arm]]\nname = \"every\"\nteacher = \"every:n=4\"\nacting = "
+         "\"trained\"\nacting_per_trial = true\n"
+         "[[arm]]\nname = \"learned\"\nteacher = \"qteach-off\"\nacting = \"given\"\nlearned = "
+         "\"off\"\n";
 }
 
 using Key = std::pair<std::string, int>;
 
 std::map<Key, Job> ByKey(const std::vector<Job>& jobs) {
   std::map<Key, Job> out;
-  for (const Job& j : jobs) EXPECT_TRUE(out.emplace(Key{j.arm, j.trial}, j).second) << j.arm << " #" << j.trial;
+  for (const Job& j : jobs)
+    EXPECT_TRUE(out.emplace(Key{j.arm, j.trial}, j).second) << j.arm << " #" << j.trial;
   return out;
 }
 
@@ -79,8 +84,9 @@ TEST(PlanTest, TrialSeedsArePairedAcrossArmsAndDifferAcrossTrials) {
   EXPECT_EQ(acting_seeds.size(), 3u) << "independent instances";
 
   // pairing survives changing the set of arms, and the experiment seed moves everything
-  const ExperimentConfig fewer = LoadText(dir, "[experiment]\nname = \"plan\"\nseed = 7\ntrials = 4\n"
-                                               "[[arm]]\nname = \"other\"\n");
+  const ExperimentConfig fewer = LoadText(dir,
+                                          "[experiment]\nname = \"plan\"\nseed = 7\ntrials = 4\n"
+                                          "[[arm]]\nname = \"other\"\n");
   const std::map<Key, Job> few = ByKey(PlanJobs(fewer));
   const ExperimentConfig reseeded = LoadText(dir, PlanText(), "", {"experiment.seed=8"});
   const std::map<Key, Job> re = ByKey(PlanJobs(reseeded));
@@ -107,7 +113,8 @@ TEST(PlanTest, ShardsPartitionTrialsAndEachKeepsThePrerequisites) {
   const ExperimentConfig c = LoadText(dir, PlanText());
   const std::vector<Job> all = PlanJobs(c);
   std::map<Key, Job> prerequisites, trials;
-  for (const Job& j : all) (j.kind == JobKind::kTrial ? trials : prerequisites).emplace(Key{j.arm, j.trial}, j);
+  for (const Job& j : all)
+    (j.kind == JobKind::kTrial ? trials : prerequisites).emplace(Key{j.arm, j.trial}, j);
   for (int n = 1; n <= 5; ++n) {
     std::map<Key, int> owner;
     for (int i = 0; i < n; ++i) {
@@ -119,7 +126,8 @@ TEST(PlanTest, ShardsPartitionTrialsAndEachKeepsThePrerequisites) {
           EXPECT_EQ(j.seed, prerequisites.at(key).seed);
           continue;
         }
-        EXPECT_TRUE(owner.emplace(key, i).second) << j.arm << " #" << j.trial << " in two shards of " << n;
+        EXPECT_TRUE(owner.emplace(key, i).second)
+            << j.arm << " #" << j.trial << " in two shards of " << n;
         EXPECT_EQ(j.seed, trials.at(key).seed) << "a shard does not change seeds";
       }
       EXPECT_EQ(shard_prerequisites, 5) << "shard " << i << "/" << n;
@@ -136,8 +144,8 @@ TEST(PlanTest, ShardParse) {
   EXPECT_EQ(std::tie(a.index, a.count), std::make_tuple(0, 1));
   const Shard b = Shard::Parse("3/4");
   EXPECT_EQ(std::tie(b.index, b.count), std::make_tuple(3, 4));
-  for (const char* bad : {"2/2", "-1/2", "1/0", "1/-2", "a/2", "1/", "/2", "1", "", "1/2x", " 1/2", "+1/2",
-                          "1/ 2", "0/99999999999"})
+  for (const char* bad : {"2/2", "-1/2", "1/0", "1/-2", "a/2", "1/", "/2", "1", "", "1/2x", " 1/2",
+                          "+1/2", "1/ 2", "0/99999999999"})
     EXPECT_EQ(ErrorOf([&] { Shard::Parse(bad); }),
               std::string("--shard '") + bad + "': expected i/N with 0 <= i < N (e.g. 0/4)");
 }
@@ -149,7 +157,8 @@ TEST(PlanTest, JobInputsNameThePrerequisiteArtifacts) {
   EXPECT_TRUE(JobInputs(c, by.at({"none", 0})).empty());
   EXPECT_TRUE(JobInputs(c, by.at({"acting/trained", 1})).empty());
   EXPECT_EQ(JobInputs(c, by.at({"every", 2})), std::vector<std::string>{"acting/trained#2"});
-  EXPECT_EQ(JobInputs(c, by.at({"learned", 2})), (std::vector<std::string>{"acting/given#0", "teacher/off"}));
+  EXPECT_EQ(JobInputs(c, by.at({"learned", 2})),
+            (std::vector<std::string>{"acting/given#0", "teacher/off"}));
   EXPECT_EQ(JobInputs(c, by.at({"teacher/off", 0})), std::vector<std::string>{"acting/given#0"});
 }
 

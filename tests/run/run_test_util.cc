@@ -1,12 +1,11 @@
 #include "run_test_util.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
 #include "ltt/store/result_store.h"
@@ -18,8 +17,9 @@ TempDir::TempDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string test = info != nullptr ? info->name() : "none";
   // pid and counter keep parallel ctest processes and repeated tests apart
-  path_ = std::filesystem::temp_directory_path() /
-          ("ltt_run_test_" + test + "_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
+  path_ =
+      std::filesystem::temp_directory_path() /
+      ("ltt_run_test_" + test + "_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
   std::filesystem::remove_all(path_);
   std::filesystem::create_directories(path_);
 }
@@ -57,7 +57,9 @@ ExperimentConfig LoadText(const TempDir& dir, const std::string& text, const std
   return LoadExperiment(WriteFile(dir, "experiment.toml", text), scale, overrides);
 }
 
-std::string ShippedPolicyPath() { return std::string(LTT_SOURCE_DIR) + "/data/policies/acting-custom-q.policy"; }
+std::string ShippedPolicyPath() {
+  return std::string(LTT_SOURCE_DIR) + "/data/policies/acting-custom-q.policy";
+}
 
 std::vector<TrialRecord> RecordsWithoutSeconds(const std::string& store_path) {
   std::vector<TrialRecord> records = ResultStore::OpenReadOnly(store_path).Load();

@@ -37,7 +37,8 @@ std::string ReadBytes(const std::string& path);
 std::string ErrorOf(const std::function<void()>& f);
 
 // Writes an experiment file and loads it (with an optional scale and overrides).
-ExperimentConfig LoadText(const TempDir& dir, const std::string& text, const std::string& scale = "",
+ExperimentConfig LoadText(const TempDir& dir, const std::string& text,
+                          const std::string& scale = "",
                           const std::vector<std::string>& overrides = {});
 
 // The shipped acting policy, for [[acting]] file = ...

@@ -27,16 +27,22 @@ std::string EngineText() {
   return "[experiment]\nname = \"engine\"\nseed = 11\ntrials = 3\n"
          "[protocol]\nepisodes = 3\neval_every = 3\neval_games = 2\n"
          "[[acting]]\nname = \"trained\"\ncount = 2\nepisodes = 3\neval_games = 2\n"
-         "[[acting]]\nname = \"given\"\nfile = \"" + ShippedPolicyPath() + "\"\neval_games = 2\n"
-         "[[teacher]]\nname = \"off\"\nacting = \"given\"\nsessions = 2\nhorizon = 3\nspan = 3\nbudget = 20\n"
+         "[[acting]]\nname = \"given\"\nfile = \"" +
+         ShippedPolicyPath() +
+         "\"\neval_games = 2\n"
+         "[[teacher]]\nname = \"off\"\nacting = \"given\"\nsessions = 2\nhorizon = 3\nspan = "
+         "3\nbudget = 20\n"
          "[[arm]]\nname = \"none\"\n"
-         "[[arm]]\nname = \"every\"\nteacher = \"every:n=4\"\nacting = \"trained\"\nacting_per_trial = true\n"
+         "[[arm]]\nname = \"every\"\nteacher = \"every:n=4\"\nacting = "
+         "\"trained\"\nacting_per_trial = true\n"
          "budget = 20\n"
-         "[[arm]]\nname = \"learned\"\nteacher = \"qteach-off\"\nacting = \"given\"\nlearned = \"off\"\nbudget = 20\n";
+         "[[arm]]\nname = \"learned\"\nteacher = \"qteach-off\"\nacting = \"given\"\nlearned = "
+         "\"off\"\nbudget = 20\n";
 }
 constexpr int kEngineJobs = 3 + 1 + 9;
 
-RunSummary RunInto(const ExperimentConfig& c, const std::string& store, int jobs = 1, Shard shard = {}) {
+RunSummary RunInto(const ExperimentConfig& c, const std::string& store, int jobs = 1,
+                   Shard shard = {}) {
   RunOptions o;
   o.store_path = store;
   o.jobs = jobs;
@@ -65,7 +71,8 @@ TEST(RunnerTest, OneOrTwoThreadsGiveTheSameStore) {
     names.push_back(name);
     EXPECT_FALSE(text.empty()) << name;
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"acting/given#0", "acting/trained#0", "acting/trained#1", "teacher/off"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"acting/given#0", "acting/trained#0",
+                                             "acting/trained#1", "teacher/off"}));
 
   const ResultStore store = ResultStore::OpenReadOnly(dir.File("one.db"));
   EXPECT_EQ(store.manifest().config_hash, c.hash);
@@ -105,7 +112,8 @@ TEST(RunnerTest, MergedShardsEqualOneRun) {
   EXPECT_EQ(again.ran, 0);
 
   MergeStores(dir.File("merged.db"), {dir.File("s1.db"), dir.File("s0.db")});
-  EXPECT_EQ(RecordsWithoutSeconds(dir.File("merged.db")), RecordsWithoutSeconds(dir.File("single.db")));
+  EXPECT_EQ(RecordsWithoutSeconds(dir.File("merged.db")),
+            RecordsWithoutSeconds(dir.File("single.db")));
   EXPECT_EQ(Artifacts(dir.File("merged.db")), Artifacts(dir.File("single.db")));
   EXPECT_EQ(ResultStore::OpenReadOnly(dir.File("merged.db")).manifest().config_hash, c.hash);
 }
@@ -127,7 +135,8 @@ TEST(RunnerTest, SecondRunSkipsEverythingAndChangesNothing) {
   EXPECT_EQ(s.skipped, kEngineJobs);
   EXPECT_EQ(s.ran, 0);
   EXPECT_EQ(progress_calls, 0);
-  EXPECT_EQ(ResultStore::OpenReadOnly(path).Load(), before) << "seconds included: nothing was redone";
+  EXPECT_EQ(ResultStore::OpenReadOnly(path).Load(), before)
+      << "seconds included: nothing was redone";
   EXPECT_EQ(Artifacts(path), artifacts);
 }
 
@@ -155,7 +164,8 @@ TEST(RunnerTest, FailedRecordsAreRetried) {
     m.config_text = c.resolved_text;
     m.config_hash = c.hash;
     ResultStore store = ResultStore::Open(path, m);
-    for (const auto& [arm, trial] : std::vector<std::pair<std::string, int>>{{"none", 1}, {"acting/trained", 1}}) {
+    for (const auto& [arm, trial] :
+         std::vector<std::pair<std::string, int>>{{"none", 1}, {"acting/trained", 1}}) {
       TrialRecord failed;
       failed.arm = arm;
       failed.trial = trial;
@@ -175,16 +185,19 @@ TEST(RunnerTest, FailedRecordsAreRetried) {
 TEST(RunnerTest, DivergingTrialsAreStoredAsFailedAndRunAgain) {
   TempDir dir;
   // alpha 1 blows the weights up in the first episode
-  const ExperimentConfig c = LoadText(dir, "[experiment]\nname = \"div\"\ntrials = 2\n"
-                                           "[protocol]\nepisodes = 2\neval_every = 2\neval_games = 1\n"
-                                           "[[arm]]\nname = \"wild\"\nstudent = \"sarsa:custom:alpha=1\"\n"
-                                           "[[arm]]\nname = \"tame\"\nstudent = \"sarsa:custom\"\n");
+  const ExperimentConfig c =
+      LoadText(dir,
+               "[experiment]\nname = \"div\"\ntrials = 2\n"
+               "[protocol]\nepisodes = 2\neval_every = 2\neval_games = 1\n"
+               "[[arm]]\nname = \"wild\"\nstudent = \"sarsa:custom:alpha=1\"\n"
+               "[[arm]]\nname = \"tame\"\nstudent = \"sarsa:custom\"\n");
   const std::string path = dir.File("s.db");
   const RunSummary first = RunInto(c, path, 2);
   EXPECT_EQ(first.ran, 4);
   EXPECT_EQ(first.failed, 2);
   ASSERT_EQ(first.errors.size(), 2u);
-  EXPECT_NE(first.errors[0].find("a weight became NaN or infinite in episode 1"), std::string::npos) << first.errors[0];
+  EXPECT_NE(first.errors[0].find("a weight became NaN or infinite in episode 1"), std::string::npos)
+      << first.errors[0];
   const ResultStore store = ResultStore::OpenReadOnly(path);
   EXPECT_TRUE(store.Get("wild", 0)->failed);
   EXPECT_NE(store.Get("wild", 0)->error.find("of arm wild"), std::string::npos);
@@ -195,17 +208,20 @@ TEST(RunnerTest, DivergingTrialsAreStoredAsFailedAndRunAgain) {
   EXPECT_EQ(second.skipped, 2) << "the tame arm is done";
   EXPECT_EQ(second.ran, 2) << "the failed trials are tried again";
   EXPECT_EQ(second.failed, 2);
-  EXPECT_EQ(ResultStore::OpenReadOnly(path).Load().size(), 4u) << "a retried failure replaces the old one";
+  EXPECT_EQ(ResultStore::OpenReadOnly(path).Load().size(), 4u)
+      << "a retried failure replaces the old one";
 }
 
 TEST(RunnerTest, AFailedPrerequisiteFailsOnlyItsDependents) {
   TempDir dir;
   WriteFile(dir, "broken.policy", "ltt-policy 1\nfeatures custom\nweights 7\n1\n");
-  const ExperimentConfig c = LoadText(dir, "[experiment]\nname = \"pre\"\ntrials = 2\n"
-                                           "[protocol]\nepisodes = 2\neval_every = 2\neval_games = 1\n"
-                                           "[[acting]]\nname = \"broken\"\nfile = \"broken.policy\"\n"
-                                           "[[arm]]\nname = \"none\"\n"
-                                           "[[arm]]\nname = \"early\"\nteacher = \"early\"\nacting = \"broken\"\n");
+  const ExperimentConfig c =
+      LoadText(dir,
+               "[experiment]\nname = \"pre\"\ntrials = 2\n"
+               "[protocol]\nepisodes = 2\neval_every = 2\neval_games = 1\n"
+               "[[acting]]\nname = \"broken\"\nfile = \"broken.policy\"\n"
+               "[[arm]]\nname = \"none\"\n"
+               "[[arm]]\nname = \"early\"\nteacher = \"early\"\nacting = \"broken\"\n");
   const std::string path = dir.File("s.db");
   const RunSummary s = RunInto(c, path, 2);
   EXPECT_EQ(s.ran, 5);
@@ -213,8 +229,10 @@ TEST(RunnerTest, AFailedPrerequisiteFailsOnlyItsDependents) {
   const ResultStore store = ResultStore::OpenReadOnly(path);
   EXPECT_TRUE(store.Get("acting/broken", 0)->failed);
   EXPECT_EQ(store.Get("acting/broken", 0)->summary.at("kind"), "acting");
-  EXPECT_FALSE(store.GetArtifact("acting/broken#0").has_value()) << "a failed job leaves no artifact";
-  EXPECT_EQ(store.Get("early", 1)->error, "needs acting/broken#0, which is not available (did its job fail?)");
+  EXPECT_FALSE(store.GetArtifact("acting/broken#0").has_value())
+      << "a failed job leaves no artifact";
+  EXPECT_EQ(store.Get("early", 1)->error,
+            "needs acting/broken#0, which is not available (did its job fail?)");
   EXPECT_TRUE(store.Has("none", 0));
   EXPECT_TRUE(store.Has("none", 1));
 }

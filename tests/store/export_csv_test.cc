@@ -53,10 +53,8 @@ TEST(ExportCsvTest, WritesThreeTidyFiles) {
       "teacher,1,18446744073709551615,1,100,300,0.1,7"};
   EXPECT_EQ(Lines(dir + "/curves.csv"), curves);
   const std::vector<std::string> episodes = {"arm,trial,episode,score,length,advice",
-                                             "\"base,line\",0,0,1,2,3",
-                                             "teacher,1,0,120,300,2",
-                                             "teacher,1,1,180.5,410,0",
-                                             "teacher,1,2,-10,5,1"};
+                                             "\"base,line\",0,0,1,2,3", "teacher,1,0,120,300,2",
+                                             "teacher,1,1,180.5,410,0", "teacher,1,2,-10,5,1"};
   EXPECT_EQ(Lines(dir + "/episodes.csv"), episodes);
   // summary columns: every key of any trial, sorted; quoted fields keep their line break
   EXPECT_EQ(testing::ReadBytes(dir + "/trials.csv"),

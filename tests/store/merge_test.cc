@@ -37,8 +37,8 @@ Manifest Shard(int index, int count, const std::string& hash = "abc123") {
 void WriteShards(const TempDir& tmp, int count) {
   const std::vector<TrialRecord> trials = AllTrials();
   for (int i = 0; i < count; ++i) {
-    ResultStore shard = ResultStore::Open(tmp.File("shard" + std::to_string(i) + ".db"),
-                                          Shard(i, count));
+    ResultStore shard =
+        ResultStore::Open(tmp.File("shard" + std::to_string(i) + ".db"), Shard(i, count));
     for (std::size_t j = 0; j < trials.size(); ++j)
       if (static_cast<int>(j) % count == i) shard.Put(trials[j]);
     shard.PutArtifact("teacher", "trained teacher");
@@ -93,7 +93,9 @@ TEST(MergeTest, ADifferentConfigIsRefusedAndNothingIsWritten) {
   ResultStore::Open(tmp.File("other.db"), Shard(0, 1, "ffff")).Put(SampleTrial("x", 0));
   const std::string out = tmp.File("merged.db");
   EXPECT_TRUE(ThrowsErrorWith(
-      [&] { MergeStores(out, {tmp.File("shard0.db"), tmp.File("other.db")}); },
+      [&] {
+        MergeStores(out, {tmp.File("shard0.db"), tmp.File("other.db")});
+      },
       {tmp.File("other.db"), "different config", "ffff", "abc123"}));
   EXPECT_TRUE(NoOutput(out));
 }
@@ -107,9 +109,9 @@ TEST(MergeTest, ConflictingDuplicatesAreRefusedAndNothingIsWritten) {
   const std::string out = tmp.File("merged.db");
   const std::vector<std::string> inputs = {tmp.File("shard0.db"), tmp.File("shard1.db"),
                                            tmp.File("rerun.db")};
-  EXPECT_TRUE(ThrowsErrorWith(
-      [&] { MergeStores(out, inputs); },
-      {tmp.File("rerun.db"), tmp.File("shard0.db"), "teacher/0", "differs"}));
+  EXPECT_TRUE(
+      ThrowsErrorWith([&] { MergeStores(out, inputs); },
+                      {tmp.File("rerun.db"), tmp.File("shard0.db"), "teacher/0", "differs"}));
   EXPECT_TRUE(NoOutput(out));
 }
 
@@ -119,7 +121,9 @@ TEST(MergeTest, ConflictingArtifactsAreRefusedAndNothingIsWritten) {
   ResultStore::Open(tmp.File("odd.db"), Shard(0, 2)).PutArtifact("teacher", "another teacher");
   const std::string out = tmp.File("merged.db");
   EXPECT_TRUE(ThrowsErrorWith(
-      [&] { MergeStores(out, {tmp.File("shard0.db"), tmp.File("odd.db")}); },
+      [&] {
+        MergeStores(out, {tmp.File("shard0.db"), tmp.File("odd.db")});
+      },
       {tmp.File("odd.db"), "artifact 'teacher'", "differs"}));
   EXPECT_TRUE(NoOutput(out));
 }
@@ -129,8 +133,8 @@ TEST(MergeTest, AnExistingOutputIsNeverOverwritten) {
   WriteShards(tmp, 2);
   const std::string out = tmp.File("merged.db");
   testing::WriteBytes(out, "precious");
-  EXPECT_TRUE(ThrowsErrorWith([&] { MergeStores(out, {tmp.File("shard0.db")}); },
-                              {out, "already exists"}));
+  EXPECT_TRUE(
+      ThrowsErrorWith([&] { MergeStores(out, {tmp.File("shard0.db")}); }, {out, "already exists"}));
   EXPECT_EQ(testing::ReadBytes(out), "precious");
 }
 
@@ -140,7 +144,9 @@ TEST(MergeTest, BadInputsAreRefusedAndNothingIsWritten) {
   testing::WriteBytes(tmp.File("junk.db"), std::string(4096, 'j'));
   const std::string out = tmp.File("merged.db");
   EXPECT_TRUE(ThrowsErrorWith(
-      [&] { MergeStores(out, {tmp.File("shard0.db"), tmp.File("junk.db")}); },
+      [&] {
+        MergeStores(out, {tmp.File("shard0.db"), tmp.File("junk.db")});
+      },
       {tmp.File("junk.db"), "not an ltt result store"}));
   EXPECT_TRUE(ThrowsErrorWith([&] { MergeStores(out, {tmp.File("missing.db")}); },
                               {tmp.File("missing.db"), "no such store"}));

@@ -77,7 +77,10 @@ TEST(ResultStoreTest, ADifferentConfigIsRefusedAndTheFileIsUntouched) {
 TEST(ResultStoreTest, TrialsRoundTripIncludingLargeSeedsAndFailures) {
   TempDir tmp;
   const std::string path = tmp.File("run.db");
-  const std::uint64_t seeds[] = {0, 1, (std::uint64_t{1} << 63) - 1, std::uint64_t{1} << 63,
+  const std::uint64_t seeds[] = {0,
+                                 1,
+                                 (std::uint64_t{1} << 63) - 1,
+                                 std::uint64_t{1} << 63,
                                  (std::uint64_t{1} << 63) + 12345,
                                  std::numeric_limits<std::uint64_t>::max()};
   std::vector<TrialRecord> expected;

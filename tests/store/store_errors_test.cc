@@ -20,8 +20,8 @@ TEST(StoreErrorsTest, AGarbageFileIsNotAStore) {
   std::string garbage = "this is not a database\n";
   for (int i = 0; i < 200; ++i) garbage += static_cast<char>(i * 37 % 256);
   testing::WriteBytes(path, garbage);
-  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::OpenReadOnly(path); },
-                              {path, "not an ltt result store"}));
+  EXPECT_TRUE(
+      ThrowsErrorWith([&] { ResultStore::OpenReadOnly(path); }, {path, "not an ltt result store"}));
   EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(path, SampleManifest()); },
                               {path, "not an ltt result store"}));
   EXPECT_EQ(testing::ReadBytes(path), garbage);
@@ -31,8 +31,8 @@ TEST(StoreErrorsTest, ATinyGarbageFileIsNotAStore) {
   TempDir tmp;
   const std::string path = tmp.File("tiny.db");
   testing::WriteBytes(path, "hi");
-  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::OpenReadOnly(path); },
-                              {path, "not an ltt result store"}));
+  EXPECT_TRUE(
+      ThrowsErrorWith([&] { ResultStore::OpenReadOnly(path); }, {path, "not an ltt result store"}));
 }
 
 TEST(StoreErrorsTest, AnotherSqliteDatabaseIsNotAStore) {
@@ -51,8 +51,8 @@ TEST(StoreErrorsTest, AnEmptyFileIsNoStoreToReadButBecomesOneWhenOpenedToWrite) 
   TempDir tmp;
   const std::string path = tmp.File("empty.db");
   testing::WriteBytes(path, "");
-  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::OpenReadOnly(path); },
-                              {path, "not an ltt result store"}));
+  EXPECT_TRUE(
+      ThrowsErrorWith([&] { ResultStore::OpenReadOnly(path); }, {path, "not an ltt result store"}));
   ResultStore::Open(path, SampleManifest()).Put(SampleTrial("arm", 0));
   EXPECT_TRUE(ResultStore::OpenReadOnly(path).Has("arm", 0));
 }
@@ -89,15 +89,15 @@ TEST(StoreErrorsTest, ADirectoryIsNotAStore) {
   TempDir tmp;
   EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(tmp.path().string(), SampleManifest()); },
                               {"is a directory"}));
-  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::OpenReadOnly(tmp.path().string()); },
-                              {"is a directory"}));
+  EXPECT_TRUE(
+      ThrowsErrorWith([&] { ResultStore::OpenReadOnly(tmp.path().string()); }, {"is a directory"}));
 }
 
 TEST(StoreErrorsTest, BadRecordsAndManifestsAreRefused) {
   TempDir tmp;
   const std::string path = tmp.File("run.db");
-  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(path, SampleManifest("")); },
-                              {path, "config_hash"}));
+  EXPECT_TRUE(
+      ThrowsErrorWith([&] { ResultStore::Open(path, SampleManifest("")); }, {path, "config_hash"}));
   Manifest bad_shard = SampleManifest();
   bad_shard.shard_index = 2;
   bad_shard.shard_count = 2;

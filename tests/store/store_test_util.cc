@@ -28,9 +28,9 @@ TempDir::TempDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string test = info != nullptr ? info->name() : "none";
   // pid and counter keep parallel ctest processes and repeated tests apart
-  path_ = std::filesystem::temp_directory_path() /
-          ("ltt_store_test_" + test + "_" + std::to_string(getpid()) + "_" +
-           std::to_string(counter++));
+  path_ =
+      std::filesystem::temp_directory_path() /
+      ("ltt_store_test_" + test + "_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
   std::filesystem::remove_all(path_);
   std::filesystem::create_directories(path_);
 }
@@ -125,8 +125,8 @@ long RawCount(const std::string& path, const std::string& table) {
     const std::string message = e.what();
     for (const std::string& word : words) {
       if (message.find(word) == std::string::npos)
-        return ::testing::AssertionFailure() << "message \"" << message << "\" lacks \"" << word
-                                             << "\"";
+        return ::testing::AssertionFailure()
+               << "message \"" << message << "\" lacks \"" << word << "\"";
     }
     return ::testing::AssertionSuccess() << message;
   }

@@ -2,12 +2,12 @@
 // access, and a check that a call throws ltt::Error with given words in its message.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <functional>
 #include <initializer_list>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "ltt/store/records.h"
 

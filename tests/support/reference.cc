@@ -16,6 +16,8 @@ std::filesystem::path ReferenceDir() {
   return dir;
 }
 
-std::string ReferenceFile(const std::string& relative) { return (ReferenceDir() / relative).string(); }
+std::string ReferenceFile(const std::string& relative) {
+  return (ReferenceDir() / relative).string();
+}
 
 }  // namespace ltt::testing

@@ -2,10 +2,10 @@
 // LTT_REQUIRE_REFERENCE() first, so they skip cleanly on a checkout without shared/.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace ltt::testing {
 
@@ -16,8 +16,8 @@ std::string ReferenceFile(const std::string& relative);
 
 }  // namespace ltt::testing
 
-#define LTT_REQUIRE_REFERENCE()                                                      \
-  do {                                                                               \
-    if (::ltt::testing::ReferenceDir().empty())                                      \
-      GTEST_SKIP() << "reference data not found (set LTT_REFERENCE_DIR to use it)";  \
+#define LTT_REQUIRE_REFERENCE()                                                     \
+  do {                                                                              \
+    if (::ltt::testing::ReferenceDir().empty())                                     \
+      GTEST_SKIP() << "reference data not found (set LTT_REFERENCE_DIR to use it)"; \
   } while (false)

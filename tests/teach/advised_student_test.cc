@@ -1,13 +1,14 @@
 // The advised student on the real game: the budget, test episodes, intention, and that
 // advice is what gets executed.
+#include "ltt/teach/advised_student.h"
+
 #include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
-#include "ltt/learn/training.h"
 #include "ltt/learn/policy_file.h"
+#include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
-#include "ltt/teach/advised_student.h"
 #include "ltt/teach/early_advising.h"
 #include "ltt/teach/importance_advising.h"
 
@@ -62,8 +63,8 @@ TEST_F(AdvisedStudentTest, BudgetIsNeverExceededAndSpentOnlyOnAdvice) {
   }
   EXPECT_EQ(advice, budget.used());
   EXPECT_EQ(budget.used(), 40);
-  EXPECT_GT(teacher.calls, 40);             // it was asked more often than it advised
-  EXPECT_EQ(teacher.last_budget, 1);        // never asked with nothing left
+  EXPECT_GT(teacher.calls, 40);       // it was asked more often than it advised
+  EXPECT_EQ(teacher.last_budget, 1);  // never asked with nothing left
   EXPECT_EQ(teacher.sessions_ended, 1);
   ASSERT_TRUE(advised.budget_finish_episode().has_value());
 }
@@ -91,7 +92,8 @@ TEST_F(AdvisedStudentTest, TestEpisodesAreNeverAdvised) {
 TEST_F(AdvisedStudentTest, IntentionIsShownOnlyWhenAnnounced) {
   CountingTeacher needs(0.5, /*needs=*/true);
   Budget budget(1000);
-  EXPECT_THROW(AdvisedStudent(*student, 0, acting, needs, budget, /*intention_known=*/false), Error);
+  EXPECT_THROW(AdvisedStudent(*student, 0, acting, needs, budget, /*intention_known=*/false),
+               Error);
   AdvisedStudent advised(*student, 0, acting, needs, budget, true);
   RunEpisode(env, advised, false, 5, rng);  // CountingTeacher checks intended is present
   ThresholdOptions o;

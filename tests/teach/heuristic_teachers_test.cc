@@ -60,9 +60,9 @@ TEST(HeuristicTeachersTest, MistakeCorrectingNeedsImportanceAndAMistake) {
   o.threshold = 100;
   MistakeCorrecting teacher(o);
   EXPECT_TRUE(teacher.needs_intention());
-  EXPECT_TRUE(teacher.ShouldAdvise(Scripted(150).Context(1), rng));    // intends the worse move
-  EXPECT_FALSE(teacher.ShouldAdvise(Scripted(150).Context(0), rng));   // already right
-  EXPECT_FALSE(teacher.ShouldAdvise(Scripted(100).Context(1), rng));   // not important (strict)
+  EXPECT_TRUE(teacher.ShouldAdvise(Scripted(150).Context(1), rng));   // intends the worse move
+  EXPECT_FALSE(teacher.ShouldAdvise(Scripted(150).Context(0), rng));  // already right
+  EXPECT_FALSE(teacher.ShouldAdvise(Scripted(100).Context(1), rng));  // not important (strict)
 }
 
 TEST(HeuristicTeachersTest, SpacingWaitsBetweenAdvice) {
@@ -103,9 +103,14 @@ TEST(HeuristicTeachersTest, SpecsParseAndRejectBadInput) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(error("socratic"), "teacher 'socratic': unknown teacher 'socratic' (expected one of early, every, importance, mistake, none, predictive, qteach-off, qteach-on, zimmer)");
-  EXPECT_EQ(error("importance:x=1"), "teacher 'importance:x=1': unknown parameter 'x' (expected decay, decay_gamma, spacing, t)");
-  EXPECT_EQ(error("importance:t=abc"), "teacher 'importance:t=abc': t=abc: expected a number in 0..1e+12");
+  EXPECT_EQ(error("socratic"),
+            "teacher 'socratic': unknown teacher 'socratic' (expected one of early, every, "
+            "importance, mistake, none, predictive, qteach-off, qteach-on, zimmer)");
+  EXPECT_EQ(
+      error("importance:x=1"),
+      "teacher 'importance:x=1': unknown parameter 'x' (expected decay, decay_gamma, spacing, t)");
+  EXPECT_EQ(error("importance:t=abc"),
+            "teacher 'importance:t=abc': t=abc: expected a number in 0..1e+12");
   EXPECT_EQ(error("every:n=0"), "teacher 'every:n=0': n=0: expected a number in 1..1e+09");
   EXPECT_EQ(error("importance:t"), "teacher 'importance:t': 't': expected key=value");
   EXPECT_NE(error("qteach-off").find("needs policy=FILE"), std::string::npos);

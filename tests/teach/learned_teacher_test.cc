@@ -1,10 +1,11 @@
 // Q-Teaching's reward, the teaching state, and where sessions end.
+#include "ltt/teach/learned_teacher.h"
+
 #include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/pacman/pacman_environment.h"
-#include "ltt/teach/learned_teacher.h"
 #include "ltt/teach/teaching_run.h"
 
 namespace ltt {
@@ -39,7 +40,8 @@ LearnedTeacher Forced(TeacherKind kind, bool intention, bool advise) {
   LearnedTeacher t(c);
   std::vector<double> w(static_cast<std::size_t>(c.num_weights()), 0.0);
   const int block = c.state_size() + 1;
-  w[static_cast<std::size_t>((advise ? 1 : 0) * block + c.state_size())] = 10.0;  // that action's bias
+  w[static_cast<std::size_t>((advise ? 1 : 0) * block + c.state_size())] =
+      10.0;  // that action's bias
   t.q_learner().q().SetWeights(0.0, w);
   t.SetTraining(false, 0.0);
   t.BeginSession();
@@ -63,7 +65,7 @@ TEST(LearnedTeacherTest, OnStudentRewardComparesWithTheIntention) {
   EXPECT_TRUE(t.ShouldAdvise(s.Context(0), rng));
   EXPECT_DOUBLE_EQ(t.pending_reward(), 30.0);  // Q(a*) - Q(intended)
   EXPECT_TRUE(t.ShouldAdvise(s.Context(1), rng));
-  EXPECT_DOUBLE_EQ(t.pending_reward(), 0.0);   // the student intended a* already
+  EXPECT_DOUBLE_EQ(t.pending_reward(), 0.0);  // the student intended a* already
 }
 
 TEST(LearnedTeacherTest, NoAdviceEarnsNothing) {
@@ -118,8 +120,9 @@ class SessionTest : public ::testing::Test {
     setup.horizon = horizon;
     setup.zimmer_span = horizon;
     setup.intention_known = c.intention_known;
-    return TrainTeacher(env, [] { return MakeLearner("sarsa", 16, LearnerParams::Defaults("sarsa")); }, 0,
-                        acting, teacher, setup, 11);
+    return TrainTeacher(
+        env, [] { return MakeLearner("sarsa", 16, LearnerParams::Defaults("sarsa")); }, 0, acting,
+        teacher, setup, 11);
   }
 };
 
@@ -152,8 +155,9 @@ TEST_F(SessionTest, TrainingIsDeterministicAndLearns) {
     setup.sessions = 2;
     setup.budget = 50;
     setup.horizon = 20;
-    TrainTeacher(env, [] { return MakeLearner("sarsa", 16, LearnerParams::Defaults("sarsa")); }, 0, acting,
-                 teacher, setup, 5);
+    TrainTeacher(
+        env, [] { return MakeLearner("sarsa", 16, LearnerParams::Defaults("sarsa")); }, 0, acting,
+        teacher, setup, 5);
     return teacher.q_learner().q().AllWeights();
   };
   const auto a = weights(), b = weights();

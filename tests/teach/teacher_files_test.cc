@@ -17,7 +17,8 @@ TeacherFile Example() {
   f.mean_session_episodes = 25.5;
   f.bias = 0.25;
   f.weights.assign(static_cast<std::size_t>(f.config.num_weights()), 0.0);
-  for (std::size_t i = 0; i < f.weights.size(); ++i) f.weights[i] = 0.1 * static_cast<double>(i) - 1.0 / 3.0;
+  for (std::size_t i = 0; i < f.weights.size(); ++i)
+    f.weights[i] = 0.1 * static_cast<double>(i) - 1.0 / 3.0;
   return f;
 }
 
@@ -53,10 +54,15 @@ TEST(TeacherFileTest, MalformedFiles) {
   };
   EXPECT_NE(ErrorOf("ltt-policy 1\n").find("expected 'ltt-teacher 1'"), std::string::npos);
   EXPECT_NE(ErrorOf(good.substr(0, good.size() / 2)).find("truncated"), std::string::npos);
-  EXPECT_NE(ErrorOf(replace("kind qteach-on", "kind oracle")).find("expected qteach-off, qteach-on or zimmer"), std::string::npos);
-  EXPECT_NE(ErrorOf(replace("intention known", "intention unknown")).find("needs the student's intended action"), std::string::npos);
+  EXPECT_NE(ErrorOf(replace("kind qteach-on", "kind oracle"))
+                .find("expected qteach-off, qteach-on or zimmer"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace("intention known", "intention unknown"))
+                .find("needs the student's intended action"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(replace("budget 1000", "budget 0")).find("budget '0'"), std::string::npos);
-  EXPECT_NE(ErrorOf(replace("acting-size 7", "acting-size 6")).find("weights, expected"), std::string::npos);
+  EXPECT_NE(ErrorOf(replace("acting-size 7", "acting-size 6")).find("weights, expected"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(replace("bias 0.25", "bias nan")).find("not finite"), std::string::npos);
 }
 

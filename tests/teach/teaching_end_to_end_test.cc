@@ -9,7 +9,8 @@ namespace ltt {
 namespace {
 
 const Policy& Acting() {
-  static const Policy p = ReadPolicy(std::string(LTT_SOURCE_DIR) + "/data/policies/acting-custom-q.policy", "custom");
+  static const Policy p =
+      ReadPolicy(std::string(LTT_SOURCE_DIR) + "/data/policies/acting-custom-q.policy", "custom");
   return p;
 }
 

@@ -1,12 +1,12 @@
 #include "ltt/analysis/store_stats.h"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <string_view>
 #include <tuple>
-
-#include <fmt/core.h>
 
 #include "ltt/analysis/summary_fields.h"
 #include "ltt/core/error.h"
@@ -75,7 +75,8 @@ void CheckOptions(const StatsOptions& o) {
     throw Error("--resamples is " + std::to_string(o.resamples) + ", expected at least 1");
   }
   if (!(o.level > 0.0 && o.level < 1.0)) {
-    throw Error("confidence level is " + fmt::format("{:g}", o.level) + ", expected a value in (0, 1)");
+    throw Error("confidence level is " + fmt::format("{:g}", o.level) +
+                ", expected a value in (0, 1)");
   }
   if (!(o.alpha > 0.0 && o.alpha < 1.0)) {
     throw Error("alpha is " + fmt::format("{:g}", o.alpha) + ", expected a value in (0, 1)");
@@ -179,9 +180,10 @@ ArmStats DescribeArm(const std::string& arm, const ArmRecords& records,
       a.ci_low = d.ci.low;
       a.ci_high = d.ci.high;
     }
-    const BootstrapInterval iqm = StratifiedBootstrapCi(
-        ScoreMatrix::SingleTask(values), AggregateIqm, DeriveSeed(o.seed, NameHash(arm), kIqmStream),
-        {.resamples = o.resamples, .level = o.level});
+    const BootstrapInterval iqm =
+        StratifiedBootstrapCi(ScoreMatrix::SingleTask(values), AggregateIqm,
+                              DeriveSeed(o.seed, NameHash(arm), kIqmStream),
+                              {.resamples = o.resamples, .level = o.level});
     a.iqm = iqm.estimate;
     a.iqm_ci_low = iqm.ci.low;
     a.iqm_ci_high = iqm.ci.high;
@@ -279,10 +281,10 @@ ArmComparison Compare(const ArmStats& a, const ArmStats& b, std::size_t family,
     c.notes.push_back("probability of improvement: an arm has no trials");
     return c;
   }
-  const BootstrapInterval poi = ProbabilityOfImprovementCi(
-      ScoreMatrix::SingleTask(xa), ScoreMatrix::SingleTask(xb),
-      DeriveSeed(o.seed, NameHash(a.arm + '\n' + b.arm), kPoiStream),
-      {.resamples = o.resamples, .level = o.level});
+  const BootstrapInterval poi =
+      ProbabilityOfImprovementCi(ScoreMatrix::SingleTask(xa), ScoreMatrix::SingleTask(xb),
+                                 DeriveSeed(o.seed, NameHash(a.arm + '\n' + b.arm), kPoiStream),
+                                 {.resamples = o.resamples, .level = o.level});
   c.poi = poi.estimate;
   c.poi_ci_low = poi.ci.low;
   c.poi_ci_high = poi.ci.high;

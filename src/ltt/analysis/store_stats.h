@@ -27,13 +27,12 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ltt/store/records.h"
 
@@ -53,7 +52,7 @@ std::string StatsMetricName(StatsMetric metric);
 struct StatsOptions {
   std::string store;  // the store's path: shown in the output and prefixed to data errors
   std::string metric = "average_score";
-  std::string baseline;  // a student-trial arm; empty reports no improvements
+  std::string baseline;    // a student-trial arm; empty reports no improvements
   std::uint64_t seed = 1;  // root of the bootstrap streams (each arm and pair derives its own)
   int resamples = 2000;    // bootstrap replicates, >= 1
   double level = 0.95;     // coverage of every interval
@@ -63,12 +62,12 @@ struct StatsOptions {
 // One student-trial arm. Failed trials count in `failed` and nowhere else.
 struct ArmStats {
   std::string arm, panel, student, teacher;
-  int n = 0;       // trials that did not fail
+  int n = 0;  // trials that did not fail
   int failed = 0;
-  std::vector<std::pair<int, double>> values;  // (trial index, metric), by trial index
+  std::vector<std::pair<int, double>> values;           // (trial index, metric), by trial index
   std::optional<double> mean, sd, cv, ci_low, ci_high;  // of the metric; sd on needs n >= 2
   std::optional<double> iqm, iqm_ci_low, iqm_ci_high;   // stratified bootstrap, one task
-  std::optional<double> auc_mean;  // null unless every trial has a curve
+  std::optional<double> auc_mean;                       // null unless every trial has a curve
   std::optional<double> advice_used_mean;
   std::optional<double> budget_finish_episode_mean;  // over the trials where it is not null
   int budget_finished = 0, budget_unfinished = 0;    // trials with it set / null
@@ -82,15 +81,14 @@ struct ArmComparison {
   std::optional<double> paired_t, paired_df, paired_p, p_adjusted;  // p two-sided
   bool significant = false;  // p_adjusted < alpha (Bonferroni over the panel's k(k-1)/2 pairs)
   // Welch on all trials of each arm; p_greater tests "first is larger"
-  std::optional<double> welch_difference, welch_t, welch_df, welch_p, welch_p_greater,
-      welch_p_less;
+  std::optional<double> welch_difference, welch_t, welch_df, welch_p, welch_p_greater, welch_p_less;
   std::optional<double> poi, poi_ci_low, poi_ci_high;  // P(first > second), bootstrap interval
-  std::vector<std::string> notes;  // why a value above is null
+  std::vector<std::string> notes;                      // why a value above is null
 };
 
 struct PanelStats {
   std::string panel;
-  std::vector<std::string> arms;  // sorted
+  std::vector<std::string> arms;           // sorted
   std::vector<ArmComparison> comparisons;  // (0,1), (0,2), ..., (k-2,k-1)
 };
 
@@ -110,7 +108,7 @@ struct ActingInstance {
 struct ActingGroup {
   std::string group;
   int failed = 0;
-  std::vector<ActingInstance> instances;  // by index
+  std::vector<ActingInstance> instances;             // by index
   std::optional<double> mean, sd, cv, td_error_pct;  // means over the instances that have one
 };
 
@@ -127,12 +125,12 @@ struct StoreStats {
   int resamples = 0;
   double level = 0.95, alpha = 0.05;
   int records = 0;
-  int ignored_records = 0;  // records of a kind this report does not know
-  std::vector<ArmStats> arms;  // by arm name
-  std::vector<PanelStats> panels;  // by panel name
+  int ignored_records = 0;                // records of a kind this report does not know
+  std::vector<ArmStats> arms;             // by arm name
+  std::vector<PanelStats> panels;         // by panel name
   std::vector<Improvement> improvements;  // by arm name; empty without a baseline
-  std::vector<ActingGroup> acting;  // by group name
-  std::vector<TeacherStats> teachers;  // by arm name
+  std::vector<ActingGroup> acting;        // by group name
+  std::vector<TeacherStats> teachers;     // by arm name
 };
 
 // Throws ltt::Error for bad options (unknown metric, resamples < 1, level or alpha outside

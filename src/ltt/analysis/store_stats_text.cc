@@ -1,8 +1,8 @@
 #include "ltt/analysis/store_stats_text.h"
 
-#include <optional>
-
 #include <fmt/core.h>
+
+#include <optional>
 
 #include "ltt/analysis/text_table.h"
 
@@ -32,8 +32,9 @@ std::string ArmsSection(const StoreStats& s) {
   for (const ArmStats& a : s.arms) {
     t.AddRow({a.arm, a.panel, std::to_string(a.n), std::to_string(a.failed), Fixed(a.mean),
               Fixed(a.sd), Fixed(a.cv, 3), Interval(a.ci_low, a.ci_high), Fixed(a.iqm),
-              Interval(a.iqm_ci_low, a.iqm_ci_high), Fixed(a.auc_mean), Fixed(a.advice_used_mean, 1),
-              Fixed(a.budget_finish_episode_mean, 1), std::to_string(a.budget_unfinished)});
+              Interval(a.iqm_ci_low, a.iqm_ci_high), Fixed(a.auc_mean),
+              Fixed(a.advice_used_mean, 1), Fixed(a.budget_finish_episode_mean, 1),
+              std::to_string(a.budget_unfinished)});
   }
   return fmt::format("student arms (metric {})\n", s.metric) + t.Render();
 }
@@ -43,8 +44,8 @@ std::string PanelSection(const StoreStats& s, const PanelStats& p) {
   std::string out = fmt::format("\npanel {}: {} arm{}, {} comparisons", p.panel, k,
                                 k == 1 ? "" : "s", p.comparisons.size());
   if (p.comparisons.empty()) return out + "\n";
-  out += fmt::format(" (paired by trial index, Bonferroni x{}, alpha {:g})\n",
-                     p.comparisons.size(), s.alpha);
+  out += fmt::format(" (paired by trial index, Bonferroni x{}, alpha {:g})\n", p.comparisons.size(),
+                     s.alpha);
   TextTable t({"first", "second", "pairs", "diff", "t", "p", "p adj", "sig", "welch diff",
                "welch p", "welch p >", "P(first>second)", Percent(s.level) + " CI"},
               2);
@@ -69,9 +70,10 @@ std::string ImprovementSection(const StoreStats& s) {
     t.AddRow({i.arm, std::to_string(i.n_pairs), Fixed(i.mean_difference), Fixed(i.sd),
               Interval(i.ci_low, i.ci_high)});
   }
-  return fmt::format("\nimprovement over baseline {} (panel {}; arm minus baseline, paired by "
-                     "trial index)\n",
-                     s.baseline, s.improvements.front().panel) +
+  return fmt::format(
+             "\nimprovement over baseline {} (panel {}; arm minus baseline, paired by "
+             "trial index)\n",
+             s.baseline, s.improvements.front().panel) +
          t.Render();
 }
 
@@ -103,17 +105,19 @@ std::string TeacherSection(const StoreStats& s) {
 }  // namespace
 
 std::string FormatStoreStats(const StoreStats& s) {
-  std::string out = fmt::format("store  {}  ({} records; {} intervals, IQM and P(first>second) "
-                                "from {} bootstrap resamples, seed {})\n\n",
-                                s.store, s.records, Percent(s.level), s.resamples, s.seed);
+  std::string out = fmt::format(
+      "store  {}  ({} records; {} intervals, IQM and P(first>second) "
+      "from {} bootstrap resamples, seed {})\n\n",
+      s.store, s.records, Percent(s.level), s.resamples, s.seed);
   if (!s.arms.empty()) out += ArmsSection(s);
   for (const PanelStats& p : s.panels) out += PanelSection(s, p);
   out += ImprovementSection(s);
   out += ActingSection(s);
   out += TeacherSection(s);
   if (s.ignored_records > 0) {
-    out += fmt::format("\nnote: {} records of no known kind (trial, acting, teacher) were ignored\n",
-                       s.ignored_records);
+    out +=
+        fmt::format("\nnote: {} records of no known kind (trial, acting, teacher) were ignored\n",
+                    s.ignored_records);
   }
   return out;
 }

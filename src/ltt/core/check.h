@@ -21,16 +21,16 @@ template <typename A, typename B>
 
 }  // namespace ltt::detail
 
-#define LTT_CHECK(cond)                                                \
-  do {                                                                 \
-    if (!(cond)) ::ltt::detail::FailCheck(__FILE__, __LINE__, #cond);  \
+#define LTT_CHECK(cond)                                               \
+  do {                                                                \
+    if (!(cond)) ::ltt::detail::FailCheck(__FILE__, __LINE__, #cond); \
   } while (false)
 
-#define LTT_CHECK_OP(op, a, b)                                                          \
-  do {                                                                                  \
-    const auto& ltt_a_ = (a);                                                           \
-    const auto& ltt_b_ = (b);                                                           \
-    if (!(ltt_a_ op ltt_b_))                                                            \
+#define LTT_CHECK_OP(op, a, b)                                                           \
+  do {                                                                                   \
+    const auto& ltt_a_ = (a);                                                            \
+    const auto& ltt_b_ = (b);                                                            \
+    if (!(ltt_a_ op ltt_b_))                                                             \
       ::ltt::detail::FailCompare(__FILE__, __LINE__, #a " " #op " " #b, ltt_a_, ltt_b_); \
   } while (false)
 

@@ -69,9 +69,7 @@ class Rng {
   bool Bernoulli(double p) { return Uniform() < p; }
 
  private:
-  static constexpr std::uint64_t Rotl(std::uint64_t x, int k) {
-    return (x << k) | (x >> (64 - k));
-  }
+  static constexpr std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint32_t Next32() { return static_cast<std::uint32_t>(Next() >> 32); }
 
   std::uint64_t state_[4];

@@ -62,14 +62,16 @@ std::vector<EngineTrajectory> ReadEngineTrajectories(const std::string& path) {
         step.ghosts[static_cast<std::size_t>(k++)] = ParseCommand(path, line_no, one);
       }
       if (k != kNumGhosts) Fail(path, line_no, "expected four ghost commands separated by ';'");
-      if (over != "0" && over != "1") Fail(path, line_no, "game-over flag '" + over + "': expected 0 or 1");
+      if (over != "0" && over != "1")
+        Fail(path, line_no, "game-over flag '" + over + "': expected 0 or 1");
       step.expected_game_over = over == "1";
       open->steps.push_back(std::move(step));
     } else if (keyword == "END") {
       if (!open) Fail(path, line_no, "END without TRAJECTORY");
       open = nullptr;
     } else {
-      Fail(path, line_no, "unknown line '" + keyword + "' (expected TRAJECTORY, START, STEP or END)");
+      Fail(path, line_no,
+           "unknown line '" + keyword + "' (expected TRAJECTORY, START, STEP or END)");
     }
   }
   if (open) Fail(path, line_no, "trajectory '" + open->title + "' has no END");
@@ -87,8 +89,8 @@ EngineReplayResult ReplayEngine(const Game& game, const std::vector<EngineTrajec
       game.Step(state, step.pacman, step.ghosts, unused_rng);
       const std::string actual = FormatState(game.maze(), state);
       if (actual != step.expected_state || state.game_over != step.expected_game_over) {
-        result.mismatch = ReplayMismatch{run.title,       index, step.line, step.expected_state,
-                                         actual,          step.expected_game_over,
+        result.mismatch = ReplayMismatch{run.title,           index,  step.line,
+                                         step.expected_state, actual, step.expected_game_over,
                                          state.game_over};
         return result;
       }

@@ -6,8 +6,7 @@
 
 namespace ltt {
 
-Game::Game(std::shared_ptr<const Maze> maze, Rules rules)
-    : maze_(std::move(maze)), rules_(rules) {
+Game::Game(std::shared_ptr<const Maze> maze, Rules rules) : maze_(std::move(maze)), rules_(rules) {
   LTT_CHECK(maze_ != nullptr);
   rules_.Validate();
   LTT_CHECK_LE(maze_->num_pills(), 256);
@@ -24,7 +23,8 @@ GameState Game::NewGame() const {
     GhostState& ghost = s.ghosts[static_cast<std::size_t>(g)];
     ghost.node = static_cast<std::int16_t>(maze_->lair());
     ghost.edible_time = 0;
-    ghost.lair_time = static_cast<std::int16_t>(rules_.initial_lair_times[static_cast<std::size_t>(g)]);
+    ghost.lair_time =
+        static_cast<std::int16_t>(rules_.initial_lair_times[static_cast<std::size_t>(g)]);
     ghost.last_move = Move::kNeutral;
   }
   return s;
@@ -45,7 +45,8 @@ void Game::ResetAfterCapture(GameState& state) const {
     GhostState& ghost = state.ghosts[static_cast<std::size_t>(g)];
     ghost.node = static_cast<std::int16_t>(maze_->lair());
     ghost.edible_time = 0;
-    ghost.lair_time = static_cast<std::int16_t>(rules_.initial_lair_times[static_cast<std::size_t>(g)]);
+    ghost.lair_time =
+        static_cast<std::int16_t>(rules_.initial_lair_times[static_cast<std::size_t>(g)]);
     ghost.last_move = Move::kNeutral;
   }
 }
@@ -162,8 +163,8 @@ StepEvents Game::Step(GameState& s, Move pacman, const GhostCommands& commands,
   const int power_left = s.power_pills_left();
   const bool cleared = pills_left == 0 && power_left == 0;
   if (cleared || s.level_time >= rules_.level_limit) {
-    const double left_value = static_cast<double>(rules_.pill_score * pills_left +
-                                                  rules_.power_pill_score * power_left);
+    const double left_value =
+        static_cast<double>(rules_.pill_score * pills_left + rules_.power_pill_score * power_left);
     s.score += static_cast<int>(std::floor(rules_.level_end_bonus * left_value));
     s.game_over = true;
     ev.level_cleared = cleared;

@@ -19,8 +19,7 @@ class Game {
   GameState NewGame() const;
   // Advances `state` by one step. `game_rng` serves only the ghosts' last-resort random
   // move (§4 step 4c). A state that is already over is left unchanged.
-  StepEvents Step(GameState& state, Move pacman, const GhostCommands& ghosts,
-                  Rng& game_rng) const;
+  StepEvents Step(GameState& state, Move pacman, const GhostCommands& ghosts, Rng& game_rng) const;
 
   // The moves Pac-Man may choose from: legal(Pac-Man's node), reversal included.
   const MoveList& LegalMoves(const GameState& state) const {

@@ -45,20 +45,20 @@ struct GhostState {
 };
 
 struct GameState {
-  int maze_index = 0;       // always 0 (maze A); kept for the state string
-  int total_time = 0;       // steps done
+  int maze_index = 0;  // always 0 (maze A); kept for the state string
+  int total_time = 0;  // steps done
   int score = 0;
-  int level_time = 0;       // equals total_time: one level per game
+  int level_time = 0;  // equals total_time: one level per game
   int level_count = 0;
   int pacman_node = 0;
   Move pacman_last_move = Move::kLeft;
   int lives = 1;
   bool extra_life_received = false;
   std::array<GhostState, kNumGhosts> ghosts{};
-  PillSet pills;                  // by pill index
-  std::uint8_t power_pills = 0;   // bit k = power pill k present
-  int last_reversal_time = -1;    // random global reversals never happen
-  int ghost_eat_multiplier = 1;   // stays 1 unless Rules::ghost_score_doubles
+  PillSet pills;                 // by pill index
+  std::uint8_t power_pills = 0;  // bit k = power pill k present
+  int last_reversal_time = -1;   // random global reversals never happen
+  int ghost_eat_multiplier = 1;  // stays 1 unless Rules::ghost_score_doubles
   bool game_over = false;
 
   bool power_pill_present(int k) const { return (power_pills >> k) & 1u; }
@@ -69,11 +69,11 @@ struct GameState {
 
 // What one step did (the reward a learner sees is `reward`).
 struct StepEvents {
-  int reward = 0;           // score after the step minus score before it
+  int reward = 0;  // score after the step minus score before it
   bool pill_eaten = false;
   bool power_pill_eaten = false;
   int ghosts_eaten = 0;
-  bool caught = false;      // a non-edible ghost reached Pac-Man
+  bool caught = false;  // a non-edible ghost reached Pac-Man
   bool level_cleared = false;
   bool time_limit = false;  // the level ended on the step limit
   bool game_over = false;

@@ -66,7 +66,8 @@ void Maze::BuildJunctionTable() {
   // corridor from every junction in every legal direction
   std::vector<CorridorEntry> corridors(count * 4);
   for (std::size_t j = 0; j < count; ++j)
-    for (Move m : legal(junctions_[j])) corridors[j * 4 + Idx(Index(m))] = WalkCorridor(*this, junctions_[j], m);
+    for (Move m : legal(junctions_[j]))
+      corridors[j * 4 + Idx(Index(m))] = WalkCorridor(*this, junctions_[j], m);
 
   using Item = std::pair<int, int>;  // (distance, state = junction id * 4 + entering move)
   std::vector<int> best(count * 4);

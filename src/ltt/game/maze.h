@@ -48,11 +48,11 @@ class MoveList {
 
 // One corridor entry of a node (distances-and-ghosts §3, "Corridor entries").
 struct CorridorEntry {
-  int junction = kNoNode;         // the junction the walk ends on
+  int junction = kNoNode;  // the junction the walk ends on
   Move first_move = Move::kNeutral;
   Move entering_move = Move::kNeutral;  // the move that stepped onto the junction
-  std::vector<int> path;          // nodes stepped on after the start, junction included
-  std::vector<int> back_path;     // path without the junction, reversed, then the start
+  std::vector<int> path;                // nodes stepped on after the start, junction included
+  std::vector<int> back_path;           // path without the junction, reversed, then the start
 };
 
 class Maze {
@@ -94,7 +94,8 @@ class Maze {
   const MoveList& legal(int n) const { return legal_[Idx(n)]; }
   // legal(n, last): legal(n) without opposite(last); all of legal(n) when last is NEUTRAL.
   const MoveList& legal(int n, Move last) const {
-    return legal_no_reverse_[Idx(n) * 5 + static_cast<std::size_t>(IsDirection(last) ? Index(last) : 4)];
+    return legal_no_reverse_[Idx(n) * 5 +
+                             static_cast<std::size_t>(IsDirection(last) ? Index(last) : 4)];
   }
   // First direction (in order) whose neighbour is b, or NEUTRAL when b is not adjacent.
   Move MoveTo(int a, int b) const;

@@ -206,6 +206,18 @@ class MazeBuilder {
         Fail(source, line, col, "corridor cell not reachable from the Pac-Man start");
       }
     }
+    // the junction tables take time and memory in the square of the junction count (maze A
+    // has 38): bound it, so no maze file takes minutes or gigabytes to load
+    int junctions = 0;
+    for (int n = 0; n < n_nodes; ++n) {
+      int exits = 0;
+      for (Move d : kDirections) exits += m.neighbour(n, d) != kNoNode;
+      junctions += exits > 2;
+    }
+    if (junctions > 500)
+      Fail(source, first_line, 1,
+           std::to_string(junctions) +
+               " junctions (cells with three or four neighbours), at most 500");
     // the engine's move rules assume no dead ends are entered backwards; a corridor cell
     // with no neighbour at all cannot exist after the reachability check (n_nodes > 1)
 

@@ -3,9 +3,9 @@
 namespace ltt {
 namespace {
 
-constexpr std::array<std::string_view, 12> kNames = {
-    "UP", "RIGHT", "DOWN", "LEFT", "NEUTRAL", "PAUSE", "RESUME",
-    "ADUP", "ADRIGHT", "ADDOWN", "ADLEFT", "NOAD"};
+constexpr std::array<std::string_view, 12> kNames = {"UP",      "RIGHT",  "DOWN",   "LEFT",
+                                                     "NEUTRAL", "PAUSE",  "RESUME", "ADUP",
+                                                     "ADRIGHT", "ADDOWN", "ADLEFT", "NOAD"};
 
 }  // namespace
 

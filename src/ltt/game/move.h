@@ -38,11 +38,16 @@ constexpr Move MoveFromIndex(int i) { return static_cast<Move>(i); }
 // UP<->DOWN, LEFT<->RIGHT; every other value is its own opposite.
 constexpr Move Opposite(Move m) {
   switch (m) {
-    case Move::kUp: return Move::kDown;
-    case Move::kRight: return Move::kLeft;
-    case Move::kDown: return Move::kUp;
-    case Move::kLeft: return Move::kRight;
-    default: return m;
+    case Move::kUp:
+      return Move::kDown;
+    case Move::kRight:
+      return Move::kLeft;
+    case Move::kDown:
+      return Move::kUp;
+    case Move::kLeft:
+      return Move::kRight;
+    default:
+      return m;
   }
 }
 

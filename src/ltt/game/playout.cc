@@ -16,8 +16,8 @@ GameOutcome PlayGame(const Game& game, const GhostController& ghosts, PacmanCont
   out.score = state.score;
   out.length = state.total_time;
   out.end = ev.caught && !ev.level_cleared ? GameEnd::kCaught
-            : ev.level_cleared              ? GameEnd::kCleared
-                                            : GameEnd::kTimeLimit;
+            : ev.level_cleared             ? GameEnd::kCleared
+                                           : GameEnd::kTimeLimit;
   return out;
 }
 

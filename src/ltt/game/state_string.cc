@@ -12,9 +12,9 @@ constexpr int kFieldCount = 28;
 constexpr const char* kGhostNames[kNumGhosts] = {"BLINKY", "PINKY", "INKY", "SUE"};
 
 std::string FieldName(int i) {
-  static const char* const kHead[] = {"maze index",  "total time",    "score",
-                                      "level time",  "level count",   "Pac-Man node",
-                                      "Pac-Man last move", "lives left", "extra-life flag"};
+  static const char* const kHead[] = {"maze index",        "total time",  "score",
+                                      "level time",        "level count", "Pac-Man node",
+                                      "Pac-Man last move", "lives left",  "extra-life flag"};
   if (i < 9) return kHead[i];
   if (i < 25) {
     static const char* const kGhostFields[] = {"node", "edible time", "lair time", "last move"};
@@ -26,8 +26,8 @@ std::string FieldName(int i) {
 }
 
 [[noreturn]] void Bad(int field, std::string_view value, const std::string& expected) {
-  throw Error("state string field " + std::to_string(field + 1) + " (" + FieldName(field) +
-              "): '" + std::string(value) + "': expected " + expected);
+  throw Error("state string field " + std::to_string(field + 1) + " (" + FieldName(field) + "): '" +
+              std::string(value) + "': expected " + expected);
 }
 
 int ParseInt(int field, std::string_view v, int lo, int hi) {
@@ -88,8 +88,8 @@ GameState ParseState(const Maze& maze, std::string_view text) {
   std::size_t pos = 0;
   while (true) {
     const std::size_t comma = text.find(',', pos);
-    f.push_back(text.substr(pos, comma == std::string_view::npos ? std::string_view::npos
-                                                                 : comma - pos));
+    f.push_back(
+        text.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos));
     if (comma == std::string_view::npos) break;
     pos = comma + 1;
   }
@@ -116,9 +116,12 @@ GameState ParseState(const Maze& maze, std::string_view text) {
   for (int g = 0; g < kNumGhosts; ++g) {
     const int base = 9 + 4 * g;
     GhostState& ghost = s.ghosts[static_cast<std::size_t>(g)];
-    ghost.node = static_cast<std::int16_t>(ParseInt(base, f[static_cast<std::size_t>(base)], 0, max_node));
-    ghost.edible_time = static_cast<std::int16_t>(ParseInt(base + 1, f[static_cast<std::size_t>(base + 1)], 0, 29999));
-    ghost.lair_time = static_cast<std::int16_t>(ParseInt(base + 2, f[static_cast<std::size_t>(base + 2)], 0, 29999));
+    ghost.node =
+        static_cast<std::int16_t>(ParseInt(base, f[static_cast<std::size_t>(base)], 0, max_node));
+    ghost.edible_time = static_cast<std::int16_t>(
+        ParseInt(base + 1, f[static_cast<std::size_t>(base + 1)], 0, 29999));
+    ghost.lair_time = static_cast<std::int16_t>(
+        ParseInt(base + 2, f[static_cast<std::size_t>(base + 2)], 0, 29999));
     ghost.last_move = ParseDirectionOrNeutral(base + 3, f[static_cast<std::size_t>(base + 3)]);
     if (ghost.lair_time > 0 && ghost.node != maze.lair())
       Bad(base, f[static_cast<std::size_t>(base)],
@@ -127,8 +130,8 @@ GameState ParseState(const Maze& maze, std::string_view text) {
   auto bits = [&](int field, int count) {
     const std::string_view v = f[static_cast<std::size_t>(field)];
     if (static_cast<int>(v.size()) != count)
-      Bad(field, v, std::to_string(count) + " characters of 0 or 1 (got " +
-                        std::to_string(v.size()) + ")");
+      Bad(field, v,
+          std::to_string(count) + " characters of 0 or 1 (got " + std::to_string(v.size()) + ")");
     for (char c : v)
       if (c != '0' && c != '1') Bad(field, v, "only the characters 0 and 1");
     return v;
@@ -138,7 +141,8 @@ GameState ParseState(const Maze& maze, std::string_view text) {
     if (pills[static_cast<std::size_t>(k)] == '1') s.pills.set(k);
   const std::string_view power = bits(26, maze.num_power_pills());
   for (int k = 0; k < maze.num_power_pills(); ++k)
-    if (power[static_cast<std::size_t>(k)] == '1') s.power_pills = static_cast<std::uint8_t>(s.power_pills | (1u << k));
+    if (power[static_cast<std::size_t>(k)] == '1')
+      s.power_pills = static_cast<std::uint8_t>(s.power_pills | (1u << k));
   s.last_reversal_time = ParseInt(27, f[27], -1, 1 << 30);
   return s;
 }

@@ -46,7 +46,8 @@ void Learner::Evaluate(const Observation& obs, Rng& rng) {
   best_ = 0;
   for (int i = 0; i < n; ++i) {
     q_values_[static_cast<std::size_t>(i)] = q_.Value(obs.features(i));
-    if (q_values_[static_cast<std::size_t>(i)] > q_values_[static_cast<std::size_t>(best_)]) best_ = i;
+    if (q_values_[static_cast<std::size_t>(i)] > q_values_[static_cast<std::size_t>(best_)])
+      best_ = i;
   }
   chosen_ = best_;
   // exploration draws a number only while training

@@ -21,11 +21,11 @@ namespace ltt {
 
 // Hyper-parameters of every learner; each algorithm reads the ones it uses.
 struct LearnerParams {
-  double alpha = 0.001;     // step size of the values
-  double epsilon = 0.05;    // exploration probability while training
-  double gamma = 0.999;     // discount (Sarsa, Q); unused by R-learning
-  double lambda = 0.9;      // trace decay (0.9 for Sarsa, 0.7 for Q in the reference)
-  double beta = 0.0001;     // step size of the average reward (R-learning)
+  double alpha = 0.001;            // step size of the values
+  double epsilon = 0.05;           // exploration probability while training
+  double gamma = 0.999;            // discount (Sarsa, Q); unused by R-learning
+  double lambda = 0.9;             // trace decay (0.9 for Sarsa, 0.7 for Q in the reference)
+  double beta = 0.0001;            // step size of the average reward (R-learning)
   bool rho_on_greedy_only = true;  // R-learning adapts rho only after greedy actions
 
   // Defaults of the reference code for "sarsa", "q" or "r".

@@ -58,6 +58,11 @@ Policy ParsePlain(const std::vector<std::string>& lines, const std::string& sour
     const std::string t = Trim(lines[i]);
     if (t.empty()) continue;
     last_line = static_cast<int>(i) + 1;
+    char* end = nullptr;
+    if (values.empty() && (std::strtod(t.c_str(), &end), end == t.c_str()))  // not even a number
+      Fail(source, last_line,
+           "not a policy file (expected 'ltt-policy 1', or the plain format: the bias, then one "
+           "weight per line)");
     values.push_back(ParseNumber(source, last_line, "weight", t));
   }
   if (values.empty()) Fail(source, 1, "empty policy file");
@@ -146,7 +151,8 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
       p.rho = ParseNumber(source, line, "rho", value);
     } else if (key == "episodes") {
       const double v = ParseNumber(source, line, "episodes", value);
-      if (v < 0 || v != std::floor(v)) Fail(source, line, "episodes '" + value + "': expected a whole number >= 0");
+      if (v < 0 || v > 1e15 || v != std::floor(v))
+        Fail(source, line, "episodes '" + value + "': expected a whole number in 0..10^15");
       p.episodes = static_cast<long>(v);
     } else if (key == "seed") {
       char* end = nullptr;

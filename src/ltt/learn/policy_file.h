@@ -24,7 +24,7 @@
 namespace ltt {
 
 struct Policy {
-  std::string features;            // feature set name
+  std::string features;  // feature set name
   std::string algorithm = "unknown";
   LearnerParams params;
   double rho = 0.0;
@@ -33,7 +33,7 @@ struct Policy {
   std::string command;
   double bias = 0.0;
   std::vector<double> weights;
-  bool plain_format = false;       // read from a reference plain file
+  bool plain_format = false;  // read from a reference plain file
 
   // Fills a learner's value function (and rho) with these weights.
   void ApplyTo(Learner& learner) const;
@@ -42,7 +42,8 @@ struct Policy {
 
 // Reads either format. `expected_features`, when given, must match (for plain files the
 // set is inferred from the weight count: 7 custom, 16 depth). Errors name file and line.
-Policy ReadPolicy(const std::string& path, const std::optional<std::string>& expected_features = {});
+Policy ReadPolicy(const std::string& path,
+                  const std::optional<std::string>& expected_features = {});
 Policy ParsePolicy(const std::string& text, const std::string& source,
                    const std::optional<std::string>& expected_features = {});
 std::string FormatPolicy(const Policy& policy);

@@ -3,7 +3,8 @@
 //   delta = r - rho + max_a' Q(s', a') - Q(s, a)        (bootstrap 0 at game over)
 //   w    += alpha * delta * e                           (e = f(s, a) when lambda = 0)
 //   rho  += beta * (r - rho + max_a' Q(s', a') - max_a Q(s, a))   after greedy actions
-// rho persists across episodes and is not adapted on the transition into game over. Defaults: alpha 0.001, epsilon 0.05, lambda 0, beta 0.0001.
+// rho persists across episodes and is not adapted on the transition into game over. Defaults: alpha
+// 0.001, epsilon 0.05, lambda 0, beta 0.0001.
 #pragma once
 
 #include "ltt/learn/learner.h"

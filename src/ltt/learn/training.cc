@@ -26,7 +26,8 @@ EvaluationPoint EvaluateAt(Environment& env, Agent& agent, const TrainingProtoco
   std::vector<double> scores;
   scores.reserve(static_cast<std::size_t>(protocol.eval_games));
   for (int g = 0; g < protocol.eval_games; ++g)
-    scores.push_back(RunEpisode(env, agent, /*test=*/true, seeds.EvaluationGame(point, g), rng).score);
+    scores.push_back(
+        RunEpisode(env, agent, /*test=*/true, seeds.EvaluationGame(point, g), rng).score);
   const Summary s = Summarize(scores);
   return {episodes_done, s.mean, s.sd};
 }
@@ -41,7 +42,8 @@ TrainingResult Train(Environment& env, Agent& agent, const TrainingProtocol& pro
   int point = 0;
   if (curve) result.curve.push_back(EvaluateAt(env, agent, protocol, seeds, point++, 0, rng));
   for (int e = 0; e < protocol.episodes; ++e) {
-    result.training.push_back(RunEpisode(env, agent, /*test=*/false, seeds.TrainingEpisode(e), rng));
+    result.training.push_back(
+        RunEpisode(env, agent, /*test=*/false, seeds.TrainingEpisode(e), rng));
     if (curve && (e + 1) % protocol.eval_every == 0)
       result.curve.push_back(EvaluateAt(env, agent, protocol, seeds, point++, e + 1, rng));
     if (progress) progress(e + 1);

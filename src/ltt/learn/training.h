@@ -20,9 +20,12 @@ struct EpisodeResult {
 // streams, so adding evaluations never changes the training games.
 struct RunSeeds {
   std::uint64_t root = 0;
-  std::uint64_t TrainingEpisode(int e) const { return DeriveSeed(root, static_cast<std::uint64_t>(e), 11); }
+  std::uint64_t TrainingEpisode(int e) const {
+    return DeriveSeed(root, static_cast<std::uint64_t>(e), 11);
+  }
   std::uint64_t EvaluationGame(int point, int game) const {
-    return DeriveSeed(DeriveSeed(root, static_cast<std::uint64_t>(point), 12), static_cast<std::uint64_t>(game));
+    return DeriveSeed(DeriveSeed(root, static_cast<std::uint64_t>(point), 12),
+                      static_cast<std::uint64_t>(game));
   }
   std::uint64_t Exploration() const { return DeriveSeed(root, 0, 13); }
 };
@@ -31,14 +34,14 @@ EpisodeResult RunEpisode(Environment& env, Agent& agent, bool test, std::uint64_
                          Rng& rng);
 
 struct EvaluationPoint {
-  int episodes = 0;        // training episodes done before this evaluation
+  int episodes = 0;  // training episodes done before this evaluation
   double mean_score = 0.0;
   double sd_score = 0.0;
 };
 
 struct TrainingProtocol {
   int episodes = 1000;
-  int eval_every = 10;   // 0: no curve
+  int eval_every = 10;  // 0: no curve
   int eval_games = 30;
 };
 

@@ -33,7 +33,8 @@ std::vector<double> Weights(const std::string& path, int line, const std::string
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(cell.c_str(), &end);
-    if (cell.empty() || *end != '\0' || errno == ERANGE) Fail(path, line, "weight '" + cell + "' is not a number");
+    if (cell.empty() || *end != '\0' || errno == ERANGE)
+      Fail(path, line, "weight '" + cell + "' is not a number");
     out.push_back(v);
   }
   return out;
@@ -95,16 +96,23 @@ LearnerTrajectory ReadLearnerTrajectory(const std::string& path) {
         const auto eq = kv.find('=');
         if (eq == std::string::npos) Fail(path, line_no, "'" + kv + "': expected key=value");
         const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-        if (k == "choice") s.choice = MoveOrFail(path, line_no, v), have_choice = true;
-        else if (k == "taken") s.taken = MoveOrFail(path, line_no, v), have_taken = true;
-        else if (k == "override") s.override_flag = v == "1";
-        else if (k == "score") s.score = std::atoi(v.c_str()), have_score = true;
-        else if (k == "pac") s.pacman = std::atoi(v.c_str()), have_pac = true;
-        else if (k == "w") s.weights = Weights(path, line_no, v);
+        if (k == "choice")
+          s.choice = MoveOrFail(path, line_no, v), have_choice = true;
+        else if (k == "taken")
+          s.taken = MoveOrFail(path, line_no, v), have_taken = true;
+        else if (k == "override")
+          s.override_flag = v == "1";
+        else if (k == "score")
+          s.score = std::atoi(v.c_str()), have_score = true;
+        else if (k == "pac")
+          s.pacman = std::atoi(v.c_str()), have_pac = true;
+        else if (k == "w")
+          s.weights = Weights(path, line_no, v);
         else if (k == "ghosts") {
           std::istringstream g(v);
           std::size_t i = 0;
-          for (std::string one; std::getline(g, one, ';') && i < kNumGhosts;) s.ghosts[i++] = MoveOrFail(path, line_no, one);
+          for (std::string one; std::getline(g, one, ';') && i < kNumGhosts;)
+            s.ghosts[i++] = MoveOrFail(path, line_no, one);
           if (i != kNumGhosts) Fail(path, line_no, "expected four ghost commands");
         } else {
           Fail(path, line_no, "unknown field '" + k + "'");
@@ -124,7 +132,8 @@ LearnerTrajectory ReadLearnerTrajectory(const std::string& path) {
     }
   }
   if (open) Fail(path, line_no, "episode without END");
-  if (t.algorithm.empty() || t.features.empty()) Fail(path, 1, "missing '# alg=... features=...' header");
+  if (t.algorithm.empty() || t.features.empty())
+    Fail(path, 1, "missing '# alg=... features=...' header");
   return t;
 }
 
@@ -152,20 +161,24 @@ LearnerReplayResult ReplayLearner(const Game& game_ref, const LearnerTrajectory&
       const Observation& cur = learner->current();
       const Move choice = MoveFromIndex(cur.action(learner->chosen()));
       if (choice != step.choice)
-        mismatch(step.line, "choice " + std::string(MoveName(choice)) + ", recorded " + std::string(MoveName(step.choice)));
+        mismatch(step.line, "choice " + std::string(MoveName(choice)) + ", recorded " +
+                                std::string(MoveName(step.choice)));
       // the recording's override rule, applied to our own choice
       int executed = learner->chosen();
       const bool overridden = taken_so_far % 5 == 4 && cur.num_actions() > 1;
       if (overridden) executed = (executed + 1) % cur.num_actions();
       if (overridden != step.override_flag)
-        mismatch(step.line, std::string("override ") + (overridden ? "1" : "0") + ", recorded " + (step.override_flag ? "1" : "0"));
+        mismatch(step.line, std::string("override ") + (overridden ? "1" : "0") + ", recorded " +
+                                (step.override_flag ? "1" : "0"));
       const int recorded = cur.IndexOf(Index(step.taken));
       if (recorded < 0) {
-        mismatch(step.line, "recorded move " + std::string(MoveName(step.taken)) + " is not legal here");
+        mismatch(step.line,
+                 "recorded move " + std::string(MoveName(step.taken)) + " is not legal here");
         return result;
       }
       if (recorded != executed)
-        mismatch(step.line, "taken " + std::string(MoveName(MoveFromIndex(cur.action(executed)))) + ", recorded " + std::string(MoveName(step.taken)));
+        mismatch(step.line, "taken " + std::string(MoveName(MoveFromIndex(cur.action(executed)))) +
+                                ", recorded " + std::string(MoveName(step.taken)));
       // stay on the recorded path whatever we chose, so later steps remain comparable
       if (recorded != learner->chosen()) learner->Override(recorded);
       const StepEvents ev = env.StepWith(step.taken, step.ghosts);
@@ -185,16 +198,20 @@ LearnerReplayResult ReplayLearner(const Game& game_ref, const LearnerTrajectory&
       if (!step.weights.empty()) {
         ++result.weight_checks;
         const std::vector<double> w = learner->q().AllWeights();
-        if (w != step.weights) mismatch(step.line, "weights " + Join(w) + ", recorded " + Join(step.weights));
+        if (w != step.weights)
+          mismatch(step.line, "weights " + Join(w) + ", recorded " + Join(step.weights));
       }
     }
-    if (!env.terminal()) mismatch(episode.steps.empty() ? 0 : episode.steps.back().line, "episode did not end where the recording ends");
+    if (!env.terminal())
+      mismatch(episode.steps.empty() ? 0 : episode.steps.back().line,
+               "episode did not end where the recording ends");
   }
   if (!trajectory.final_weights.empty()) {
     ++result.weight_checks;
     const std::vector<double> w = learner->q().AllWeights();
     if (w != trajectory.final_weights)
-      mismatch(trajectory.final_line, "final weights " + Join(w) + ", recorded " + Join(trajectory.final_weights));
+      mismatch(trajectory.final_line,
+               "final weights " + Join(w) + ", recorded " + Join(trajectory.final_weights));
   }
   return result;
 }

@@ -22,9 +22,13 @@ int PacmanEnvironment::ViewIndex(const std::string& name) const {
   return -1;
 }
 
-int PacmanEnvironment::ViewSize(int view) const { return views_[static_cast<std::size_t>(view)]->size(); }
+int PacmanEnvironment::ViewSize(int view) const {
+  return views_[static_cast<std::size_t>(view)]->size();
+}
 
-void PacmanEnvironment::Reset(std::uint64_t episode_seed) { ResetTo(game_->NewGame(), episode_seed); }
+void PacmanEnvironment::Reset(std::uint64_t episode_seed) {
+  ResetTo(game_->NewGame(), episode_seed);
+}
 
 void PacmanEnvironment::ResetTo(const GameState& state, std::uint64_t episode_seed) {
   state_ = state;

@@ -27,27 +27,34 @@ TeachingTrialResult RunPacmanTrial(const PacmanTrialConfig& c, std::uint64_t see
   const TeacherSpec spec = ParseTeacherSpec(c.teacher);
   const bool advising = spec.name != "none";
   if (advising && !c.acting) throw Error("teacher '" + c.teacher + "' needs an acting policy");
-  if (c.setup.budget < 0) throw Error("budget " + std::to_string(c.setup.budget) + ": expected >= 0");
+  if (c.setup.budget < 0)
+    throw Error("budget " + std::to_string(c.setup.budget) + ": expected >= 0");
   auto game = std::make_shared<const Game>(Maze::A(), c.rules);
-  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), Views(c.student.features, advising ? c.acting : nullptr));
+  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(),
+                        Views(c.student.features, advising ? c.acting : nullptr));
   auto learner = MakeLearner(c.student.algorithm, env.ViewSize(0), c.student.params);
   const RunSeeds seeds{seed};
-  if (!advising) return RunTeachingTrial(env, *learner, 0, nullptr, nullptr, c.setup, seeds, progress);
+  if (!advising)
+    return RunTeachingTrial(env, *learner, 0, nullptr, nullptr, c.setup, seeds, progress);
   ActingPolicy acting = MakeActing(*c.acting, env);
   acting.set_learning(c.update_acting);
   std::unique_ptr<Teacher> teacher = MakeTeacher(spec, c.learned);
   if (auto* learned = dynamic_cast<LearnedTeacher*>(teacher.get())) {
     if (learned->config().acting_features != env.ViewSize(acting.view()))
-      throw Error("teacher '" + c.teacher + "' was trained with " + std::to_string(learned->config().acting_features) +
-                  " acting features, the acting policy has " + std::to_string(env.ViewSize(acting.view())));
+      throw Error("teacher '" + c.teacher + "' was trained with " +
+                  std::to_string(learned->config().acting_features) +
+                  " acting features, the acting policy has " +
+                  std::to_string(env.ViewSize(acting.view())));
   }
   return RunTeachingTrial(env, *learner, 0, &acting, teacher.get(), c.setup, seeds, progress);
 }
 
-TeacherFile TrainPacmanTeacher(const PacmanTeacherTraining& c, std::uint64_t seed, const ProgressFn& progress) {
+TeacherFile TrainPacmanTeacher(const PacmanTeacherTraining& c, std::uint64_t seed,
+                               const ProgressFn& progress) {
   if (!c.acting) throw Error("training a teacher needs an acting policy");
   auto game = std::make_shared<const Game>(Maze::A(), c.rules);
-  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), Views(c.student.features, c.acting));
+  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(),
+                        Views(c.student.features, c.acting));
   ActingPolicy acting = MakeActing(*c.acting, env);
   LearnedTeacherConfig tc;
   tc.kind = ParseTeacherKind(c.kind);

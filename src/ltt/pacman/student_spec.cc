@@ -24,7 +24,8 @@ StudentSpec StudentSpec::Parse(const std::string& text) {
   if (s.algorithm != "sarsa" && s.algorithm != "q" && s.algorithm != "r")
     fail("algorithm '" + s.algorithm + "': expected sarsa, q or r");
   s.features = parts[1];
-  if (s.features != "depth" && s.features != "custom") fail("features '" + s.features + "': expected depth or custom");
+  if (s.features != "depth" && s.features != "custom")
+    fail("features '" + s.features + "': expected depth or custom");
   s.params = LearnerParams::Defaults(s.algorithm);
   for (std::size_t i = 2; i < parts.size(); ++i) {
     std::istringstream kvs(parts[i]);
@@ -37,12 +38,18 @@ StudentSpec StudentSpec::Parse(const std::string& text) {
       const double v = std::strtod(value.c_str(), &end);
       if (value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
         fail(key + "=" + value + ": expected a number");
-      if (key == "alpha") s.params.alpha = v;
-      else if (key == "epsilon") s.params.epsilon = v;
-      else if (key == "gamma") s.params.gamma = v;
-      else if (key == "lambda") s.params.lambda = v;
-      else if (key == "beta") s.params.beta = v;
-      else fail("unknown parameter '" + key + "' (expected alpha, epsilon, gamma, lambda or beta)");
+      if (key == "alpha")
+        s.params.alpha = v;
+      else if (key == "epsilon")
+        s.params.epsilon = v;
+      else if (key == "gamma")
+        s.params.gamma = v;
+      else if (key == "lambda")
+        s.params.lambda = v;
+      else if (key == "beta")
+        s.params.beta = v;
+      else
+        fail("unknown parameter '" + key + "' (expected alpha, epsilon, gamma, lambda or beta)");
     }
   }
   try {

@@ -21,9 +21,9 @@ inline constexpr std::array<TeacherQuality, 6> kTeacherQuality = {{
 }};
 
 struct Distribution {
-  std::string_view method;     // arm suffix in experiments/advice-distribution.toml
+  std::string_view method;  // arm suffix in experiments/advice-distribution.toml
   std::string_view label, intention;
-  double low_score, low_session, low_finish;     // NaN-like -1: not applicable
+  double low_score, low_session, low_finish;  // NaN-like -1: not applicable
   double high_score, high_session, high_finish;
 };
 inline constexpr std::array<Distribution, 8> kDistribution = {{
@@ -40,12 +40,13 @@ inline constexpr std::array<Distribution, 8> kDistribution = {{
 // Spearman correlations of figure "RLearningCor" (one-tailed, p < 0.05 where significant).
 struct Correlation {
   std::string_view x, y, label;
-  double r;          // the paper's value (|r| bound for the last one)
+  double r;  // the paper's value (|r| bound for the last one)
   std::string_view claim;
 };
 inline constexpr std::array<Correlation, 4> kCorrelations = {{
     {"cv", "student", "teacher CV vs student score", -0.3, "negative and significant"},
-    {"mean", "student", "teacher mean vs student score", 0.3, "positive, not significant (borderline)"},
+    {"mean", "student", "teacher mean vs student score", 0.3,
+     "positive, not significant (borderline)"},
     {"td", "mean", "teacher TD-error % vs teacher mean", -0.66, "negative and significant"},
     {"td", "student", "teacher TD-error % vs student score", 0.05, "no correlation (|r| < 0.05)"},
 }};

@@ -1,5 +1,8 @@
 #include "ltt/report/report.h"
 
+#include <fmt/core.h>
+#include <toml++/toml.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,15 +13,11 @@
 #include <optional>
 #include <sstream>
 
-#include <fmt/core.h>
-#include <toml++/toml.h>
-
 #include "ltt/core/error.h"
 #include "ltt/report/paper_numbers.h"
 #include "ltt/stats/descriptives.h"
 #include "ltt/stats/distributions.h"
 #include "ltt/stats/multiple_comparisons.h"
-#include "ltt/stats/t_test.h"
 #include "ltt/stats/rank_correlation.h"
 #include "ltt/stats/t_test.h"
 #include "ltt/store/result_store.h"
@@ -106,7 +105,8 @@ MeanCi Ci(const std::vector<double>& v) {
 }
 
 // The metric of every finished trial of an arm, by trial index.
-std::map<int, double> Metric(const StoreData& d, const std::string& arm, const char* key = "average_score") {
+std::map<int, double> Metric(const StoreData& d, const std::string& arm,
+                             const char* key = "average_score") {
   std::map<int, double> out;
   if (const auto* trials = d.Arm(arm))
     for (const TrialRecord& r : *trials) out[r.trial] = Number(r.summary, key);
@@ -171,7 +171,8 @@ class Panel {
           c.test = PairedTTest(columns[i], columns[j]);
         } catch (const Error&) {
           c.test.estimate = 0;
-          for (std::size_t k = 0; k < columns[i].size(); ++k) c.test.estimate += (columns[i][k] - columns[j][k]) / n_;
+          for (std::size_t k = 0; k < columns[i].size(); ++k)
+            c.test.estimate += (columns[i][k] - columns[j][k]) / n_;
           c.test.p.two_sided = 1.0;
         }
         p.push_back(c.test.p.two_sided);
@@ -199,7 +200,8 @@ class Panel {
     const auto* c = Find(a, b);
     if (!c) return "n/a";
     const double est = c->first ? c->second->test.estimate : -c->second->test.estimate;
-    return fmt::format("{} - {} = {:+.1f}, Bonferroni p = {:.3g}", a, b, est, c->second->p_adjusted);
+    return fmt::format("{} - {} = {:+.1f}, Bonferroni p = {:.3g}", a, b, est,
+                       c->second->p_adjusted);
   }
 
  private:
@@ -209,8 +211,10 @@ class Panel {
     const auto ia = Index(a), ib = Index(b);
     if (!ok_ || ia < 0 || ib < 0) return nullptr;
     for (const auto& c : comparisons_) {
-      if (static_cast<int>(c.first) == ia && static_cast<int>(c.second) == ib) return &(hit = {true, &c});
-      if (static_cast<int>(c.first) == ib && static_cast<int>(c.second) == ia) return &(hit = {false, &c});
+      if (static_cast<int>(c.first) == ia && static_cast<int>(c.second) == ib)
+        return &(hit = {true, &c});
+      if (static_cast<int>(c.first) == ib && static_cast<int>(c.second) == ia)
+        return &(hit = {false, &c});
     }
     return nullptr;
   }
@@ -255,9 +259,11 @@ class ReportWriter {
 void TeachersSection(const StoreData& d, ReportWriter& w) {
   w.md << "## Table \"teacherperf\": acting quality of the teachers\n\n"
        << "Each teacher trained 1000 episodes (at this scale: see the store's config), then played "
-          "greedily alone. Mean with its 95% CI (t, over the evaluation games); ⚠ marks a paper value "
+          "greedily alone. Mean with its 95% CI (t, over the evaluation games); ⚠ marks a paper "
+          "value "
           "outside our CI.\n\n"
-       << "| teacher | mean (ours) | mean (paper) | CV (ours) | CV (paper) | SD (ours) | SD (paper) | "
+       << "| teacher | mean (ours) | mean (paper) | CV (ours) | CV (paper) | SD (ours) | SD "
+          "(paper) | "
           "TD-error % (ours) |\n|---|---|---|---|---|---|---|---|\n";
   std::string best, worst;
   double best_mean = -1e300, worst_mean = 1e300;
@@ -265,7 +271,8 @@ void TeachersSection(const StoreData& d, ReportWriter& w) {
   for (const auto& t : paper::kTeacherQuality) {
     const auto* trials = d.Arm("acting/" + std::string(t.acting));
     if (!trials || trials->empty()) {
-      w.md << "| " << t.label << " | missing | " << F(t.mean, 2) << " | | " << F(t.cv, 2) << " | | " << F(t.sd, 2) << " | |\n";
+      w.md << "| " << t.label << " | missing | " << F(t.mean, 2) << " | | " << F(t.cv, 2) << " | | "
+           << F(t.sd, 2) << " | |\n";
       continue;
     }
     const nlohmann::json& s = trials->front().summary;
@@ -279,9 +286,9 @@ void TeachersSection(const StoreData& d, ReportWriter& w) {
       ci.low = mean - half;
       ci.high = mean + half;
     }
-    w.md << "| " << t.label << " | " << ci.Text() << (ci.Excludes(t.mean) ? " ⚠" : "") << " | " << F(t.mean, 2)
-         << " | " << F(cv, 2) << " | " << F(t.cv, 2) << " | " << F(sd, 1) << " | " << F(t.sd, 2) << " | "
-         << F(Number(s, "td_error_pct"), 3) << " |\n";
+    w.md << "| " << t.label << " | " << ci.Text() << (ci.Excludes(t.mean) ? " ⚠" : "") << " | "
+         << F(t.mean, 2) << " | " << F(cv, 2) << " | " << F(t.cv, 2) << " | " << F(sd, 1) << " | "
+         << F(t.sd, 2) << " | " << F(Number(s, "td_error_pct"), 3) << " |\n";
     if (mean > best_mean) best_mean = mean, best = std::string(t.acting);
     if (mean < worst_mean) worst_mean = mean, worst = std::string(t.acting);
     cvs.emplace_back(cv, std::string(t.acting));
@@ -291,14 +298,17 @@ void TeachersSection(const StoreData& d, ReportWriter& w) {
     w.AddClaim("teacherperf", {text, held, ev});
   };
   const bool have = !best.empty();
-  claim("the gamma 0.9 Q-learner is the best actor", have ? std::optional<bool>(best == "q-gamma-0.9") : std::nullopt,
+  claim("the gamma 0.9 Q-learner is the best actor",
+        have ? std::optional<bool>(best == "q-gamma-0.9") : std::nullopt,
         "best: " + (have ? best : "n/a"));
-  claim("R-learning is the weakest actor", have ? std::optional<bool>(worst == "r-learning") : std::nullopt,
+  claim("R-learning is the weakest actor",
+        have ? std::optional<bool>(worst == "r-learning") : std::nullopt,
         "weakest: " + (have ? worst : "n/a"));
   std::sort(cvs.begin(), cvs.end());
   claim("gamma 0.999 and R-learning have the lowest CV",
-        cvs.size() >= 2 ? std::optional<bool>((cvs[0].second == "q-gamma-0.999" || cvs[0].second == "r-learning") &&
-                                              (cvs[1].second == "q-gamma-0.999" || cvs[1].second == "r-learning"))
+        cvs.size() >= 2 ? std::optional<bool>(
+                              (cvs[0].second == "q-gamma-0.999" || cvs[0].second == "r-learning") &&
+                              (cvs[1].second == "q-gamma-0.999" || cvs[1].second == "r-learning"))
                         : std::nullopt,
         cvs.size() >= 2 ? "lowest: " + cvs[0].second + ", " + cvs[1].second : "n/a");
   w.md << "\n";
@@ -307,10 +317,13 @@ void TeachersSection(const StoreData& d, ReportWriter& w) {
 // --- figure "RLearning" -----------------------------------------------------------------
 void AdviceQualitySection(const StoreData& d, ReportWriter& w) {
   const std::vector<std::string> students = {"0.05", "0.2", "0.6", "0.9", "0.999"};
-  const std::vector<std::string> teachers = {"q-gamma-0.05", "q-gamma-0.2", "q-gamma-0.6", "q-gamma-0.9", "q-gamma-0.999", "r-learning"};
+  const std::vector<std::string> teachers = {"q-gamma-0.05", "q-gamma-0.2",   "q-gamma-0.6",
+                                             "q-gamma-0.9",  "q-gamma-0.999", "r-learning"};
   w.md << "## Figure \"RLearning\": advice quality against the teacher's discount\n\n"
-       << "Improvement of each student's average score with Every-4-Steps advice over the same student "
-          "without advice (paired by trial, 95% CI of the paired differences, G17); * marks a CI that "
+       << "Improvement of each student's average score with Every-4-Steps advice over the same "
+          "student "
+          "without advice (paired by trial, 95% CI of the paired differences, G17); * marks a CI "
+          "that "
           "excludes 0. Figure: `figures/advice_quality.png`.\n\n| student gamma |";
   for (const auto& t : teachers) w.md << " " << t << " |";
   w.md << "\n|---|";
@@ -342,12 +355,14 @@ void AdviceQualitySection(const StoreData& d, ReportWriter& w) {
       all = all && c.mean > 0;
       ev += (ev.empty() ? "" : ", ") + s + ": " + F(c.mean, 0);
     }
-    w.AddClaim("RLearning", {"the " + t + " teacher helps every student (mean improvement > 0)",
-                             any ? std::optional<bool>(all) : std::nullopt, ev.empty() ? "no data" : ev});
+    w.AddClaim("RLearning",
+               {"the " + t + " teacher helps every student (mean improvement > 0)",
+                any ? std::optional<bool>(all) : std::nullopt, ev.empty() ? "no data" : ev});
   }
   const MeanCi& neg = cell["0.2/q-gamma-0.2"];
-  w.AddClaim("RLearning", {"the gamma 0.2 teacher makes the gamma 0.2 student significantly worse",
-                           neg.has_ci() ? std::optional<bool>(neg.high < 0) : std::nullopt, neg.Text(0)});
+  w.AddClaim("RLearning",
+             {"the gamma 0.2 teacher makes the gamma 0.2 student significantly worse",
+              neg.has_ci() ? std::optional<bool>(neg.high < 0) : std::nullopt, neg.Text(0)});
   w.md << "\n";
 }
 
@@ -369,9 +384,12 @@ void TeacherSelectionSection(const StoreData& d, ReportWriter& w) {
   }
   const std::size_t n = v["student"].size();
   w.md << "## Figure \"RLearningCor\": what predicts a good teacher\n\n"
-       << n << " independently trained Q-learning teachers, each evaluated alone and each advising one "
-       << "student (Every-4-Steps). One-tailed Spearman correlations (direction as the paper's); figure: "
-          "`figures/correlation.png`.\n\n| pair | r (ours) | one-tailed p | r (paper) | paper says |\n|---|---|---|---|---|\n";
+       << n
+       << " independently trained Q-learning teachers, each evaluated alone and each advising one "
+       << "student (Every-4-Steps). One-tailed Spearman correlations (direction as the paper's); "
+          "figure: "
+          "`figures/correlation.png`.\n\n| pair | r (ours) | one-tailed p | r (paper) | paper says "
+          "|\n|---|---|---|---|---|\n";
   const std::vector<std::string> names = {"mean", "variance", "cv", "td", "student"};
   auto csv = w.Csv("correlation.csv", "name,mean,variance,cv,td,student");
   for (const auto& a : names) {
@@ -399,16 +417,20 @@ void TeacherSelectionSection(const StoreData& d, ReportWriter& w) {
     }
     const bool negative = c.r < 0;
     const double p = rc ? (negative ? rc->p.less : rc->p.greater) : kNaN;
-    w.md << "| " << c.label << " | " << (rc ? F(rc->r, 2) : "n/a") << " | " << F(p, 3) << " | " << F(c.r, 2)
-         << " | " << c.claim << " |\n";
+    w.md << "| " << c.label << " | " << (rc ? F(rc->r, 2) : "n/a") << " | " << F(p, 3) << " | "
+         << F(c.r, 2) << " | " << c.claim << " |\n";
     std::optional<bool> held;
     if (rc) {
-      if (c.x == "td" && c.y == "student") held = std::fabs(rc->r) < 0.05;
-      else if (c.x == "mean") held = rc->r > 0;
-      else held = rc->r < 0 && p < 0.05;
+      if (c.x == "td" && c.y == "student")
+        held = std::fabs(rc->r) < 0.05;
+      else if (c.x == "mean")
+        held = rc->r > 0;
+      else
+        held = rc->r < 0 && p < 0.05;
     }
-    pending.push_back({std::string(c.label) + ": " + std::string(c.claim), held,
-                       rc ? fmt::format("r = {:.2f}, p = {:.3g}, n = {}", rc->r, p, n) : "too few teachers"});
+    pending.push_back(
+        {std::string(c.label) + ": " + std::string(c.claim), held,
+         rc ? fmt::format("r = {:.2f}, p = {:.3g}, n = {}", rc->r, p, n) : "too few teachers"});
   }
   w.md << "\nPaper claims:\n";
   for (Claim& c : pending) w.AddClaim("RLearningCor", std::move(c));
@@ -417,20 +439,27 @@ void TeacherSelectionSection(const StoreData& d, ReportWriter& w) {
 
 // --- table "perf" and its learning curves --------------------------------------------------
 void AdviceDistributionSection(const StoreData& d, ReportWriter& w) {
-  w.md << "## Table \"perf\": how to distribute advice\n\n"
-       << "Average score = mean of the evaluation points after the training blocks (G8), mean and 95% CI "
-          "over trials; session = student episodes per teacher-training session; finish = mean student "
-          "episode in which the budget ran out. ↑/↓: significantly above/below no advice (paired t, "
-          "Bonferroni over all pairs of the student's panel). ⚠: the paper's score is outside our CI. "
-          "Zimmer's reward is our own Pac-Man stand-in (G14).\n\n";
+  w.md
+      << "## Table \"perf\": how to distribute advice\n\n"
+      << "Average score = mean of the evaluation points after the training blocks (G8), mean and "
+         "95% CI "
+         "over trials; session = student episodes per teacher-training session; finish = mean "
+         "student "
+         "episode in which the budget ran out. ↑/↓: significantly above/below no advice (paired t, "
+         "Bonferroni over all pairs of the student's panel). ⚠: the paper's score is outside our "
+         "CI. "
+         "Zimmer's reward is our own Pac-Man stand-in (G14).\n\n";
   auto curves = w.Csv("curves.csv", "figure,arm,episodes,mean,ci_low,ci_high");
   auto budget = w.Csv("budget_use.csv", "arm,episode,advice_used");
   for (const std::string level : {"low", "high"}) {
     std::vector<std::string> arms;
     for (const auto& m : paper::kDistribution) arms.push_back(level + "/" + std::string(m.method));
     const Panel panel(d, arms);
-    w.md << "### " << (level == "low" ? "Low-asymptote student (Sarsa, depth features)" : "High-asymptote student (Sarsa, custom features)")
-         << "\n\n| method | intention | score (ours) | score (paper) | session (ours) | session (paper) | finish (ours) | finish (paper) |\n|---|---|---|---|---|---|---|---|\n";
+    w.md << "### "
+         << (level == "low" ? "Low-asymptote student (Sarsa, depth features)"
+                            : "High-asymptote student (Sarsa, custom features)")
+         << "\n\n| method | intention | score (ours) | score (paper) | session (ours) | session "
+            "(paper) | finish (ours) | finish (paper) |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& m : paper::kDistribution) {
       const std::string arm = level + "/" + std::string(m.method);
       const MeanCi score = Ci(Values(Metric(d, arm)));
@@ -439,18 +468,24 @@ void AdviceDistributionSection(const StoreData& d, ReportWriter& w) {
       const double paper_finish = level == "low" ? m.low_finish : m.high_finish;
       std::string sig;
       if (m.method != "none")
-        if (const auto s = panel.Significant(arm, level + "/none"); s && *s != 0) sig = *s > 0 ? " ↑" : " ↓";
+        if (const auto s = panel.Significant(arm, level + "/none"); s && *s != 0)
+          sig = *s > 0 ? " ↑" : " ↓";
       std::string session = "–";
-      if (const auto* t = d.Arm("teacher/" + arm); t && !t->empty()) session = F(Number(t->front().summary, "mean_session_episodes"), 1);
+      if (const auto* t = d.Arm("teacher/" + arm); t && !t->empty())
+        session = F(Number(t->front().summary, "mean_session_episodes"), 1);
       std::vector<double> finish;
       if (const auto* trials = d.Arm(arm))
         for (const TrialRecord& r : *trials)
-          if (const double f = Number(r.summary, "budget_finish_episode"); std::isfinite(f)) finish.push_back(f);
+          if (const double f = Number(r.summary, "budget_finish_episode"); std::isfinite(f))
+            finish.push_back(f);
       const MeanCi fin = Ci(finish);
-      w.md << "| " << m.label << " | " << m.intention << " | " << score.Text() << sig << (score.Excludes(paper_score) ? " ⚠" : "")
-           << " | " << F(paper_score, 2) << " | " << session << " | " << (paper_session < 0 ? "–" : F(paper_session, 0))
-           << " | " << (m.method == "none" ? "–" : fin.n ? F(fin.mean, 1) : "lasted") << " | "
-           << (paper_finish < 0 ? "–" : F(paper_finish, 0)) << " |\n";
+      w.md << "| " << m.label << " | " << m.intention << " | " << score.Text() << sig
+           << (score.Excludes(paper_score) ? " ⚠" : "") << " | " << F(paper_score, 2) << " | "
+           << session << " | " << (paper_session < 0 ? "–" : F(paper_session, 0)) << " | "
+           << (m.method == "none" ? "–"
+               : fin.n            ? F(fin.mean, 1)
+                                  : "lasted")
+           << " | " << (paper_finish < 0 ? "–" : F(paper_finish, 0)) << " |\n";
       // curves and budget use
       if (const auto* trials = d.Arm(arm); trials && !trials->empty()) {
         const std::string fig_known = level + "_known", fig_unknown = level + "_unknown";
@@ -463,8 +498,9 @@ void AdviceDistributionSection(const StoreData& d, ReportWriter& w) {
           const MeanCi c = Ci(at);
           const int episodes = trials->front().curve[p].episodes;
           auto row = [&](const std::string& fig) {
-            curves << fig << "," << m.method << "," << episodes << "," << c.mean << "," << (c.has_ci() ? c.low : c.mean)
-                   << "," << (c.has_ci() ? c.high : c.mean) << "\n";
+            curves << fig << "," << m.method << "," << episodes << "," << c.mean << ","
+                   << (c.has_ci() ? c.low : c.mean) << "," << (c.has_ci() ? c.high : c.mean)
+                   << "\n";
           };
           if (known || none) row(fig_known);
           if (!known || none) row(fig_unknown);
@@ -474,66 +510,94 @@ void AdviceDistributionSection(const StoreData& d, ReportWriter& w) {
           std::vector<double> used(episodes, 0.0);
           for (const TrialRecord& r : *trials) {
             double cumulative = 0;
-            for (std::size_t e = 0; e < episodes && e < r.episodes.size(); ++e) used[e] += (cumulative += r.episodes[e].advice);
+            for (std::size_t e = 0; e < episodes && e < r.episodes.size(); ++e)
+              used[e] += (cumulative += r.episodes[e].advice);
           }
           for (std::size_t e = 0; e < episodes; ++e)
-            budget << arm << "," << e + 1 << "," << used[e] / static_cast<double>(trials->size()) << "\n";
+            budget << arm << "," << e + 1 << "," << used[e] / static_cast<double>(trials->size())
+                   << "\n";
         }
       }
     }
-    w.md << "\nLearning curves: `figures/curves_" << level << "_known.png`, `figures/curves_" << level
-         << "_unknown.png`. " << (panel.ok() ? fmt::format("Paired tests over {} trials.", panel.n())
-                                             : "Paired tests not possible: " + (panel.note().empty() ? "too few trials" : panel.note()))
+    w.md << "\nLearning curves: `figures/curves_" << level << "_known.png`, `figures/curves_"
+         << level << "_unknown.png`. "
+         << (panel.ok() ? fmt::format("Paired tests over {} trials.", panel.n())
+                        : "Paired tests not possible: " +
+                              (panel.note().empty() ? "too few trials" : panel.note()))
          << "\n\nPaper claims:\n";
-    auto sig = [&](const std::string& a, const std::string& b) { return panel.Significant(level + "/" + a, level + "/" + b); };
-    auto ev = [&](const std::string& a, const std::string& b) { return panel.Evidence(level + "/" + a, level + "/" + b); };
-    auto both = [](std::optional<int> x, std::optional<int> y, const std::function<bool(int, int)>& f) -> std::optional<bool> {
+    auto sig = [&](const std::string& a, const std::string& b) {
+      return panel.Significant(level + "/" + a, level + "/" + b);
+    };
+    auto ev = [&](const std::string& a, const std::string& b) {
+      return panel.Evidence(level + "/" + a, level + "/" + b);
+    };
+    auto both = [](std::optional<int> x, std::optional<int> y,
+                   const std::function<bool(int, int)>& f) -> std::optional<bool> {
       if (!x || !y) return std::nullopt;
       return f(*x, *y);
     };
     const std::string section = "perf (" + level + ")";
     if (level == "low") {
       w.AddClaim(section, {"known intention: Zimmer > off-student Q-Teaching (p < 0.05)",
-                           Test(sig("zimmer", "qteach-off-known"), [](int s) { return s > 0; }), ev("zimmer", "qteach-off-known")});
-      w.AddClaim(section, {"known intention: off-student Q-Teaching > Mistake Correcting (p < 0.05)",
-                           Test(sig("qteach-off-known", "mistake"), [](int s) { return s > 0; }), ev("qteach-off-known", "mistake")});
-      w.AddClaim(section, {"known intention: Mistake Correcting ≈ on-student Q-Teaching (no significant difference)",
-                           Test(sig("mistake", "qteach-on"), [](int s) { return s == 0; }), ev("mistake", "qteach-on")});
+                           Test(sig("zimmer", "qteach-off-known"), [](int s) { return s > 0; }),
+                           ev("zimmer", "qteach-off-known")});
+      w.AddClaim(section,
+                 {"known intention: off-student Q-Teaching > Mistake Correcting (p < 0.05)",
+                  Test(sig("qteach-off-known", "mistake"), [](int s) { return s > 0; }),
+                  ev("qteach-off-known", "mistake")});
+      w.AddClaim(section, {"known intention: Mistake Correcting ≈ on-student Q-Teaching (no "
+                           "significant difference)",
+                           Test(sig("mistake", "qteach-on"), [](int s) { return s == 0; }),
+                           ev("mistake", "qteach-on")});
       std::optional<bool> all = true;
       std::string evs;
       for (const std::string m : {"zimmer", "qteach-off-known", "mistake", "qteach-on"}) {
         const auto s = sig(m, "none");
-        if (!s) all = std::nullopt;
-        else if (all) all = *all && *s > 0;
+        if (!s)
+          all = std::nullopt;
+        else if (all)
+          all = *all && *s > 0;
         evs += (evs.empty() ? "" : "; ") + ev(m, "none");
       }
       w.AddClaim(section, {"known intention: all four methods > no advice (p < 0.05)", all, evs});
-      w.AddClaim(section, {"unknown intention: off-student Q-Teaching ≥ Importance Advising (not significant)",
-                           Test(sig("qteach-off-unknown", "importance"), [](int s) { return s >= 0; }), ev("qteach-off-unknown", "importance")});
+      w.AddClaim(
+          section,
+          {"unknown intention: off-student Q-Teaching ≥ Importance Advising (not significant)",
+           Test(sig("qteach-off-unknown", "importance"), [](int s) { return s >= 0; }),
+           ev("qteach-off-unknown", "importance")});
       w.AddClaim(section, {"unknown intention: Importance Advising > Early Advising (p < 0.05)",
-                           Test(sig("importance", "early"), [](int s) { return s > 0; }), ev("importance", "early")});
+                           Test(sig("importance", "early"), [](int s) { return s > 0; }),
+                           ev("importance", "early")});
     } else {
       std::optional<bool> best = true;
       std::string evs;
       for (const std::string m : {"zimmer", "qteach-off-known", "qteach-on", "none"}) {
         const auto s = sig("mistake", m);
-        if (!s) best = std::nullopt;
-        else if (best) best = *best && *s > 0;
+        if (!s)
+          best = std::nullopt;
+        else if (best)
+          best = *best && *s > 0;
         evs += (evs.empty() ? "" : "; ") + ev("mistake", m);
       }
       w.AddClaim(section, {"known intention: Mistake Correcting is significantly best", best, evs});
-      w.AddClaim(section, {"unknown intention: Importance Advising ≥ off-student Q-Teaching (not significant)",
-                           both(sig("importance", "qteach-off-unknown"), std::optional<int>(0), [](int s, int) { return s >= 0; }),
-                           ev("importance", "qteach-off-unknown")});
+      w.AddClaim(
+          section,
+          {"unknown intention: Importance Advising ≥ off-student Q-Teaching (not significant)",
+           both(sig("importance", "qteach-off-unknown"), std::optional<int>(0),
+                [](int s, int) { return s >= 0; }),
+           ev("importance", "qteach-off-unknown")});
       std::optional<bool> not_worse = true;
       evs.clear();
       for (const std::string m : {"importance", "qteach-off-unknown", "early"}) {
         const auto s = sig("none", m);
-        if (!s) not_worse = std::nullopt;
-        else if (not_worse) not_worse = *not_worse && *s >= 0;
+        if (!s)
+          not_worse = std::nullopt;
+        else if (not_worse)
+          not_worse = *not_worse && *s >= 0;
         evs += (evs.empty() ? "" : "; ") + ev("none", m);
       }
-      w.AddClaim(section, {"unknown intention: no advice is not significantly worse", not_worse, evs});
+      w.AddClaim(section,
+                 {"unknown intention: no advice is not significantly worse", not_worse, evs});
     }
     w.md << "\n";
   }
@@ -555,19 +619,20 @@ ReportResult WriteReport(const ReportOptions& o) {
   ReportWriter w(o.out_dir);
   w.md << "# ltt reproduction of \"Learning to Teach Reinforcement Learning Agents\"\n\n";
   if (!o.title_note.empty()) w.md << o.title_note << "\n\n";
-  w.md << "| experiment | scale | trials stored | failed | job time (s) | commit |\n|---|---|---|---|---|---|\n";
+  w.md << "| experiment | scale | trials stored | failed | job time (s) | commit "
+          "|\n|---|---|---|---|---|---|\n";
   for (const auto& s : stores) {
     std::size_t n = 0;
     for (const auto& [_, v] : s.arms) n += v.size();
-    w.md << "| " << s.name << " | " << (s.scale.empty() ? "full" : s.scale) << " | " << n << " | " << s.failed << " | "
-         << F(s.job_seconds, 1) << " | " << s.commit << " |\n";
+    w.md << "| " << s.name << " | " << (s.scale.empty() ? "full" : s.scale) << " | " << n << " | "
+         << s.failed << " | " << F(s.job_seconds, 1) << " | " << s.commit << " |\n";
   }
   w.md << "\n";
-  const std::vector<std::pair<std::string, std::function<void(const StoreData&, ReportWriter&)>>> sections = {
-      {"teachers", TeachersSection},
-      {"advice-quality", AdviceQualitySection},
-      {"teacher-selection", TeacherSelectionSection},
-      {"advice-distribution", AdviceDistributionSection}};
+  const std::vector<std::pair<std::string, std::function<void(const StoreData&, ReportWriter&)>>>
+      sections = {{"teachers", TeachersSection},
+                  {"advice-quality", AdviceQualitySection},
+                  {"teacher-selection", TeacherSelectionSection},
+                  {"advice-distribution", AdviceDistributionSection}};
   for (const auto& [name, section] : sections) {
     bool found = false;
     for (const auto& s : stores)
@@ -585,21 +650,25 @@ ReportResult WriteReport(const ReportOptions& o) {
     f << kPlotScript;
   }
   if (o.figures) {
-    const std::string command = o.python + " " + script + " " + o.out_dir + " > " + o.out_dir + "/figures.log 2>&1";
+    const std::string command =
+        o.python + " " + script + " " + o.out_dir + " > " + o.out_dir + "/figures.log 2>&1";
     const int rc = std::system(command.c_str());
     std::ifstream log(o.out_dir + "/figures.log");
     for (std::string line; std::getline(log, line);)
       if (line.size() > 4 && line.substr(line.size() - 4) == ".png") result.figures.push_back(line);
     if (rc != 0) {
       result.figures_skipped = true;
-      result.figures_note = "figures were skipped: " + o.python + " with matplotlib is not available (see figures.log)";
+      result.figures_note = "figures were skipped: " + o.python +
+                            " with matplotlib is not available (see figures.log)";
     }
   } else {
     result.figures_skipped = true;
     result.figures_note = "figures were skipped (--no-figures)";
   }
   w.md << "## Figures\n\n";
-  if (result.figures_skipped) w.md << result.figures_note << ". The tables above are complete; the data of every figure is in `data/`.\n\n";
+  if (result.figures_skipped)
+    w.md << result.figures_note
+         << ". The tables above are complete; the data of every figure is in `data/`.\n\n";
   for (const auto& f : result.figures) {
     const std::string rel = std::filesystem::path(f).lexically_relative(o.out_dir).string();
     w.md << "![" << rel << "](" << rel << ")\n\n";

@@ -1,11 +1,11 @@
 #include "ltt/run/experiment_config.h"
 
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 #include "ltt/core/error.h"
 #include "ltt/pacman/student_spec.h"
@@ -20,11 +20,15 @@ class Reader {
   Reader(const std::string& file, const toml::table& table, std::string prefix)
       : file_(file), table_(table), prefix_(std::move(prefix)) {}
 
-  [[noreturn]] void Fail(const toml::node* node, const std::string& key, const std::string& what) const {
+  [[noreturn]] void Fail(const toml::node* node, const std::string& key,
+                         const std::string& what) const {
     std::string where = file_;
-    if (node && node->source().begin.line > 0) where += ":" + std::to_string(node->source().begin.line);
-    else if (!node && table_.source().begin.line > 0) where += ":" + std::to_string(table_.source().begin.line);
-    else where += ":(override)";
+    if (node && node->source().begin.line > 0)
+      where += ":" + std::to_string(node->source().begin.line);
+    else if (!node && table_.source().begin.line > 0)
+      where += ":" + std::to_string(table_.source().begin.line);
+    else
+      where += ":(override)";
     throw Error(where + ": " + prefix_ + key + ": " + what);
   }
 
@@ -47,14 +51,17 @@ class Reader {
     if (!n) return;
     if (!n->is_integer()) Fail(n, key, "expected a whole number");
     const auto v = *n->value<std::int64_t>();
-    if (v < lo || v > hi) Fail(n, key, std::to_string(v) + ": expected " + std::to_string(lo) + ".." + std::to_string(hi));
+    if (v < lo || v > hi)
+      Fail(n, key,
+           std::to_string(v) + ": expected " + std::to_string(lo) + ".." + std::to_string(hi));
     out = static_cast<int>(v);
   }
   void Seed(const char* key, std::uint64_t& out) {
     seen_.insert(key);
     const toml::node* n = table_.get(key);
     if (!n) return;
-    if (!n->is_integer() || *n->value<std::int64_t>() < 0) Fail(n, key, "expected a whole number >= 0");
+    if (!n->is_integer() || *n->value<std::int64_t>() < 0)
+      Fail(n, key, "expected a whole number >= 0");
     out = static_cast<std::uint64_t>(*n->value<std::int64_t>());
   }
   void Double(const char* key, double& out, double lo, double hi) {
@@ -103,15 +110,18 @@ toml::table ParseFile(const std::string& path) {
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
-    throw Error(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    throw Error(path + ":" + std::to_string(e.source().begin.line) + ": " +
+                std::string(e.description()));
   }
 }
 
 // Sets dotted.key = value in the tree; a key naming an array of tables applies to each.
-void Assign(toml::table& root, const std::string& dotted, const toml::node& value, const std::string& origin) {
+void Assign(toml::table& root, const std::string& dotted, const toml::node& value,
+            const std::string& origin) {
   // section.key or section.NAME.key; names may hold dots ("q-gamma-0.9"), sections and keys not
   const auto first = dotted.find('.'), last = dotted.rfind('.');
-  if (first == std::string::npos) throw Error(origin + ": '" + dotted + "': expected section.key (e.g. experiment.trials)");
+  if (first == std::string::npos)
+    throw Error(origin + ": '" + dotted + "': expected section.key (e.g. experiment.trials)");
   const std::string section_name = dotted.substr(0, first), key = dotted.substr(last + 1);
   const bool named = first != last;
   const std::string name = named ? dotted.substr(first + 1, last - first - 1) : "";
@@ -119,7 +129,8 @@ void Assign(toml::table& root, const std::string& dotted, const toml::node& valu
   // [experiment] and [protocol] are optional tables: their keys can be set even when absent
   if (!section && !named && (section_name == "experiment" || section_name == "protocol"))
     section = root.insert(section_name, toml::table{}).first->second.as_table();
-  if (!section) throw Error(origin + ": '" + dotted + "': no section '" + section_name + "' in the experiment");
+  if (!section)
+    throw Error(origin + ": '" + dotted + "': no section '" + section_name + "' in the experiment");
   std::vector<toml::table*> targets;
   if (auto* t = section->as_table()) targets.push_back(t);
   if (auto* a = section->as_array())
@@ -129,11 +140,13 @@ void Assign(toml::table& root, const std::string& dotted, const toml::node& valu
     std::vector<toml::table*> matching;
     for (auto* t : targets)
       if (auto n = (*t)["name"].value<std::string>(); n && *n == name) matching.push_back(t);
-    if (matching.empty()) throw Error(origin + ": '" + dotted + "': no " + section_name + " named '" + name + "'");
+    if (matching.empty())
+      throw Error(origin + ": '" + dotted + "': no " + section_name + " named '" + name + "'");
     targets = matching;
   }
   // no key takes an array or a table: refuse them rather than silently keep the old value
-  if (!value.is_value()) throw Error(origin + ": '" + dotted + "': expected a number, true/false or a string");
+  if (!value.is_value())
+    throw Error(origin + ": '" + dotted + "': expected a number, true/false or a string");
   for (auto* t : targets) {
     value.visit([&](auto&& v) {
       using T = std::decay_t<decltype(v)>;
@@ -193,7 +206,8 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
       std::string names;
       if (scales)
         for (auto&& [k, _] : *scales) names += (names.empty() ? "" : ", ") + std::string(k.str());
-      throw Error(path + ": scale '" + scale + "' is not defined (defined: " + (names.empty() ? "none" : names) + ")");
+      throw Error(path + ": scale '" + scale +
+                  "' is not defined (defined: " + (names.empty() ? "none" : names) + ")");
     }
     // a table's keys come sorted, not in file order: apply section.key before section.NAME.key
     // so the more specific one wins wherever it is written
@@ -216,8 +230,11 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
   c.scale = scale;
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
-    if (key != "experiment" && key != "protocol" && key != "acting" && key != "teacher" && key != "arm")
-      Reader(path, root, "").Fail(&v, key, "unknown section (expected experiment, protocol, acting, teacher, arm, scale)");
+    if (key != "experiment" && key != "protocol" && key != "acting" && key != "teacher" &&
+        key != "arm")
+      Reader(path, root, "")
+          .Fail(&v, key,
+                "unknown section (expected experiment, protocol, acting, teacher, arm, scale)");
   }
   const toml::table* exp = root["experiment"].as_table();
   if (!exp) throw Error(path + ": [experiment]: missing (required)");
@@ -241,7 +258,8 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     const toml::node* n = root.get(section);
     if (!n) return;
     const toml::array* arr = n->as_array();
-    if (!arr) Reader(path, root, "").Fail(n, section, std::string("expected [[") + section + "]] tables");
+    if (!arr)
+      Reader(path, root, "").Fail(n, section, std::string("expected [[") + section + "]] tables");
     int index = 0;
     for (const auto& e : *arr) {
       const toml::table* t = e.as_table();
@@ -250,8 +268,10 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     }
   };
   std::set<std::string> names;
-  auto unique = [&](Reader& r, const toml::table& t, const std::string& kind, const std::string& name) {
-    if (!names.insert(kind + "/" + name).second) r.Fail(t.get("name"), "name", "'" + name + "' is used twice");
+  auto unique = [&](Reader& r, const toml::table& t, const std::string& kind,
+                    const std::string& name) {
+    if (!names.insert(kind + "/" + name).second)
+      r.Fail(t.get("name"), "name", "'" + name + "' is used twice");
   };
   each("acting", [&](const toml::table& t, const std::string& prefix) {
     ActingBlock a;
@@ -306,9 +326,11 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     } catch (const Error& e) {
       r.Fail(t.get("student"), "student", e.what());
     }
-    if (!c.FindActing(b.acting)) r.Fail(t.get("acting"), "acting", "'" + b.acting + "': no [[acting]] with that name");
+    if (!c.FindActing(b.acting))
+      r.Fail(t.get("acting"), "acting", "'" + b.acting + "': no [[acting]] with that name");
     if (b.kind != "qteach-off" && b.intention != "known")
-      r.Fail(t.get("intention"), "intention", b.kind + " needs the student's intended action: use \"known\"");
+      r.Fail(t.get("intention"), "intention",
+             b.kind + " needs the student's intended action: use \"known\"");
     c.teachers.push_back(b);
   });
   each("arm", [&](const toml::table& t, const std::string& prefix) {
@@ -319,7 +341,8 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     unique(r, t, "arm", a.name);
     // the store keys prerequisite jobs as acting/NAME and teacher/NAME: an arm must not collide
     if (a.name.rfind("acting/", 0) == 0 || a.name.rfind("teacher/", 0) == 0)
-      r.Fail(t.get("name"), "name", "'" + a.name + "': arm names may not start with acting/ or teacher/");
+      r.Fail(t.get("name"), "name",
+             "'" + a.name + "': arm names may not start with acting/ or teacher/");
     r.String("panel", a.panel);
     r.String("student", a.student);
     r.String("teacher", a.teacher);
@@ -342,7 +365,8 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
       r.Fail(t.get("teacher"), "teacher", e.what());
     }
     if (spec.name != "none" && a.acting.empty())
-      r.Fail(t.get("teacher"), "acting", "missing: teacher '" + a.teacher + "' needs an acting policy");
+      r.Fail(t.get("teacher"), "acting",
+             "missing: teacher '" + a.teacher + "' needs an acting policy");
     // checked for every teacher: a trial loads the named policy even when it gives no advice
     if (!a.acting.empty() && !c.FindActing(a.acting))
       r.Fail(t.get("acting"), "acting", "'" + a.acting + "': no [[acting]] with that name");
@@ -350,11 +374,21 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
       r.Fail(t.get("learned"), "learned", "'" + a.learned + "': no [[teacher]] with that name");
     if (spec.learned()) {
       const TeacherBlock* tb = c.FindTeacher(a.learned);
-      if (!tb) r.Fail(t.get("learned"), "learned", "'" + a.learned + "': teacher '" + a.teacher + "' needs learned = the name of a [[teacher]]");
-      if (tb->kind != spec.name) r.Fail(t.get("learned"), "learned", "'" + a.learned + "' is a " + tb->kind + " teacher, the arm's teacher is " + spec.name);
+      if (!tb)
+        r.Fail(t.get("learned"), "learned",
+               "'" + a.learned + "': teacher '" + a.teacher +
+                   "' needs learned = the name of a [[teacher]]");
+      if (tb->kind != spec.name)
+        r.Fail(
+            t.get("learned"), "learned",
+            "'" + a.learned + "' is a " + tb->kind + " teacher, the arm's teacher is " + spec.name);
     }
-    if ((spec.name == "mistake" || spec.name == "predictive" || spec.name == "qteach-on" || spec.name == "zimmer") && a.intention != "known")
-      r.Fail(t.get("teacher"), "intention", "teacher '" + a.teacher + "' needs the student's intended action: set intention = \"known\"");
+    if ((spec.name == "mistake" || spec.name == "predictive" || spec.name == "qteach-on" ||
+         spec.name == "zimmer") &&
+        a.intention != "known")
+      r.Fail(t.get("teacher"), "intention",
+             "teacher '" + a.teacher +
+                 "' needs the student's intended action: set intention = \"known\"");
     c.arms.push_back(a);
   });
   if (c.arms.empty() && c.acting.empty() && c.teachers.empty())

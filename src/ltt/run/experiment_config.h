@@ -12,44 +12,44 @@
 
 namespace ltt {
 
-struct ActingBlock {       // [[acting]]: an acting policy, trained or given
+struct ActingBlock {  // [[acting]]: an acting policy, trained or given
   std::string name;
-  std::string file;        // a given policy file (then nothing is trained)
-  std::string file_text;   // its contents, read at load time
+  std::string file;       // a given policy file (then nothing is trained)
+  std::string file_text;  // its contents, read at load time
   std::string learner = "q";
   std::string features = "custom";
-  int episodes = 1000;     // training episodes
-  int count = 1;           // independent instances (different seeds)
-  int eval_games = 500;    // greedy games for mean / SD / CV / TD-error %
+  int episodes = 1000;   // training episodes
+  int count = 1;         // independent instances (different seeds)
+  int eval_games = 500;  // greedy games for mean / SD / CV / TD-error %
   double alpha = 0.001, epsilon = 0.05, gamma = 0.999, lambda = 0.0, beta = 0.0001;
 };
 
-struct TeacherBlock {      // [[teacher]]: a learned teacher trained before the arms
+struct TeacherBlock {  // [[teacher]]: a learned teacher trained before the arms
   std::string name;
   std::string kind = "qteach-off";  // qteach-off | qteach-on | zimmer
   std::string intention = "unknown";
   std::string student = "sarsa:depth";
-  std::string acting;                // an [[acting]] name (instance 0)
+  std::string acting;  // an [[acting]] name (instance 0)
   int sessions = 500, horizon = 500, span = 1000, budget = 1000;
   double epsilon = 0.5;
 };
 
-struct ArmBlock {          // [[arm]]: one condition, run for every trial index
+struct ArmBlock {  // [[arm]]: one condition, run for every trial index
   std::string name;
-  std::string panel = "default";   // arms compared together in the statistics
+  std::string panel = "default";  // arms compared together in the statistics
   std::string student = "sarsa:depth";
-  std::string teacher = "none";    // teacher spec; learned kinds need `learned`
-  std::string learned;             // a [[teacher]] name
-  std::string acting;              // an [[acting]] name (needed unless teacher = none)
-  bool acting_per_trial = false;   // trial i uses acting instance i (mod count)
+  std::string teacher = "none";   // teacher spec; learned kinds need `learned`
+  std::string learned;            // a [[teacher]] name
+  std::string acting;             // an [[acting]] name (needed unless teacher = none)
+  bool acting_per_trial = false;  // trial i uses acting instance i (mod count)
   int budget = 1000;
   std::string intention = "unknown";
-  bool update_acting = false;      // G15
+  bool update_acting = false;  // G15
 };
 
 struct ExperimentConfig {
   std::string name;
-  std::string scale;               // the scale applied, "" for none
+  std::string scale;  // the scale applied, "" for none
   std::uint64_t seed = 1;
   int trials = 30;
   std::string rules = "paper";
@@ -58,8 +58,8 @@ struct ExperimentConfig {
   std::vector<TeacherBlock> teachers;
   std::vector<ArmBlock> arms;
 
-  std::string resolved_text;       // the fully resolved config, as TOML (stored with results)
-  std::string hash;                // hex digest of resolved_text
+  std::string resolved_text;  // the fully resolved config, as TOML (stored with results)
+  std::string hash;           // hex digest of resolved_text
 
   const ActingBlock* FindActing(const std::string& n) const;
   const TeacherBlock* FindTeacher(const std::string& n) const;

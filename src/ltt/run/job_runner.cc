@@ -12,9 +12,11 @@
 namespace ltt {
 namespace {
 
-const std::string& Artifact(const std::map<std::string, std::string>& artifacts, const std::string& name) {
+const std::string& Artifact(const std::map<std::string, std::string>& artifacts,
+                            const std::string& name) {
   const auto it = artifacts.find(name);
-  if (it == artifacts.end()) throw Error("needs " + name + ", which is not available (did its job fail?)");
+  if (it == artifacts.end())
+    throw Error("needs " + name + ", which is not available (did its job fail?)");
   return it->second;
 }
 
@@ -31,7 +33,8 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
   PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {policy.features});
   std::unique_ptr<Learner> learner;
   if (!a.file.empty()) {
-    learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm, env.ViewSize(0), policy.params);
+    learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm, env.ViewSize(0),
+                          policy.params);
     policy.ApplyTo(*learner);
   } else {
     LearnerParams p = LearnerParams::Defaults(a.learner);
@@ -49,20 +52,28 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
     protocol.eval_every = 0;
     const TrainingResult r = Train(env, student, protocol, seeds, rng);
     if (!learner->q().AllFinite())
-      throw Error("acting policy " + a.name + "#" + std::to_string(job.trial) + " (seed " + std::to_string(job.seed) +
-                  "): weights became NaN or infinite");
+      throw Error("acting policy " + a.name + "#" + std::to_string(job.trial) + " (seed " +
+                  std::to_string(job.seed) + "): weights became NaN or infinite");
     for (std::size_t e = 0; e < r.training.size(); ++e)
-      out.record.episodes.push_back({static_cast<int>(e) + 1, r.training[e].score, r.training[e].length, 0});
+      out.record.episodes.push_back(
+          {static_cast<int>(e) + 1, r.training[e].score, r.training[e].length, 0});
     policy = Policy::FromLearner(*learner, a.features);
     policy.episodes = a.episodes;
     policy.seed = job.seed;
-    policy.command = "experiment " + c.name + ", [[acting]] " + a.name + " #" + std::to_string(job.trial);
+    policy.command =
+        "experiment " + c.name + ", [[acting]] " + a.name + " #" + std::to_string(job.trial);
   }
   const EvaluationStats s = Evaluate(env, *learner, 0, a.eval_games, DeriveSeed(job.seed, 0, 40));
-  out.record.summary = {{"kind", "acting"},       {"group", a.name},          {"index", job.trial},
-                        {"mean", s.mean},         {"sd", s.sd},               {"cv", s.cv},
-                        {"median", s.median},     {"td_error_pct", s.mean_abs_td_error_pct},
-                        {"mean_length", s.mean_length}, {"games", a.eval_games},
+  out.record.summary = {{"kind", "acting"},
+                        {"group", a.name},
+                        {"index", job.trial},
+                        {"mean", s.mean},
+                        {"sd", s.sd},
+                        {"cv", s.cv},
+                        {"median", s.median},
+                        {"td_error_pct", s.mean_abs_td_error_pct},
+                        {"mean_length", s.mean_length},
+                        {"games", a.eval_games},
                         {"gamma", policy.params.gamma},
                         {"algorithm", policy.algorithm}};
   out.artifact_name = ActingArtifact(a.name, job.trial);
@@ -70,7 +81,8 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
   return out;
 }
 
-JobOutput RunTeacher(const ExperimentConfig& c, const Job& job, const std::map<std::string, std::string>& artifacts) {
+JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
+                     const std::map<std::string, std::string>& artifacts) {
   const TeacherBlock& t = c.teachers[static_cast<std::size_t>(job.block)];
   const std::string acting_name = ActingArtifact(t.acting, 0);
   const Policy acting = ParsePolicy(Artifact(artifacts, acting_name), acting_name);
@@ -88,15 +100,17 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job, const std::map<s
   TeacherFile file = TrainPacmanTeacher(training, job.seed);
   file.command = "experiment " + c.name + ", [[teacher]] " + t.name;
   JobOutput out;
-  out.record.summary = {{"kind", "teacher"}, {"name", t.name}, {"teacher_kind", t.kind},
-                        {"intention", t.intention}, {"sessions", t.sessions},
-                        {"mean_session_episodes", file.mean_session_episodes}};
+  out.record.summary = {
+      {"kind", "teacher"},      {"name", t.name},
+      {"teacher_kind", t.kind}, {"intention", t.intention},
+      {"sessions", t.sessions}, {"mean_session_episodes", file.mean_session_episodes}};
   out.artifact_name = TeacherArtifact(t.name);
   out.artifact_text = FormatTeacherFile(file);
   return out;
 }
 
-JobOutput RunTrial(const ExperimentConfig& c, const Job& job, const std::map<std::string, std::string>& artifacts) {
+JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
+                   const std::map<std::string, std::string>& artifacts) {
   const ArmBlock& arm = c.arms[static_cast<std::size_t>(job.block)];
   PacmanTrialConfig tc;
   tc.student = StudentSpec::Parse(arm.student);
@@ -132,17 +146,23 @@ JobOutput RunTrial(const ExperimentConfig& c, const Job& job, const std::map<std
     rec.curve.push_back({p.episodes, p.mean_score, p.sd_score, advice});
   }
   for (std::size_t e = 0; e < r.episodes.size(); ++e)
-    rec.episodes.push_back({static_cast<int>(e) + 1, r.episodes[e].score, r.episodes[e].length, r.episodes[e].advice});
-  rec.summary = {{"kind", "trial"},          {"panel", arm.panel},
-                 {"student", arm.student},   {"teacher", arm.teacher},
-                 {"average_score", r.average_score}, {"mean_training_score", r.mean_training_score},
-                 {"advice_used", r.advice_used},     {"acting_instance", instance}};
+    rec.episodes.push_back(
+        {static_cast<int>(e) + 1, r.episodes[e].score, r.episodes[e].length, r.episodes[e].advice});
+  rec.summary = {{"kind", "trial"},
+                 {"panel", arm.panel},
+                 {"student", arm.student},
+                 {"teacher", arm.teacher},
+                 {"average_score", r.average_score},
+                 {"mean_training_score", r.mean_training_score},
+                 {"advice_used", r.advice_used},
+                 {"acting_instance", instance}};
   rec.summary["budget_finish_episode"] =
       r.budget_finish_episode ? nlohmann::json(*r.budget_finish_episode) : nlohmann::json(nullptr);
   if (r.diverged) {
     rec.failed = true;
-    rec.error = "trial " + std::to_string(job.trial) + " of arm " + arm.name + " (seed " + std::to_string(job.seed) +
-                "): a weight became NaN or infinite in episode " + std::to_string(r.diverged_episode);
+    rec.error = "trial " + std::to_string(job.trial) + " of arm " + arm.name + " (seed " +
+                std::to_string(job.seed) + "): a weight became NaN or infinite in episode " +
+                std::to_string(r.diverged_episode);
   }
   return out;
 }
@@ -151,34 +171,46 @@ JobOutput RunTrial(const ExperimentConfig& c, const Job& job, const std::map<std
 
 std::vector<std::string> JobInputs(const ExperimentConfig& c, const Job& job) {
   std::vector<std::string> in;
-  if (job.kind == JobKind::kTeacher) in.push_back(ActingArtifact(c.teachers[static_cast<std::size_t>(job.block)].acting, 0));
+  if (job.kind == JobKind::kTeacher)
+    in.push_back(ActingArtifact(c.teachers[static_cast<std::size_t>(job.block)].acting, 0));
   if (job.kind == JobKind::kTrial) {
     const ArmBlock& arm = c.arms[static_cast<std::size_t>(job.block)];
-    if (!arm.acting.empty()) in.push_back(ActingArtifact(arm.acting, ActingInstance(c, arm, job.trial)));
+    if (!arm.acting.empty())
+      in.push_back(ActingArtifact(arm.acting, ActingInstance(c, arm, job.trial)));
     if (!arm.learned.empty()) in.push_back(TeacherArtifact(arm.learned));
   }
   return in;
 }
 
-JobOutput RunJob(const ExperimentConfig& c, const Job& job, const std::map<std::string, std::string>& artifacts) {
+JobOutput RunJob(const ExperimentConfig& c, const Job& job,
+                 const std::map<std::string, std::string>& artifacts) {
   const auto start = std::chrono::steady_clock::now();
   JobOutput out;
   try {
     switch (job.kind) {
-      case JobKind::kActing: out = RunActing(c, job); break;
-      case JobKind::kTeacher: out = RunTeacher(c, job, artifacts); break;
-      case JobKind::kTrial: out = RunTrial(c, job, artifacts); break;
+      case JobKind::kActing:
+        out = RunActing(c, job);
+        break;
+      case JobKind::kTeacher:
+        out = RunTeacher(c, job, artifacts);
+        break;
+      case JobKind::kTrial:
+        out = RunTrial(c, job, artifacts);
+        break;
     }
   } catch (const std::exception& e) {
     out = JobOutput{};
     out.record.failed = true;
     out.record.error = e.what();
-    out.record.summary = {{"kind", job.kind == JobKind::kTrial ? "trial" : job.kind == JobKind::kActing ? "acting" : "teacher"}};
+    out.record.summary = {{"kind", job.kind == JobKind::kTrial    ? "trial"
+                                   : job.kind == JobKind::kActing ? "acting"
+                                                                  : "teacher"}};
   }
   out.record.arm = job.arm;
   out.record.trial = job.trial;
   out.record.seed = job.seed;
-  out.record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.record.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 

@@ -2,7 +2,6 @@
 
 #include <bit>
 #include <cstdint>
-
 #include <nlohmann/json.hpp>
 
 #include "ltt/core/error.h"
@@ -33,14 +32,22 @@ auto FromBytes(const std::string& bytes, const char* what, Decode decode) {
 
 json RecordToJson(const TrialRecord& r) {
   json curve = json::array();
-  for (const CurvePoint& p : r.curve) curve.push_back({p.episodes, Bits(p.mean_score), Bits(p.sd_score), p.advice_used});
+  for (const CurvePoint& p : r.curve)
+    curve.push_back({p.episodes, Bits(p.mean_score), Bits(p.sd_score), p.advice_used});
   json episodes = json::array();
-  for (const EpisodeRecord& e : r.episodes) episodes.push_back({e.episode, Bits(e.score), e.length, e.advice});
+  for (const EpisodeRecord& e : r.episodes)
+    episodes.push_back({e.episode, Bits(e.score), e.length, e.advice});
   // the summary stays a JSON value: the store turns it into text on rank 0 just as it would
   // for `ltt run`, so NaN becoming null happens in the same place either way
-  return {{"arm", r.arm},         {"trial", r.trial},       {"seed", r.seed},
-          {"failed", r.failed},   {"error", r.error},       {"curve", std::move(curve)},
-          {"episodes", std::move(episodes)}, {"summary", r.summary}, {"seconds", Bits(r.seconds)}};
+  return {{"arm", r.arm},
+          {"trial", r.trial},
+          {"seed", r.seed},
+          {"failed", r.failed},
+          {"error", r.error},
+          {"curve", std::move(curve)},
+          {"episodes", std::move(episodes)},
+          {"summary", r.summary},
+          {"seconds", Bits(r.seconds)}};
 }
 
 TrialRecord RecordFromJson(const json& j) {
@@ -51,9 +58,11 @@ TrialRecord RecordFromJson(const json& j) {
   r.failed = j.at("failed").get<bool>();
   r.error = j.at("error").get<std::string>();
   for (const json& p : j.at("curve"))
-    r.curve.push_back({p.at(0).get<int>(), FromBits(p.at(1)), FromBits(p.at(2)), p.at(3).get<int>()});
+    r.curve.push_back(
+        {p.at(0).get<int>(), FromBits(p.at(1)), FromBits(p.at(2)), p.at(3).get<int>()});
   for (const json& e : j.at("episodes"))
-    r.episodes.push_back({e.at(0).get<int>(), FromBits(e.at(1)), e.at(2).get<int>(), e.at(3).get<int>()});
+    r.episodes.push_back(
+        {e.at(0).get<int>(), FromBits(e.at(1)), e.at(2).get<int>(), e.at(3).get<int>()});
   r.summary = j.at("summary");
   r.seconds = FromBits(j.at("seconds"));
   return r;

@@ -1,12 +1,12 @@
 #include "ltt/run/mpi_runner.h"
 
+#include <fmt/core.h>
+
 #include <chrono>
 #include <ctime>
 #include <deque>
 #include <map>
 #include <optional>
-
-#include <fmt/core.h>
 
 #include "ltt/core/error.h"
 #include "ltt/run/job_runner.h"
@@ -51,8 +51,8 @@ ResultStore OpenStore(const ExperimentConfig& config, const RunOptions& options)
 // Rank 0: hands out the jobs of each stage and stores what comes back.
 class Coordinator {
  public:
-  Coordinator(MPI_Comm comm, const ExperimentConfig& config, const std::vector<Job>& plan, ResultStore& store,
-              RunSummary& summary)
+  Coordinator(MPI_Comm comm, const ExperimentConfig& config, const std::vector<Job>& plan,
+              ResultStore& store, RunSummary& summary)
       : comm_(comm),
         size_(mpi::Size(comm)),
         config_(config),
@@ -66,9 +66,11 @@ class Coordinator {
   void RunStage(const std::vector<std::size_t>& jobs) {
     // what earlier stages produced (this run or a previous one), as RunExperiment reads it
     artifacts_.clear();
-    for (const std::string& name : store_.ArtifactNames()) artifacts_[name] = *store_.GetArtifact(name);
+    for (const std::string& name : store_.ArtifactNames())
+      artifacts_[name] = *store_.GetArtifact(name);
     if (size_ == 1) {  // no one to hand jobs to
-      for (std::size_t index : jobs) Store(plan_[index], RunJob(config_, plan_[index], JobFor(index).inputs));
+      for (std::size_t index : jobs)
+        Store(plan_[index], RunJob(config_, plan_[index], JobFor(index).inputs));
       return;
     }
     std::size_t next = 0;
@@ -82,7 +84,8 @@ class Coordinator {
       }
       if (busy == 0) return;  // every job handed out and back: the next stage may read them
       mpi::Message m = mpi::Receive(comm_, MPI_ANY_SOURCE);
-      if (m.tag != kTagOutput) throw Error(fmt::format("rank {} sent unexpected tag {}", m.source, m.tag));
+      if (m.tag != kTagOutput)
+        throw Error(fmt::format("rank {} sent unexpected tag {}", m.source, m.tag));
       --busy;
       idle_.push_back(m.source);
       const Job& job = plan_[*assigned_[static_cast<std::size_t>(m.source)]];
@@ -111,12 +114,14 @@ class Coordinator {
 
   void Store(const Job& job, const JobOutput& out) {
     // the artifact first: a crash between the two writes only redoes this job
-    if (!out.record.failed && !out.artifact_name.empty()) store_.PutArtifact(out.artifact_name, out.artifact_text);
+    if (!out.record.failed && !out.artifact_name.empty())
+      store_.PutArtifact(out.artifact_name, out.artifact_text);
     store_.Put(out.record);
     ++summary_.ran;
     if (out.record.failed) {
       ++summary_.failed;
-      summary_.errors.push_back(job.arm + " #" + std::to_string(job.trial) + ": " + out.record.error);
+      summary_.errors.push_back(job.arm + " #" + std::to_string(job.trial) + ": " +
+                                out.record.error);
     }
   }
 
@@ -127,7 +132,7 @@ class Coordinator {
   ResultStore& store_;
   RunSummary& summary_;
   std::map<std::string, std::string> artifacts_;
-  std::deque<int> idle_;                               // workers waiting for a job
+  std::deque<int> idle_;                              // workers waiting for a job
   std::vector<std::optional<std::size_t>> assigned_;  // by rank: the plan index it runs
 };
 
@@ -138,16 +143,19 @@ void Serve(MPI_Comm comm, const ExperimentConfig& config, const std::vector<Job>
     if (m.tag == kTagFinished) return;
     if (m.tag != kTagJob) throw Error(fmt::format("unexpected tag {} from rank 0", m.tag));
     const JobMessage job = DecodeJobMessage(m.bytes);
-    if (job.index >= plan.size() || plan[job.index].arm != job.arm || plan[job.index].trial != job.trial)
-      throw Error(fmt::format("job {} ({} #{}) is not in this rank's plan of {} jobs", job.index, job.arm,
-                              job.trial, plan.size()));
-    mpi::SendBytes(comm, EncodeJobOutput(RunJob(config, plan[job.index], job.inputs)), 0, kTagOutput);
+    if (job.index >= plan.size() || plan[job.index].arm != job.arm ||
+        plan[job.index].trial != job.trial)
+      throw Error(fmt::format("job {} ({} #{}) is not in this rank's plan of {} jobs", job.index,
+                              job.arm, job.trial, plan.size()));
+    mpi::SendBytes(comm, EncodeJobOutput(RunJob(config, plan[job.index], job.inputs)), 0,
+                   kTagOutput);
   }
 }
 
 }  // namespace
 
-ExperimentConfig LoadExperimentOnAllRanks(MPI_Comm comm, const std::string& path, const std::string& scale,
+ExperimentConfig LoadExperimentOnAllRanks(MPI_Comm comm, const std::string& path,
+                                          const std::string& scale,
                                           const std::vector<std::string>& overrides) {
   const int rank = mpi::Rank(comm), size = mpi::Size(comm);
   std::optional<ExperimentConfig> config;
@@ -165,15 +173,19 @@ ExperimentConfig LoadExperimentOnAllRanks(MPI_Comm comm, const std::string& path
   MPI_Allreduce(&mine, &first_bad, 1, MPI_INT, MPI_MIN, comm);
   if (first_bad == size) return std::move(*config);
   // rank 0 reports the first rank that differs, in that rank's words
-  std::string detail = config ? fmt::format("it resolved config {} where rank 0 has {}; is {} on a file system "
-                                            "all nodes share, with the same contents?", config->hash, hash, path)
-                              : error;
+  std::string detail =
+      config ? fmt::format(
+                   "it resolved config {} where rank 0 has {}; is {} on a file system "
+                   "all nodes share, with the same contents?",
+                   config->hash, hash, path)
+             : error;
   if (rank == first_bad) mpi::SendBytes(comm, detail, 0, 0);
   if (rank == 0) detail = mpi::Receive(comm, first_bad).bytes;
   throw Error(fmt::format("rank {} cannot run this experiment: {}", first_bad, detail));
 }
 
-RunSummary RunExperimentMpi(MPI_Comm comm, const ExperimentConfig& config, const RunOptions& options) {
+RunSummary RunExperimentMpi(MPI_Comm comm, const ExperimentConfig& config,
+                            const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // the ranks of one job share the whole plan; shards are for separate `ltt run`s
   if (options.shard.count != 1) throw Error("ltt-mpi runs whole plans, not shards");
@@ -205,7 +217,8 @@ RunSummary RunExperimentMpi(MPI_Comm comm, const ExperimentConfig& config, const
       return {};
     }
     Coordinator coordinator(comm, config, plan, *store, summary);
-    for (const auto& stage : todo) coordinator.RunStage(stage);  // in order: later ones read earlier artifacts
+    for (const auto& stage : todo)
+      coordinator.RunStage(stage);  // in order: later ones read earlier artifacts
     coordinator.Finish();
   } catch (const std::exception& e) {
     mpi::Abort(comm, rank == 0 ? e.what() : fmt::format("rank {}: {}", rank, e.what()));

@@ -24,7 +24,8 @@ int Size(MPI_Comm comm) {
 }
 
 void SendBytes(MPI_Comm comm, const std::string& bytes, int dest, int tag) {
-  if (bytes.size() > static_cast<std::size_t>(INT_MAX)) throw Error("message of " + std::to_string(bytes.size()) + " bytes is too large for MPI");
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX))
+    throw Error("message of " + std::to_string(bytes.size()) + " bytes is too large for MPI");
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, dest, tag, comm);
 }
 

@@ -2,9 +2,9 @@
 // and the abort of last resort. Kept apart so the runner reads as a protocol, not as MPI.
 #pragma once
 
-#include <string>
-
 #include <mpi.h>
+
+#include <string>
 
 namespace ltt::mpi {
 

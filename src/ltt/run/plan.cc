@@ -30,7 +30,8 @@ Shard Shard::Parse(const std::string& text) {
   };
   const auto slash = text.find('/');
   Shard s;
-  const bool ok = slash != std::string::npos && number(std::string_view(text).substr(0, slash), s.index) &&
+  const bool ok = slash != std::string::npos &&
+                  number(std::string_view(text).substr(0, slash), s.index) &&
                   number(std::string_view(text).substr(slash + 1), s.count);
   if (!ok || s.count < 1 || s.index < 0 || s.index >= s.count)
     throw Error("--shard '" + text + "': expected i/N with 0 <= i < N (e.g. 0/4)");
@@ -52,9 +53,10 @@ std::vector<Job> PlanJobs(const ExperimentConfig& c, const Shard& shard) {
   std::vector<Job> jobs;
   for (std::size_t b = 0; b < c.acting.size(); ++b)
     for (int i = 0; i < c.acting[b].count; ++i)
-      jobs.push_back({JobKind::kActing, "acting/" + c.acting[b].name, i,
-                      DeriveSeed(c.seed ^ NameKey(c.acting[b].name), static_cast<std::uint64_t>(i), 32),
-                      static_cast<int>(b)});
+      jobs.push_back(
+          {JobKind::kActing, "acting/" + c.acting[b].name, i,
+           DeriveSeed(c.seed ^ NameKey(c.acting[b].name), static_cast<std::uint64_t>(i), 32),
+           static_cast<int>(b)});
   for (std::size_t b = 0; b < c.teachers.size(); ++b)
     jobs.push_back({JobKind::kTeacher, "teacher/" + c.teachers[b].name, 0,
                     DeriveSeed(c.seed ^ NameKey(c.teachers[b].name), 0, 33), static_cast<int>(b)});
@@ -63,7 +65,8 @@ std::vector<Job> PlanJobs(const ExperimentConfig& c, const Shard& shard) {
   for (int t = 0; t < c.trials; ++t)
     for (std::size_t b = 0; b < c.arms.size(); ++b, ++k)
       if (k % shard.count == shard.index)
-        jobs.push_back({JobKind::kTrial, c.arms[b].name, t, DeriveSeed(c.seed, static_cast<std::uint64_t>(t), 31),
+        jobs.push_back({JobKind::kTrial, c.arms[b].name, t,
+                        DeriveSeed(c.seed, static_cast<std::uint64_t>(t), 31),
                         static_cast<int>(b)});
   return jobs;
 }

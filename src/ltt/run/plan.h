@@ -18,10 +18,10 @@ enum class JobKind { kActing = 0, kTeacher = 1, kTrial = 2 };
 
 struct Job {
   JobKind kind;
-  std::string arm;      // the store's arm name
-  int trial = 0;        // trial index or instance
+  std::string arm;  // the store's arm name
+  int trial = 0;    // trial index or instance
   std::uint64_t seed = 0;
-  int block = 0;        // index into config.acting / teachers / arms
+  int block = 0;  // index into config.acting / teachers / arms
 };
 
 struct Shard {

@@ -46,8 +46,9 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   auto stored = [&](const Job& job) {
     if (job.kind == JobKind::kTrial || store_prerequisites) return store.Has(job.arm, job.trial);
     const std::string artifact =
-        job.kind == JobKind::kActing ? ActingArtifact(config.acting[static_cast<std::size_t>(job.block)].name, job.trial)
-                                     : TeacherArtifact(config.teachers[static_cast<std::size_t>(job.block)].name);
+        job.kind == JobKind::kActing
+            ? ActingArtifact(config.acting[static_cast<std::size_t>(job.block)].name, job.trial)
+            : TeacherArtifact(config.teachers[static_cast<std::size_t>(job.block)].name);
     return store.GetArtifact(artifact).has_value();
   };
   std::vector<const Job*> todo[3];
@@ -64,27 +65,30 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   for (int stage = 0; stage < 3; ++stage) {
     // what earlier stages produced (this run or a previous one), read-only during the stage
     std::map<std::string, std::string> artifacts;
-    for (const std::string& name : store.ArtifactNames()) artifacts[name] = *store.GetArtifact(name);
+    for (const std::string& name : store.ArtifactNames())
+      artifacts[name] = *store.GetArtifact(name);
     const auto& jobs = todo[stage];
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;  // a store error stops the run (after the others finish)
     auto worker = [&] {
       try {
-      for (std::size_t i = next++; i < jobs.size(); i = next++) {
-        const Job& job = *jobs[i];
-        JobOutput out = RunJob(config, job, artifacts);
-        // the artifact first: a crash between the two writes only redoes this job
-        if (!out.record.failed && !out.artifact_name.empty()) store.PutArtifact(out.artifact_name, out.artifact_text);
-        if (job.kind == JobKind::kTrial || store_prerequisites) store.Put(out.record);
-        std::lock_guard<std::mutex> lock(mutex);
-        ++summary.ran;
-        if (out.record.failed) {
-          ++summary.failed;
-          summary.errors.push_back(job.arm + " #" + std::to_string(job.trial) + ": " + out.record.error);
+        for (std::size_t i = next++; i < jobs.size(); i = next++) {
+          const Job& job = *jobs[i];
+          JobOutput out = RunJob(config, job, artifacts);
+          // the artifact first: a crash between the two writes only redoes this job
+          if (!out.record.failed && !out.artifact_name.empty())
+            store.PutArtifact(out.artifact_name, out.artifact_text);
+          if (job.kind == JobKind::kTrial || store_prerequisites) store.Put(out.record);
+          std::lock_guard<std::mutex> lock(mutex);
+          ++summary.ran;
+          if (out.record.failed) {
+            ++summary.failed;
+            summary.errors.push_back(job.arm + " #" + std::to_string(job.trial) + ": " +
+                                     out.record.error);
+          }
+          const int done = ++finished;
+          if (options.progress) options.progress(done, total);
         }
-        const int done = ++finished;
-        if (options.progress) options.progress(done, total);
-      }
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();

@@ -15,7 +15,7 @@ namespace ltt {
 
 struct RunOptions {
   std::string store_path;
-  int jobs = 1;            // worker threads
+  int jobs = 1;  // worker threads
   Shard shard;
   std::string ltt_version, git_commit;
   // called after each job with (finished this run, to run this run)
@@ -23,8 +23,8 @@ struct RunOptions {
 };
 
 struct RunSummary {
-  int planned = 0;     // jobs in this shard's plan
-  int skipped = 0;     // already in the store
+  int planned = 0;  // jobs in this shard's plan
+  int skipped = 0;  // already in the store
   int ran = 0;
   int failed = 0;
   std::vector<std::string> errors;  // one line per failed job

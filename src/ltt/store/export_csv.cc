@@ -50,8 +50,7 @@ void WriteCurves(const std::vector<TrialRecord>& trials, const std::string& path
 
 void WriteEpisodes(const std::vector<TrialRecord>& trials, const std::string& path) {
   CsvWriter csv(path);
-  for (const char* name : {"arm", "trial", "episode", "score", "length", "advice"})
-    csv.Field(name);
+  for (const char* name : {"arm", "trial", "episode", "score", "length", "advice"}) csv.Field(name);
   csv.EndRow();
   for (const TrialRecord& t : trials) {
     for (const EpisodeRecord& e : t.episodes) {
@@ -94,14 +93,27 @@ void WriteTrials(const std::vector<TrialRecord>& trials, const std::string& path
 }  // namespace
 
 void ExportCsv(const ResultStore& store, const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error(dir + ": cannot create directory: " + ec.message());
+  namespace fs = std::filesystem;
   const std::vector<TrialRecord> trials = store.Load();
-  const std::filesystem::path base(dir);
-  WriteCurves(trials, (base / "curves.csv").string());
-  WriteEpisodes(trials, (base / "episodes.csv").string());
-  WriteTrials(trials, (base / "trials.csv").string());
+  std::error_code ec;
+  const bool existed = fs::exists(dir, ec);
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir + ": cannot create directory: " + ec.message());
+  const fs::path base(dir);
+  const std::string curves = (base / "curves.csv").string(),
+                    episodes = (base / "episodes.csv").string(),
+                    trials_csv = (base / "trials.csv").string();
+  try {
+    WriteCurves(trials, curves);
+    WriteEpisodes(trials, episodes);
+    WriteTrials(trials, trials_csv);
+  } catch (const Error&) {
+    // no partial export: remove the files this call wrote and the folder it made
+    for (const std::string& f : {curves, episodes, trials_csv})
+      if (fs::is_regular_file(f, ec)) fs::remove(f, ec);
+    if (!existed) fs::remove(dir, ec);
+    throw;
+  }
 }
 
 }  // namespace ltt

@@ -41,16 +41,15 @@ void MergeStores(const std::string& out, const std::vector<std::string>& inputs)
       manifest = store.manifest();
     } else if (store.manifest().config_hash != manifest.config_hash) {
       throw Error(input + ": cannot merge: store was made by a different config (hash " +
-                  store.manifest().config_hash + ", " + inputs[0] + " has " +
-                  manifest.config_hash + ")");
+                  store.manifest().config_hash + ", " + inputs[0] + " has " + manifest.config_hash +
+                  ")");
     }
     for (TrialRecord& record : store.Load()) {
       auto key = std::make_pair(record.arm, record.trial);
       auto [it, inserted] = trials.try_emplace(std::move(key), Sourced<TrialRecord>{record, input});
       if (!inserted && !(it->second.value == record))
         throw Error(input + ": cannot merge: trial " + record.arm + "/" +
-                    std::to_string(record.trial) + " differs from the one in " +
-                    it->second.source);
+                    std::to_string(record.trial) + " differs from the one in " + it->second.source);
     }
     for (const std::string& name : store.ArtifactNames()) {
       std::string text = store.GetArtifact(name).value();

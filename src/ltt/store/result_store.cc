@@ -28,7 +28,9 @@ void CheckCanCreate(const std::string& path) {
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty()) dir = ".";
   if (!fs::is_directory(dir, ec))
-    throw Error(path + ": cannot open store: directory '" + dir.string() + "' does not exist");
+    throw Error(path + ": cannot open store: " +
+                (fs::exists(dir, ec) ? "'" + dir.string() + "' is not a directory"
+                                     : "directory '" + dir.string() + "' does not exist"));
   // the folder must be writable even for an existing store: WAL keeps -wal and -shm beside it
   if (access(dir.c_str(), W_OK) != 0)
     throw Error(path + ": cannot open store: directory '" + dir.string() + "' is not writable");

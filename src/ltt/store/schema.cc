@@ -98,8 +98,8 @@ void CheckSchema(Database& db) {
       throw Error(db.path() + ": not an ltt result store (no table '" + table + "')");
   }
   if (version < kSchemaVersion)
-    throw Error(db.path() + ": not an ltt result store (schema version " +
-                std::to_string(version) + ", expected " + std::to_string(kSchemaVersion) + ")");
+    throw Error(db.path() + ": not an ltt result store (schema version " + std::to_string(version) +
+                ", expected " + std::to_string(kSchemaVersion) + ")");
 }
 
 Manifest ReadManifest(Database& db) {

@@ -21,9 +21,7 @@ sqlite3_destructor_type Transient() {
   return reinterpret_cast<sqlite3_destructor_type>(std::intptr_t{-1});
 }
 
-std::string Message(sqlite3* db) {
-  return db == nullptr ? "out of memory" : sqlite3_errmsg(db);
-}
+std::string Message(sqlite3* db) { return db == nullptr ? "out of memory" : sqlite3_errmsg(db); }
 
 }  // namespace
 
@@ -31,8 +29,8 @@ void Database::Closer::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
 void Statement::Finalizer::operator()(sqlite3_stmt* stmt) const { sqlite3_finalize(stmt); }
 
 Database Database::Open(const std::string& path, Mode mode) {
-  const int flags = mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY
-                                            : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int flags =
+      mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   sqlite3* raw = nullptr;
   const int rc = sqlite3_open_v2(path.c_str(), &raw, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   Database db(path, raw);  // owns the handle even when opening failed
@@ -58,8 +56,8 @@ void Database::Exec(const std::string& sql) {
 
 Statement Database::Prepare(std::string_view sql) {
   sqlite3_stmt* raw = nullptr;
-  const int rc = sqlite3_prepare_v3(db_.get(), sql.data(), static_cast<int>(sql.size()), 0,
-                                    &raw, nullptr);
+  const int rc =
+      sqlite3_prepare_v3(db_.get(), sql.data(), static_cast<int>(sql.size()), 0, &raw, nullptr);
   Statement stmt(this, raw);
   if (rc != SQLITE_OK) Fail("cannot prepare '" + std::string(sql) + "'");
   return stmt;

@@ -62,7 +62,7 @@ class Statement {
   void Reset();
 
   std::int64_t Int(int column) const;
-  int Int32(int column) const;  // throws "corrupt store" when the value does not fit an int
+  int Int32(int column) const;    // throws "corrupt store" when the value does not fit an int
   double Real(int column) const;  // NULL reads as NaN
   std::string Text(int column) const;
   bool IsNull(int column) const;

@@ -15,7 +15,8 @@ ActingValues ActingPolicy::Evaluate(const Observation& obs) const {
   return v;
 }
 
-void ActingPolicy::Learn(const Observation& obs, int action, double reward, const Observation* next) {
+void ActingPolicy::Learn(const Observation& obs, int action, double reward,
+                         const Observation* next) {
   if (!learning_) return;
   double target = reward;
   if (next != nullptr) {

@@ -21,7 +21,8 @@ struct ActingValues {
 
 class ActingPolicy {
  public:
-  ActingPolicy(LinearQ q, int view, double gamma = 0.999) : q_(std::move(q)), view_(view), gamma_(gamma) {}
+  ActingPolicy(LinearQ q, int view, double gamma = 0.999)
+      : q_(std::move(q)), view_(view), gamma_(gamma) {}
 
   int view() const { return view_; }
   const LinearQ& q() const { return q_; }

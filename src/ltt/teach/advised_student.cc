@@ -13,8 +13,9 @@ AdvisedStudent::AdvisedStudent(Learner& student, int student_view, ActingPolicy&
       budget_(budget),
       intention_known_(intention_known) {
   if (teacher.needs_intention() && !intention_known)
-    throw Error("teacher '" + teacher.name() +
-                "' needs the student's intended action: use intention known (the student announces it)");
+    throw Error(
+        "teacher '" + teacher.name() +
+        "' needs the student's intended action: use intention known (the student announces it)");
 }
 
 void AdvisedStudent::StopTeaching() {
@@ -46,7 +47,7 @@ int AdvisedStudent::Act(Environment& env, Rng& rng) {
     const ActingValues values = acting_.Evaluate(acting_obs_);
     std::optional<int> intended;
     if (intention_known_) intended = student_.chosen();
-    const AdviceContext context{acting_obs_, values,  intended, budget_.remaining(),
+    const AdviceContext context{acting_obs_,     values,   intended, budget_.remaining(),
                                 budget_.total(), episode_, step_};
     consulted_step_ = consulted_episode_ = true;
     if (teacher_.ShouldAdvise(context, rng)) {

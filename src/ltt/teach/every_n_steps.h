@@ -12,7 +12,9 @@ class EveryNSteps final : public Teacher {
  public:
   explicit EveryNSteps(int n = 4) : n_(n) { LTT_CHECK_GE(n, 1); }
   std::string name() const override { return "every"; }
-  bool ShouldAdvise(const AdviceContext& c, Rng& /*rng*/) override { return c.episode_step % n_ == 0; }
+  bool ShouldAdvise(const AdviceContext& c, Rng& /*rng*/) override {
+    return c.episode_step % n_ == 0;
+  }
 
  private:
   int n_;

@@ -15,9 +15,12 @@ TeacherKind ParseTeacherKind(const std::string& name) {
 
 std::string TeacherKindName(TeacherKind kind) {
   switch (kind) {
-    case TeacherKind::kQTeachOff: return "qteach-off";
-    case TeacherKind::kQTeachOn: return "qteach-on";
-    case TeacherKind::kZimmer: return "zimmer";
+    case TeacherKind::kQTeachOff:
+      return "qteach-off";
+    case TeacherKind::kQTeachOn:
+      return "qteach-on";
+    case TeacherKind::kZimmer:
+      return "zimmer";
   }
   return "?";
 }
@@ -29,7 +32,8 @@ void LearnedTeacherConfig::Validate() const {
     throw Error("acting features " + std::to_string(acting_features) + ": expected 1.." +
                 std::to_string(kMaxFeatures / 2 - 5));
   if ((kind == TeacherKind::kQTeachOn || kind == TeacherKind::kZimmer) && !intention_known)
-    throw Error(TeacherKindName(kind) + " needs the student's intended action: use intention known");
+    throw Error(TeacherKindName(kind) +
+                " needs the student's intended action: use intention known");
   params.Validate();
 }
 
@@ -72,7 +76,8 @@ void LearnedTeacher::BuildTeachingObservation(const AdviceContext& c) {
     teaching_obs_.set_action(a, a);
     auto row = teaching_obs_.mutable_features(a);
     std::fill(row.begin(), row.end(), 0.0);
-    for (int i = 0; i < n; ++i) row[static_cast<std::size_t>(a * block + i)] = x[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n; ++i)
+      row[static_cast<std::size_t>(a * block + i)] = x[static_cast<std::size_t>(i)];
     row[static_cast<std::size_t>(a * block + n)] = 1.0;  // the action's own bias
   }
 }
@@ -101,7 +106,8 @@ bool LearnedTeacher::ShouldAdvise(const AdviceContext& c, Rng& rng) {
 }
 
 void LearnedTeacher::AfterStudentStep(double reward, bool /*episode_end*/) {
-  if (config_.kind == TeacherKind::kZimmer && started_ && !ended_) pending_reward_ += reward / 100.0;
+  if (config_.kind == TeacherKind::kZimmer && started_ && !ended_)
+    pending_reward_ += reward / 100.0;
 }
 
 void LearnedTeacher::EndStudentEpisode(double score) {

@@ -15,7 +15,8 @@ void PairwiseRanker::Fit(const std::vector<Group>& groups, double c, int passes)
       for (int j = 0; j < g.rows; ++j)
         if (g.target[static_cast<std::size_t>(i)] > g.target[static_cast<std::size_t>(j)])
           for (int k = 0; k < width; ++k)
-            diffs.push_back(g.x[static_cast<std::size_t>(i * width + k)] - g.x[static_cast<std::size_t>(j * width + k)]);
+            diffs.push_back(g.x[static_cast<std::size_t>(i * width + k)] -
+                            g.x[static_cast<std::size_t>(j * width + k)]);
   const std::size_t pairs = diffs.size() / static_cast<std::size_t>(std::max(width, 1));
   if (pairs == 0) return;
   // Pegasos: minimise lambda/2 |w|^2 + mean hinge, lambda = 1 / (C * pairs)

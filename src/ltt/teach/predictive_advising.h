@@ -24,8 +24,8 @@ class PairwiseRanker {
  public:
   struct Group {
     int rows = 0, width = 0;
-    std::vector<double> x;        // rows * width
-    std::vector<int> target;      // per row; higher ranks first
+    std::vector<double> x;    // rows * width
+    std::vector<int> target;  // per row; higher ranks first
   };
   // Fits w on all ordered pairs (i, j) with target_i > target_j inside each group.
   void Fit(const std::vector<Group>& groups, double c, int passes = 20);

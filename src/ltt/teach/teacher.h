@@ -25,8 +25,8 @@ struct AdviceContext {
   std::optional<int> intended;  // the student's intended action index, if it announces it
   int budget_left = 0;
   int budget_total = 0;
-  int student_episode = 0;      // 0-based training episode of the student
-  int episode_step = 0;         // decisions already taken in this episode
+  int student_episode = 0;  // 0-based training episode of the student
+  int episode_step = 0;     // decisions already taken in this episode
 };
 
 class Teacher {

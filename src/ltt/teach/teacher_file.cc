@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ltt/core/error.h"
+#include "ltt/features/feature_set.h"
 
 namespace ltt {
 namespace {
@@ -27,12 +28,14 @@ double Number(const std::string& source, int line, const std::string& key, const
   errno = 0;
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || errno == ERANGE) Fail(source, line, key + " '" + v + "' is not a number");
+  if (v.empty() || *end != '\0' || errno == ERANGE)
+    Fail(source, line, key + " '" + v + "' is not a number");
   if (!std::isfinite(x)) Fail(source, line, key + " '" + v + "' is not finite");
   return x;
 }
 
-int WholeNumber(const std::string& source, int line, const std::string& key, const std::string& v, int lo) {
+int WholeNumber(const std::string& source, int line, const std::string& key, const std::string& v,
+                int lo) {
   const double x = Number(source, line, key, v);
   if (x != std::floor(x) || x < lo || x > 1e9)
     Fail(source, line, key + " '" + v + "': expected a whole number >= " + std::to_string(lo));
@@ -48,7 +51,8 @@ LearnedTeacher TeacherFile::MakeTeacher() const {
   return teacher;
 }
 
-TeacherFile TeacherFile::FromTeacher(const LearnedTeacher& teacher, const std::string& acting_features) {
+TeacherFile TeacherFile::FromTeacher(const LearnedTeacher& teacher,
+                                     const std::string& acting_features) {
   TeacherFile f;
   f.config = teacher.config();
   f.acting_features = acting_features;
@@ -62,7 +66,9 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
   std::istringstream in(text);
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   if (lines.empty() || Trim(lines[0]) != "ltt-teacher 1")
-    Fail(source, 1, "expected 'ltt-teacher 1' on the first line (not a teacher file, or a newer ltt wrote it)");
+    Fail(
+        source, 1,
+        "expected 'ltt-teacher 1' on the first line (not a teacher file, or a newer ltt wrote it)");
   TeacherFile f;
   bool have_kind = false, have_bias = false, ended = false;
   long weight_count = -1;
@@ -82,14 +88,16 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       }
       have_kind = true;
     } else if (key == "intention") {
-      if (v != "known" && v != "unknown") Fail(source, line, "intention '" + v + "': expected known or unknown");
+      if (v != "known" && v != "unknown")
+        Fail(source, line, "intention '" + v + "': expected known or unknown");
       f.config.intention_known = v == "known";
     } else if (key == "budget") {
       f.config.budget = WholeNumber(source, line, key, v, 1);
     } else if (key == "horizon") {
       f.config.horizon = WholeNumber(source, line, key, v, 1);
     } else if (key == "acting-features") {
-      if (v != "custom" && v != "depth") Fail(source, line, "acting-features '" + v + "': expected custom or depth");
+      if (v != "custom" && v != "depth")
+        Fail(source, line, "acting-features '" + v + "': expected custom or depth");
       f.acting_features = v;
     } else if (key == "acting-size") {
       f.config.acting_features = WholeNumber(source, line, key, v, 1);
@@ -118,9 +126,11 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       weight_count = WholeNumber(source, line, key, v, 0);
       for (long k = 0; k < weight_count; ++k) {
         if (++i >= lines.size())
-          Fail(source, static_cast<int>(lines.size()), "file ends after " + std::to_string(k) + " of " +
-                                                           std::to_string(weight_count) + " weights (truncated?)");
-        f.weights.push_back(Number(source, static_cast<int>(i) + 1, "weight " + std::to_string(k + 1), Trim(lines[i])));
+          Fail(source, static_cast<int>(lines.size()),
+               "file ends after " + std::to_string(k) + " of " + std::to_string(weight_count) +
+                   " weights (truncated?)");
+        f.weights.push_back(Number(source, static_cast<int>(i) + 1,
+                                   "weight " + std::to_string(k + 1), Trim(lines[i])));
       }
     } else if (key == "end") {
       ended = true;
@@ -138,8 +148,14 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
     Fail(source, last, e.what());
   }
   if (static_cast<int>(f.weights.size()) != f.config.num_weights())
-    Fail(source, last, std::to_string(f.weights.size()) + " weights, expected " +
-                           std::to_string(f.config.num_weights()) + " for this kind, intention and acting size");
+    Fail(source, last,
+         std::to_string(f.weights.size()) + " weights, expected " +
+             std::to_string(f.config.num_weights()) + " for this kind, intention and acting size");
+  if (f.config.acting_features != FeatureSetSize(f.acting_features))
+    Fail(source, last,
+         "acting-size " + std::to_string(f.config.acting_features) +
+             " does not match acting-features " + f.acting_features + " (" +
+             std::to_string(FeatureSetSize(f.acting_features)) + " features)");
   return f;
 }
 

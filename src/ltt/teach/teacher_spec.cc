@@ -36,16 +36,19 @@ std::string Join(const std::set<std::string>& names) {
   return s.empty() ? "none" : s;
 }
 
-double Number(const TeacherSpec& spec, const std::string& key, double fallback, double lo, double hi) {
+double Number(const TeacherSpec& spec, const std::string& key, double fallback, double lo,
+              double hi) {
   const auto it = spec.params.find(key);
   if (it == spec.params.end()) return fallback;
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(it->second.c_str(), &end);
-  if (it->second.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v < lo || v > hi) {
+  if (it->second.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v < lo ||
+      v > hi) {
     std::ostringstream range;
     range << lo << ".." << hi;
-    throw Error("teacher '" + spec.text + "': " + key + "=" + it->second + ": expected a number in " + range.str());
+    throw Error("teacher '" + spec.text + "': " + key + "=" + it->second +
+                ": expected a number in " + range.str());
   }
   return v;
 }
@@ -75,7 +78,8 @@ TeacherSpec ParseTeacherSpec(const std::string& text) {
   if (known == KnownParams().end()) {
     std::set<std::string> names;
     for (const auto& [n, _] : KnownParams()) names.insert(n);
-    throw Error("teacher '" + text + "': unknown teacher '" + spec.name + "' (expected one of " + Join(names) + ")");
+    throw Error("teacher '" + text + "': unknown teacher '" + spec.name + "' (expected one of " +
+                Join(names) + ")");
   }
   if (colon != std::string::npos) {
     std::istringstream in(text.substr(colon + 1));
@@ -85,8 +89,10 @@ TeacherSpec ParseTeacherSpec(const std::string& text) {
         throw Error("teacher '" + text + "': '" + kv + "': expected key=value");
       const std::string key = kv.substr(0, eq);
       if (!known->second.count(key))
-        throw Error("teacher '" + text + "': unknown parameter '" + key + "' (expected " + Join(known->second) + ")");
-      if (spec.params.count(key)) throw Error("teacher '" + text + "': parameter '" + key + "' given twice");
+        throw Error("teacher '" + text + "': unknown parameter '" + key + "' (expected " +
+                    Join(known->second) + ")");
+      if (spec.params.count(key))
+        throw Error("teacher '" + text + "': parameter '" + key + "' given twice");
       spec.params[key] = kv.substr(eq + 1);
     }
   }
@@ -96,21 +102,26 @@ TeacherSpec ParseTeacherSpec(const std::string& text) {
 std::unique_ptr<Teacher> MakeTeacher(const TeacherSpec& spec, const TeacherFile* learned) {
   if (spec.name == "none") return std::make_unique<NoAdvice>();
   if (spec.name == "early") return std::make_unique<EarlyAdvising>();
-  if (spec.name == "every") return std::make_unique<EveryNSteps>(static_cast<int>(Number(spec, "n", 4, 1, 1e9)));
+  if (spec.name == "every")
+    return std::make_unique<EveryNSteps>(static_cast<int>(Number(spec, "n", 4, 1, 1e9)));
   if (spec.name == "importance") return std::make_unique<ImportanceAdvising>(Thresholds(spec, 200));
   if (spec.name == "mistake") return std::make_unique<MistakeCorrecting>(Thresholds(spec, 100));
   if (spec.name == "predictive")
-    return std::make_unique<PredictiveAdvising>(Number(spec, "t", 200, 0, 1e12), Number(spec, "c", 1000, 1e-9, 1e12));
+    return std::make_unique<PredictiveAdvising>(Number(spec, "t", 200, 0, 1e12),
+                                                Number(spec, "c", 1000, 1e-9, 1e12));
   // learned teachers: from the given file, or the spec's policy=FILE
   TeacherFile from_disk;
   if (!learned) {
     const std::string path = spec.Get("policy", "");
-    if (path.empty()) throw Error("teacher '" + spec.text + "': a learned teacher needs policy=FILE (made by ltt train-teacher)");
+    if (path.empty())
+      throw Error("teacher '" + spec.text +
+                  "': a learned teacher needs policy=FILE (made by ltt train-teacher)");
     from_disk = ReadTeacherFile(path);
     learned = &from_disk;
   }
   if (TeacherKindName(learned->config.kind) != spec.name)
-    throw Error("teacher '" + spec.text + "': the teacher file holds a " + TeacherKindName(learned->config.kind) + " teacher");
+    throw Error("teacher '" + spec.text + "': the teacher file holds a " +
+                TeacherKindName(learned->config.kind) + " teacher");
   return std::make_unique<LearnedTeacher>(learned->MakeTeacher());
 }
 

@@ -6,11 +6,12 @@ namespace ltt {
 namespace {
 
 EvaluationPoint Evaluation(Environment& env, Student& plain, const TrainingProtocol& protocol,
-                      const RunSeeds& seeds, int point, int episodes_done, Rng& rng) {
+                           const RunSeeds& seeds, int point, int episodes_done, Rng& rng) {
   std::vector<double> scores;
   scores.reserve(static_cast<std::size_t>(protocol.eval_games));
   for (int g = 0; g < protocol.eval_games; ++g)
-    scores.push_back(RunEpisode(env, plain, /*test=*/true, seeds.EvaluationGame(point, g), rng).score);
+    scores.push_back(
+        RunEpisode(env, plain, /*test=*/true, seeds.EvaluationGame(point, g), rng).score);
   const Summary s = Summarize(scores);
   return {episodes_done, s.mean, s.sd};
 }
@@ -50,8 +51,10 @@ TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int stu
     if (progress) progress(e + 1);
   }
   result.advice_used = budget.used();
-  if (advised && advised->budget_finish_episode()) result.budget_finish_episode = *advised->budget_finish_episode() + 1;
-  if (!result.episodes.empty()) result.mean_training_score = sum / static_cast<double>(result.episodes.size());
+  if (advised && advised->budget_finish_episode())
+    result.budget_finish_episode = *advised->budget_finish_episode() + 1;
+  if (!result.episodes.empty())
+    result.mean_training_score = sum / static_cast<double>(result.episodes.size());
   if (result.curve.size() > 1) {
     double total = 0.0;
     for (std::size_t i = 1; i < result.curve.size(); ++i) total += result.curve[i].mean_score;
@@ -92,7 +95,8 @@ TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_
     if (zimmer) episodes = span;  // the session nominally spans the whole run
     advised.StopTeaching();
     result.session_episodes.push_back(episodes);
-    result.budget_finish.push_back(advised.budget_finish_episode() ? *advised.budget_finish_episode() + 1 : 0);
+    result.budget_finish.push_back(
+        advised.budget_finish_episode() ? *advised.budget_finish_episode() + 1 : 0);
     total += episodes;
     if (progress) progress(k + 1);
   }

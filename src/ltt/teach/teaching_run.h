@@ -27,9 +27,9 @@ struct EpisodeStats {
 
 struct TeachingTrialResult {
   std::vector<EvaluationPoint> curve;
-  std::vector<EpisodeStats> episodes;         // training episodes
+  std::vector<EpisodeStats> episodes;  // training episodes
   int advice_used = 0;
-  std::optional<int> budget_finish_episode;   // 1-based training episode, if the budget ran out
+  std::optional<int> budget_finish_episode;  // 1-based training episode, if the budget ran out
   double average_score = 0;        // G8: mean of the evaluation points after training blocks
   double mean_training_score = 0;  // mean score of the training episodes
   bool diverged = false;           // a weight became NaN or infinite (checked every episode)
@@ -45,21 +45,21 @@ TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int stu
 
 struct TeacherTrainingSetup {
   int sessions = 500;
-  int horizon = 500;            // H: Q-Teaching sessions end at this student episode
-  int zimmer_span = 1000;       // Zimmer: a session spans the student's whole training run
+  int horizon = 500;       // H: Q-Teaching sessions end at this student episode
+  int zimmer_span = 1000;  // Zimmer: a session spans the student's whole training run
   // Zimmer's teacher stops learning when the budget is spent (no choice is left), so by
   // default the rest of the span is not simulated: it cannot change the teacher
   bool zimmer_run_after_budget = false;
   int budget = 1000;
   bool intention_known = false;
-  double epsilon_start = 0.5;   // epsilon_k = epsilon_start * (1 - k / sessions)  (G12)
+  double epsilon_start = 0.5;  // epsilon_k = epsilon_start * (1 - k / sessions)  (G12)
 };
 
 struct TeacherTrainingResult {
-  std::vector<int> session_episodes;   // student episodes per session
-  std::vector<int> budget_finish;      // 1-based episode the budget ran out, 0 if it lasted
-  double mean_session_episodes = 0;    // the paper's "session time" (Zimmer: the span)
-  double mean_active_episodes = 0;     // episodes until the teacher's last decision
+  std::vector<int> session_episodes;  // student episodes per session
+  std::vector<int> budget_finish;     // 1-based episode the budget ran out, 0 if it lasted
+  double mean_session_episodes = 0;   // the paper's "session time" (Zimmer: the span)
+  double mean_active_episodes = 0;    // episodes until the teacher's last decision
 };
 
 using StudentFactory = std::function<std::unique_ptr<Learner>()>;

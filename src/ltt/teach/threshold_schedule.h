@@ -12,9 +12,9 @@
 namespace ltt {
 
 struct ThresholdOptions {
-  double threshold = 200;  // t
-  int spacing = 0;         // m; 0 = none
-  double decay_factor = 0; // f; 0 = no decaying threshold
+  double threshold = 200;   // t
+  int spacing = 0;          // m; 0 = none
+  double decay_factor = 0;  // f; 0 = no decaying threshold
   double decay_gamma = 0.9;
 };
 
