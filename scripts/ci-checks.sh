@@ -20,7 +20,9 @@ cmake --build build-tsan -j "$jobs" --target ltt ltt_run_test
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/run/ltt_run_test
 
 stage "clang-format"
-find src apps tests fuzz -name '*.cc' -o -name '*.h' 2>/dev/null | xargs clang-format --dry-run --Werror
+dirs=(src apps tests)
+[ -d fuzz ] && dirs+=(fuzz)
+find "${dirs[@]}" \( -name '*.cc' -o -name '*.h' \) -print0 | xargs -0 clang-format --dry-run --Werror
 echo "formatting ok"
 
 if command -v clang++-14 >/dev/null && [ -x scripts/fuzz.sh ]; then

@@ -15,8 +15,8 @@ struct Cell {
 };
 
 [[noreturn]] void Fail(std::string_view source, int line, int col, const std::string& what) {
-  throw Error(std::string(source) + ":" + std::to_string(line) + ":" + std::to_string(col) +
-              ": " + what);
+  throw Error(std::string(source) + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " +
+              what);
 }
 
 bool IsCorridor(char c) { return c == '_' || c == '.' || c == 'o' || c == 'P' || c == 'G'; }
@@ -54,7 +54,7 @@ class MazeBuilder {
       pos = end + 1;
       ++line_no;
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      if (line.rfind("# ", 0) == 0 || line == "#" ) continue;
+      if (line.rfind("# ", 0) == 0 || line == "#") continue;
       if (line.empty()) {
         if (!rows.empty()) Fail(source, line_no, 1, "empty line inside the grid");
         continue;
@@ -87,14 +87,13 @@ class MazeBuilder {
       if (static_cast<int>(row.size()) != width)
         Fail(source, row_lines[static_cast<std::size_t>(r)],
              static_cast<int>(std::min(row.size(), static_cast<std::size_t>(width))) + 1,
-             "row has " + std::to_string(row.size()) + " cells, expected " +
-                 std::to_string(width) + " (the width of the first row)");
+             "row has " + std::to_string(row.size()) + " cells, expected " + std::to_string(width) +
+                 " (the width of the first row)");
       for (int c = 0; c < width; ++c) {
         const char ch = row[static_cast<std::size_t>(c)];
         if (ch != '#' && ch != 'L' && !IsCorridor(ch))
           Fail(source, row_lines[static_cast<std::size_t>(r)], c + 1,
-               std::string("unknown character '") + ch +
-                   "' (expected one of # _ . o P G L)");
+               std::string("unknown character '") + ch + "' (expected one of # _ . o P G L)");
       }
     }
 
@@ -172,9 +171,10 @@ class MazeBuilder {
     m.pill_index_.assign(static_cast<std::size_t>(n_nodes), -1);
     m.power_pill_index_.assign(static_cast<std::size_t>(n_nodes), -1);
     for (int n = 0; n < n_nodes; ++n) {
-      const char ch = n == m.lair_ ? 'L'
-                                   : rows[static_cast<std::size_t>(m.y_[static_cast<std::size_t>(n)])]
-                                         [static_cast<std::size_t>(m.x_[static_cast<std::size_t>(n)])];
+      const char ch = n == m.lair_
+                          ? 'L'
+                          : rows[static_cast<std::size_t>(m.y_[static_cast<std::size_t>(n)])]
+                                [static_cast<std::size_t>(m.x_[static_cast<std::size_t>(n)])];
       if (ch == '.') {
         m.pill_index_[static_cast<std::size_t>(n)] = static_cast<int>(m.pill_nodes_.size());
         m.pill_nodes_.push_back(n);
@@ -225,8 +225,7 @@ class MazeBuilder {
 
     for (const auto& o : overrides) {
       const auto& w = o.words;
-      if (w.size() != 5)
-        Fail(source, o.line, 1, "expected '@junction-path FROM MOVE TO LENGTH'");
+      if (w.size() != 5) Fail(source, o.line, 1, "expected '@junction-path FROM MOVE TO LENGTH'");
       int from = 0, to = 0, value = 0;
       try {
         from = std::stoi(w[1]);

@@ -45,7 +45,8 @@ std::string FeatureSetForCount(std::size_t n) {
 void CheckFeatures(const std::string& source, int line, const Policy& p,
                    const std::optional<std::string>& expected) {
   if (expected && p.features != *expected)
-    Fail(source, line, "policy is for feature set '" + p.features + "', expected '" + *expected + "'");
+    Fail(source, line,
+         "policy is for feature set '" + p.features + "', expected '" + *expected + "'");
 }
 
 Policy ParsePlain(const std::vector<std::string>& lines, const std::string& source,
@@ -71,7 +72,8 @@ Policy ParsePlain(const std::vector<std::string>& lines, const std::string& sour
   p.features = FeatureSetForCount(p.weights.size());
   if (p.features.empty())
     Fail(source, last_line,
-         std::to_string(p.weights.size()) + " weights after the bias: expected 7 (custom) or 16 (depth)");
+         std::to_string(p.weights.size()) +
+             " weights after the bias: expected 7 (custom) or 16 (depth)");
   CheckFeatures(source, last_line, p, expected);
   return p;
 }
@@ -116,7 +118,8 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
     std::string magic, version;
     h >> magic >> version;
     if (magic != "ltt-policy" || version != "1")
-      Fail(source, header_line, "'" + Trim(lines[first]) + "': expected 'ltt-policy 1' (a newer ltt wrote this file?)");
+      Fail(source, header_line,
+           "'" + Trim(lines[first]) + "': expected 'ltt-policy 1' (a newer ltt wrote this file?)");
   }
   bool have_features = false, have_bias = false, ended = false;
   long weight_count = -1;
@@ -169,19 +172,25 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
     } else if (key == "weights") {
       const double v = ParseNumber(source, line, "weights", value);
       if (v < 0 || v > kMaxFeatures || v != std::floor(v))
-        Fail(source, line, "weights '" + value + "': expected a count in 0.." + std::to_string(kMaxFeatures));
+        Fail(source, line,
+             "weights '" + value + "': expected a count in 0.." + std::to_string(kMaxFeatures));
       weight_count = static_cast<long>(v);
       for (long k = 0; k < weight_count; ++k) {
         ++i;
         if (i >= lines.size())
-          Fail(source, static_cast<int>(i), "file ends after " + std::to_string(k) + " of " +
-                                                std::to_string(weight_count) + " weights (truncated?)");
-        p.weights.push_back(ParseNumber(source, static_cast<int>(i) + 1, "weight " + std::to_string(k + 1), Trim(lines[i])));
+          Fail(source, static_cast<int>(i),
+               "file ends after " + std::to_string(k) + " of " + std::to_string(weight_count) +
+                   " weights (truncated?)");
+        p.weights.push_back(ParseNumber(source, static_cast<int>(i) + 1,
+                                        "weight " + std::to_string(k + 1), Trim(lines[i])));
       }
     } else if (key == "end") {
       ended = true;
     } else {
-      Fail(source, line, "unknown key '" + key + "' (expected features, algorithm, alpha, epsilon, gamma, lambda, beta, rho, episodes, seed, command, bias, weights or end)");
+      Fail(source, line,
+           "unknown key '" + key +
+               "' (expected features, algorithm, alpha, epsilon, gamma, lambda, beta, rho, "
+               "episodes, seed, command, bias, weights or end)");
     }
   }
   const int last = static_cast<int>(lines.size());
@@ -191,8 +200,9 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
   if (!ended) Fail(source, last, "no 'end' line (truncated file?)");
   const int needed = FeatureSetSize(p.features);
   if (static_cast<int>(p.weights.size()) != needed)
-    Fail(source, last, std::to_string(p.weights.size()) + " weights for feature set '" + p.features +
-                           "', expected " + std::to_string(needed));
+    Fail(source, last,
+         std::to_string(p.weights.size()) + " weights for feature set '" + p.features +
+             "', expected " + std::to_string(needed));
   try {
     p.params.Validate();
   } catch (const Error& e) {
