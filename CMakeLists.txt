@@ -45,6 +45,9 @@ add_subdirectory(src/ltt/run)
 add_subdirectory(src/ltt/report)
 add_subdirectory(src/ltt/stats)
 add_subdirectory(apps/ltt)
+if(LTT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # ltt-mpi, the MPI driver for clusters, is built when MPI is found; ltt itself never needs MPI.
 find_package(MPI COMPONENTS CXX QUIET)

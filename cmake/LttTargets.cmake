@@ -4,7 +4,19 @@
 set(LTT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Werror
     # g++ 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329)
-    -Wno-restrict)
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+
+# LTT_FUZZ (clang only) builds the libFuzzer targets of fuzz/; every ltt target then gets
+# address and undefined-behaviour sanitizers and libFuzzer's coverage instrumentation.
+option(LTT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(LTT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LTT_FUZZ needs clang: CC=clang-14 CXX=clang++-14 cmake ... -DLTT_FUZZ=ON")
+  endif()
+  if(NOT LTT_SANITIZE)
+    set(LTT_SANITIZE "address,undefined")
+  endif()
+endif()
 
 function(ltt_configure_target target)
   target_compile_options(${target} PRIVATE ${LTT_WARNINGS})
@@ -12,7 +24,8 @@ function(ltt_configure_target target)
   target_compile_options(${target} PRIVATE -ffp-contract=off)
   if(LTT_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=${LTT_SANITIZE} -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=all)
+                                             -fno-sanitize-recover=all
+                                             $<$<BOOL:${LTT_FUZZ}>:-fsanitize=fuzzer-no-link>)
     target_link_options(${target} PUBLIC -fsanitize=${LTT_SANITIZE})
   endif()
 endfunction()

@@ -13,6 +13,8 @@
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
+#include "ltt/teach/advised_student.h"
+#include "ltt/teach/importance_advising.h"
 
 namespace ltt::cli {
 namespace {
@@ -79,6 +81,29 @@ std::vector<Workload> AllWorkloads() {
                  learning("depth", true)});
   all.push_back(
       {"eval-custom", "greedy play without learning, custom features", learning("custom", false)});
+  // a custom-feature Sarsa student whose teacher is consulted at every decision: the acting
+  // policy's features and values are computed each step (an endless budget keeps advice
+  // possible); compare with sarsa-custom for the cost of teaching
+  all.push_back(
+      {"teach-custom", "Sarsa(lambda) custom student, importance advising consulted every step",
+       [](double seconds) {
+         auto game = std::make_shared<const Game>(Maze::A());
+         PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {"custom"});
+         auto learner = MakeLearner("sarsa", env.ViewSize(0), LearnerParams::Defaults("sarsa"));
+         LinearQ q(7);
+         q.SetWeights(1500.0, {74.0, 36.0, 28.0, 33.0, 147.0, 57.0, 144.0});
+         ActingPolicy acting(q, 0);
+         ThresholdOptions threshold;
+         threshold.threshold = 200;
+         ImportanceAdvising teacher(threshold);
+         Budget budget(1 << 30);
+         AdvisedStudent advised(*learner, 0, acting, teacher, budget, false);
+         Rng rng(1);
+         return StepsPerSecond(seconds, [&](std::uint64_t g) {
+           return static_cast<long>(
+               RunEpisode(env, advised, /*test=*/false, DeriveSeed(5, g), rng).length);
+         });
+       }});
   return all;
 }
 

@@ -40,8 +40,12 @@ void AdvisedStudent::StartEpisode(Environment& env, bool test, Rng& rng) {
 int AdvisedStudent::Act(Environment& env, Rng& rng) {
   consulted_step_ = false;
   if (!test_ && teaching_ && !budget_.exhausted()) {
-    // the acting policy's view is computed only while advice is possible
-    env.Observe(acting_.view(), acting_obs_);
+    // the acting policy's view is computed only while advice is possible, and not at all
+    // when it is the student's own view (the student has just extracted it)
+    if (acting_.view() == view_)
+      acting_obs_.CopyFrom(student_.current());
+    else
+      env.Observe(acting_.view(), acting_obs_);
     LTT_DCHECK(acting_obs_.num_actions() == student_.current().num_actions());
     if (acting_pending_) acting_.Learn(acting_prev_, acting_action_, acting_reward_, &acting_obs_);
     const ActingValues values = acting_.Evaluate(acting_obs_);

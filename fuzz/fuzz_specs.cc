@@ -1,0 +1,25 @@
+// Teacher specs ("NAME[:k=v,...]", then the heuristic teacher they name) and student specs
+// ("ALGORITHM:FEATURES[:k=v,...]") on arbitrary text.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "ltt/core/error.h"
+#include "ltt/pacman/student_spec.h"
+#include "ltt/teach/teacher_spec.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const ltt::TeacherSpec spec = ltt::ParseTeacherSpec(text);
+    // learned teachers read policy=FILE from disk: the teacher-file fuzzer covers those
+    if (!spec.learned()) (void)ltt::MakeTeacher(spec);
+  } catch (const ltt::Error&) {
+    // bad input, reported as such
+  }
+  try {
+    (void)ltt::StudentSpec::Parse(text);
+  } catch (const ltt::Error&) {
+  }
+  return 0;
+}

@@ -1,0 +1,394 @@
+#!/usr/bin/env bash
+# The bad-input catalogue: the real ltt binary ($1) given bad flags, state strings, policy
+# files, teacher files, experiment files, stores and output paths. For every case:
+#   - the exit code is non-zero (2 for ltt's own errors);
+#   - stdout is empty and stderr is exactly one line "ltt: error: ..." naming the file, key or
+#     value involved (a fragment is grepped), or, for CLI11's usage errors (bad flag values
+#     CLI11 checks itself), its short message: the flag on the first line, then
+#     "Run with --help for more information.";
+#   - no output file (nor its .tmp or .probe) is left behind;
+#   - a store given to the failing command is byte-identical afterwards.
+# Maze files have no CLI flag: their errors are covered by tests/game/maze_text_test.cc.
+set -uo pipefail
+ltt="$1"
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+
+count=0
+failures=0
+
+# bad DESCRIPTION KIND FRAGMENT [--absent PATH]... [--same FILE]... -- ARGS...
+#   KIND: error (ltt's one-line error) or usage (CLI11's usage message)
+bad() {
+  local what="$1" kind="$2" fragment="$3"
+  shift 3
+  local absent=() same=() sums=() problems=()
+  while [ "$1" != "--" ]; do
+    case "$1" in
+      --absent) absent+=("$2") ;;
+      --same) same+=("$2") ;;
+      *) echo "bad: unknown option $1"; exit 2 ;;
+    esac
+    shift 2
+  done
+  shift
+  local f
+  for f in "${same[@]}"; do sums+=("$(sha256sum <"$f")"); done
+  count=$((count + 1))
+  "$ltt" "$@" >"$work/.stdout" 2>"$work/.stderr" </dev/null
+  local rc=$?
+  local lines
+  lines=$(awk 'END { print NR }' "$work/.stderr")
+  local first
+  first=$(head -n 1 "$work/.stderr")
+  [ "$rc" -ne 0 ] || problems+=("exit code 0")
+  [ -s "$work/.stdout" ] && problems+=("stdout not empty")
+  if [ "$kind" = error ]; then
+    [ "$rc" -eq 2 ] || problems+=("exit code $rc, expected 2")
+    [ "$lines" -eq 1 ] || problems+=("stderr has $lines lines, expected 1")
+    [[ "$first" == "ltt: error: "* ]] || problems+=("stderr does not start with 'ltt: error: '")
+  else
+    [ "$lines" -ge 1 ] && [ "$lines" -le 2 ] || problems+=("stderr has $lines lines, expected 1 or 2")
+    grep -q '^ltt: ' "$work/.stderr" && problems+=("a usage error printed as an ltt error")
+    [ "$(tail -n 1 "$work/.stderr")" = "Run with --help for more information." ] ||
+      problems+=("no 'Run with --help' line")
+  fi
+  grep -qF -- "$fragment" <<<"$first" || problems+=("first stderr line lacks '$fragment'")
+  for f in "${absent[@]}"; do
+    local p
+    for p in "$f" "$f.tmp" "$f.probe"; do
+      [ -e "$p" ] && problems+=("left $p behind")
+    done
+  done
+  local i
+  for i in "${!same[@]}"; do
+    [ "$(sha256sum <"${same[$i]}")" = "${sums[$i]}" ] || problems+=("${same[$i]} changed")
+  done
+  if [ "${#problems[@]}" -eq 0 ]; then
+    echo "ok $count  $what"
+  else
+    failures=$((failures + 1))
+    echo "FAIL $count  $what: $(IFS=';'; echo "${problems[*]}")"
+    echo "    ltt $*  (exit $rc)"
+    sed 's/^/    stderr: /' "$work/.stderr" | head -n 5
+    sed 's/^/    stdout: /' "$work/.stdout" | head -n 3
+  fi
+}
+
+# --- fixtures -------------------------------------------------------------------------------
+P="$root/data/policies/acting-custom-q.policy"
+initial="0,0,0,0,0,978,LEFT,1,false,1292,0,40,NEUTRAL,1292,0,60,NEUTRAL,1292,0,80,NEUTRAL,1292,0,100,NEUTRAL,$(printf '1%.0s' $(seq 220)),1111,-1"
+"$ltt" inspect --state "$initial" >/dev/null || { echo "fixture: the initial state does not parse"; exit 1; }
+head -n 10 "$P" >truncated.policy
+sed 's/^74.170623960915663$/nan/' "$P" >nan.policy
+sed -e 's/^weights 7$/weights 6/' -e '/^74.170623960915663$/d' "$P" >six-weights.policy
+sed 's/^features custom$/features depth/' "$P" >depth-claimed.policy
+sed 's/^alpha /colour blue\nalpha /' "$P" >unknown-key.policy
+sed 's/^ltt-policy 1$/ltt-policy 2/' "$P" >newer.policy
+sed 's/^episodes 1000$/episodes 1e300/' "$P" >huge-episodes.policy
+printf '%s\n' 1508.9 74.1 36.0 27.9 33.4 147.5 57.0 144.1 1.5 >plain-8-weights.policy  # bias + 8
+"$ltt" train --learner sarsa --features depth --episodes 1 --out depth.policy >/dev/null
+"$ltt" train-teacher --teacher qteach-off --acting-policy "$P" --sessions 2 --horizon 2 --budget 10 \
+  --out good.teacher >/dev/null
+head -n 20 good.teacher >truncated.teacher
+awk 'f == 0 && /^weights / { print; getline; print; getline; print "inf"; f = 1; next } { print }' \
+  good.teacher >inf.teacher
+sed 's/^budget 10$/budget 0/' good.teacher >budget-zero.teacher
+sed 's/^acting-features custom$/acting-features depth/' good.teacher >mismatched.teacher
+sed 's/^acting-size 7$/acting-size 16/' good.teacher >size16.teacher
+grep -q '^inf$' inf.teacher || { echo "fixture: inf.teacher has no inf weight"; exit 1; }
+
+cat >exp.toml <<'EOF'
+[experiment]
+name = "bad-inputs"
+seed = 1
+trials = 1
+
+[protocol]
+episodes = 2
+eval_every = 1
+eval_games = 1
+
+[[arm]]
+name = "none"
+student = "sarsa:custom"
+teacher = "none"
+EOF
+sed 's/^seed = 1$/seed = 2/' exp.toml >other.toml
+"$ltt" run exp.toml --store s.db -j 1 >/dev/null || { echo "fixture: run failed"; exit 1; }
+"$ltt" run other.toml --store other.db -j 1 >/dev/null || { echo "fixture: run failed"; exit 1; }
+cp s.db s-copy.db
+head -c 8192 s.db >truncated.db
+: >regular-file
+mkdir -p csv-blocked/episodes.csv  # a folder where export must write a file
+
+toml() { cat >"$1"; }
+toml trials-string.toml <<'EOF'
+[experiment]
+name = "bad"
+trials = "three"
+[[arm]]
+name = "a"
+EOF
+head -c 60 exp.toml >truncated.toml
+toml nan-acting.toml <<'EOF'
+[experiment]
+name = "bad"
+[[acting]]
+name = "given"
+file = "nan.policy"
+[[arm]]
+name = "a"
+teacher = "early"
+acting = "given"
+EOF
+sed 's/nan.policy/missing.policy/' nan-acting.toml >missing-acting.toml
+sed -e 's/"early"/"oracle"/' -e "s|nan.policy|$P|" nan-acting.toml >unknown-teacher.toml
+sed -e 's/"early"/"importance:t=200,window=3"/' -e "s|nan.policy|$P|" nan-acting.toml \
+  >unknown-teacher-key.toml
+toml teacher-budget-zero.toml <<'EOF'
+[experiment]
+name = "bad"
+[[acting]]
+name = "q"
+episodes = 2
+[[teacher]]
+name = "t"
+acting = "q"
+budget = 0
+EOF
+sed 's/budget = 0/budget = -5/' teacher-budget-zero.toml >teacher-budget-negative.toml
+toml arm-budget-negative.toml <<'EOF'
+[experiment]
+name = "bad"
+[[arm]]
+name = "a"
+budget = -1
+EOF
+sed 's/budget = -1/tacher = "early"/' arm-budget-negative.toml >unknown-key.toml
+sed 's/budget = -1/student = "sarsa:depth:alpha=nan"/' arm-budget-negative.toml >student-nan.toml
+sed 's/budget = -1/budget = "lots"/' arm-budget-negative.toml >budget-string.toml
+sed 's/budget = -1/intention = "maybe"/' arm-budget-negative.toml >intention-bad.toml
+toml episodes-float.toml <<'EOF'
+[experiment]
+name = "bad"
+[protocol]
+episodes = 2.5
+[[arm]]
+name = "a"
+EOF
+toml acting-alpha-nan.toml <<'EOF'
+[experiment]
+name = "bad"
+[[acting]]
+name = "q"
+alpha = nan
+[[arm]]
+name = "a"
+EOF
+toml duplicate-arm.toml <<'EOF'
+[experiment]
+name = "bad"
+[[arm]]
+name = "a"
+[[arm]]
+name = "a"
+EOF
+toml unknown-acting.toml <<'EOF'
+[experiment]
+name = "bad"
+[[arm]]
+name = "a"
+teacher = "early"
+acting = "nobody"
+EOF
+toml unknown-section.toml <<'EOF'
+[experiment]
+name = "bad"
+[results]
+x = 1
+EOF
+toml nothing.toml <<'EOF'
+[experiment]
+name = "bad"
+EOF
+toml rules-chess.toml <<'EOF'
+[experiment]
+name = "bad"
+rules = "chess"
+[[arm]]
+name = "a"
+EOF
+toml no-name.toml <<'EOF'
+[experiment]
+trials = 2
+[[arm]]
+name = "a"
+EOF
+
+# --- command-line flags (CLI11 checks these itself) -------------------------------------------
+bad "zero games" usage "--games" -- simulate --games 0
+bad "negative budget for teach" usage "--budget" -- teach --budget -5
+bad "zero budget for train-teacher" usage "--budget" --absent x.teacher -- \
+  train-teacher --acting-policy "$P" --budget 0 --out x.teacher
+bad "unknown learner" usage "--learner" --absent x.policy -- train --learner x --out x.policy
+bad "alpha not a number" usage "--alpha" --absent x.policy -- train --alpha abc --out x.policy
+bad "unknown intention" usage "--intention" -- teach --intention maybe
+bad "zero worker threads" usage "--jobs" --absent s2.db -- run exp.toml -j 0 --store s2.db
+bad "missing policy file" usage "missing.policy" -- evaluate --policy missing.policy
+bad "unknown flag" usage "--bogus" -- simulate --bogus
+
+# --- flag values ltt checks --------------------------------------------------------------------
+bad "alpha out of range" error "alpha = 5" --absent x.policy -- train --alpha 5 --episodes 1 --out x.policy
+bad "unknown metric" error "bogus" --same s.db -- stats s.db --metric bogus
+bad "unknown baseline arm" error "nosuch" --same s.db -- stats s.db --baseline nosuch
+bad "zero resamples" error "--resamples" --same s.db -- stats s.db --resamples 0
+bad "shard out of range" error "3/2" --absent s2.db -- run exp.toml --shard 3/2 --store s2.db
+bad "unknown scale" error "huge" --absent s2.db -- run exp.toml --scale huge --store s2.db
+bad "override out of range" error "experiment.trials" --absent s2.db -- \
+  run exp.toml experiment.trials=0 --store s2.db
+bad "override of an unknown key" error "experiment.nosuch" --absent s2.db -- \
+  run exp.toml experiment.nosuch=3 --store s2.db
+bad "override without a section" error "nodots" --absent s2.db -- run exp.toml nodots=3 --store s2.db
+bad "unknown teacher" error "unknown teacher 'nosuch'" -- teach --teacher nosuch --episodes 1
+bad "unknown teacher parameter" error "unknown parameter 'q'" -- \
+  teach --teacher importance:q=3 --acting-policy "$P" --episodes 1
+bad "teacher parameter of the wrong type" error "t=abc" -- \
+  teach --teacher importance:t=abc --acting-policy "$P" --episodes 1
+bad "teacher without an acting policy" error "--acting-policy" -- teach --teacher early --episodes 1
+bad "unknown student feature set" error "bogus" -- teach --student sarsa:bogus --episodes 1
+bad "student parameter out of range" error "gamma" -- teach --student sarsa:custom:gamma=2 --episodes 1
+bad "unknown student parameter" error "zeta" -- teach --student sarsa:custom:zeta=1 --episodes 1
+bad "teacher needing the intention" error "mistake" -- \
+  teach --teacher mistake:t=100 --acting-policy "$P" --episodes 1
+bad "unknown bench workload" error "nosuch" -- bench nosuch
+
+# --- state strings ------------------------------------------------------------------------------
+bad "state with 3 fields" error "3 comma-separated fields" -- inspect --state 0,0,0
+bad "empty state" error "1 comma-separated fields" -- inspect --state ""
+bad "unknown move" error "'SIDEWAYS'" -- inspect --state "${initial/978,LEFT/978,SIDEWAYS}"
+bad "Pac-Man in the lair" error "'1292'" -- inspect --state "${initial/978,LEFT/1292,LEFT}"
+bad "node not an integer" error "'97x'" -- inspect --state "${initial/978,LEFT/97x,LEFT}"
+bad "node out of range" error "'5000'" -- inspect --state "${initial/978,LEFT/5000,LEFT}"
+bad "ghost out of the lair while in lair time" error "'500'" -- \
+  inspect --state "${initial/1292,0,40/500,0,40}"
+bad "power pills of the wrong length" error "'111'" -- inspect --state "${initial/,1111,-1/,111,-1}"
+bad "pills with a 2" error "only the characters 0 and 1" -- inspect --state "${initial/,111/,211}"
+bad "extra-life flag not a boolean" error "'maybe'" -- inspect --state "${initial/false/maybe}"
+bad "last reversal time below -1" error "'-5'" -- inspect --state "${initial/%,-1/,-5}"
+
+# --- policy files -------------------------------------------------------------------------------
+bad "truncated policy" error "truncated.policy" -- evaluate --policy truncated.policy --episodes 1
+bad "NaN weight" error "nan.policy:15: weight 1 'nan' is not finite" -- \
+  evaluate --policy nan.policy --episodes 1
+bad "wrong weight count" error "six-weights.policy" -- evaluate --policy six-weights.policy --episodes 1
+bad "wrong feature set" error "depth-claimed.policy" -- \
+  teach --teacher early --acting-policy depth-claimed.policy --episodes 1
+bad "unknown policy key" error "unknown key 'colour'" -- evaluate --policy unknown-key.policy --episodes 1
+bad "policy of a newer version" error "ltt-policy 2" -- evaluate --policy newer.policy --episodes 1
+bad "absurd episode count" error "episodes '1e300'" -- evaluate --policy huge-episodes.policy --episodes 1
+bad "plain policy with 8 weights" error "8 weights after the bias" -- \
+  evaluate --policy plain-8-weights.policy --episodes 1
+bad "a store given as a policy" error "not a policy file" --same s.db -- evaluate --policy s.db
+bad "an experiment given as a policy" error "exp.toml:1: not a policy file" -- evaluate --policy exp.toml
+bad "NaN policy for inspect" error "nan.policy" -- inspect --state "$initial" --policy nan.policy
+bad "truncated policy for watch" error "truncated.policy" -- watch --policy truncated.policy --max-steps 1
+bad "NaN acting policy for train-teacher" error "nan.policy" --absent x.teacher -- \
+  train-teacher --acting-policy nan.policy --sessions 1 --out x.teacher
+
+# --- teacher files ------------------------------------------------------------------------------
+bad "truncated teacher file" error "truncated.teacher" -- \
+  teach --teacher qteach-off:policy=truncated.teacher --acting-policy "$P" --episodes 1
+bad "missing teacher file" error "missing.teacher: cannot open teacher file" -- \
+  teach --teacher qteach-off:policy=missing.teacher --acting-policy "$P" --episodes 1
+bad "a policy given as a teacher file" error "expected 'ltt-teacher 1'" -- \
+  teach --teacher "qteach-off:policy=$P" --acting-policy "$P" --episodes 1
+bad "teacher file of another kind" error "holds a qteach-off teacher" -- \
+  teach --teacher qteach-on:policy=good.teacher --acting-policy "$P" --intention known --episodes 1
+bad "learned teacher without a file" error "policy=FILE" -- \
+  teach --teacher qteach-off --acting-policy "$P" --episodes 1
+bad "teacher for another acting feature set" error "7 acting features" -- \
+  teach --teacher qteach-off:policy=good.teacher --acting-policy depth.policy --episodes 1
+bad "infinite teacher weight" error "inf.teacher" -- \
+  teach --teacher qteach-off:policy=inf.teacher --acting-policy "$P" --episodes 1
+bad "teacher file with budget 0" error "budget '0'" -- \
+  teach --teacher qteach-off:policy=budget-zero.teacher --acting-policy "$P" --episodes 1
+bad "acting-size against acting-features" error "does not match acting-features depth" -- \
+  teach --teacher qteach-off:policy=mismatched.teacher --acting-policy "$P" --episodes 1
+bad "acting-size too large" error "acting features 16" -- \
+  teach --teacher qteach-off:policy=size16.teacher --acting-policy "$P" --episodes 1
+
+# --- experiment files ---------------------------------------------------------------------------
+bad "missing experiment" error "missing.toml: no such experiment file" -- run missing.toml --dry-run
+bad "trials of the wrong type" error "experiment.trials" --absent e.db -- run trials-string.toml --store e.db
+bad "truncated experiment" error "truncated.toml:" --absent e.db -- run truncated.toml --store e.db
+bad "acting file with a NaN weight" error "nan.policy:15" --absent e.db -- run nan-acting.toml --store e.db
+bad "NaN acting file, dry run" error "nan.policy:15" -- run nan-acting.toml --dry-run
+bad "missing acting file" error "missing.policy" --absent e.db -- run missing-acting.toml --store e.db
+bad "unknown teacher in an arm" error "oracle" --absent e.db -- run unknown-teacher.toml --store e.db
+bad "unknown teacher parameter in an arm" error "window" --absent e.db -- \
+  run unknown-teacher-key.toml --store e.db
+bad "learned teacher budget 0" error "teacher[0].budget" --absent e.db -- \
+  run teacher-budget-zero.toml --store e.db
+bad "learned teacher budget negative" error "-5" --absent e.db -- run teacher-budget-negative.toml --store e.db
+bad "arm budget negative" error "arm[0].budget" --absent e.db -- run arm-budget-negative.toml --store e.db
+bad "arm budget a string" error "arm[0].budget" --absent e.db -- run budget-string.toml --store e.db
+bad "unknown arm key" error "tacher" --absent e.db -- run unknown-key.toml --store e.db
+bad "NaN student parameter" error "alpha=nan" --absent e.db -- run student-nan.toml --store e.db
+bad "unknown intention" error "maybe" --absent e.db -- run intention-bad.toml --store e.db
+bad "fractional episodes" error "protocol.episodes" --absent e.db -- run episodes-float.toml --store e.db
+bad "NaN acting alpha" error "acting[0].alpha" --absent e.db -- run acting-alpha-nan.toml --store e.db
+bad "arm name used twice" error "'a' is used twice" --absent e.db -- run duplicate-arm.toml --store e.db
+bad "unknown acting policy name" error "'nobody'" --absent e.db -- run unknown-acting.toml --store e.db
+bad "unknown section" error "results" --absent e.db -- run unknown-section.toml --store e.db
+bad "nothing to run" error "nothing to run" --absent e.db -- run nothing.toml --store e.db
+bad "unknown rules" error "chess" --absent e.db -- run rules-chess.toml --store e.db
+bad "experiment without a name" error "experiment.name" --absent e.db -- run no-name.toml --store e.db
+
+# --- stores -------------------------------------------------------------------------------------
+bad "store of another config" error "s.db: store was made by a different config" --same s.db -- \
+  run other.toml --store s.db
+bad "an experiment given as a store to run" error "not an ltt result store" --same exp.toml -- \
+  run exp.toml --store exp.toml
+bad "store under a regular file" error "regular-file" --absent regular-file/s.db -- \
+  run exp.toml --store regular-file/s.db
+bad "store in a missing folder" error "no-such-dir" --absent no-such-dir -- \
+  run exp.toml --store no-such-dir/s.db
+bad "a folder given as a store" error "it is a directory" -- run exp.toml --store csv-blocked
+bad "stats of a non-store" error "not an ltt result store" -- stats exp.toml
+bad "stats of a missing store" error "missing.db: no such store" -- stats missing.db
+bad "stats of a truncated store" error "truncated.db" --same truncated.db -- stats truncated.db
+bad "export of a non-store" error "not an ltt result store" --absent csv-out -- export exp.toml --csv csv-out
+bad "export under a regular file" error "regular-file/csv" --absent regular-file/csv --same s.db -- \
+  export s.db --csv regular-file/csv
+bad "export where a file is a folder" error "episodes.csv" --absent csv-blocked/curves.csv \
+  --absent csv-blocked/trials.csv --same s.db -- export s.db --csv csv-blocked
+bad "merge with a non-store input" error "exp.toml: not an ltt result store" --absent m.db --same s.db -- \
+  merge m.db s.db exp.toml
+bad "merge onto an existing store" error "the output already exists" --same s.db --same s-copy.db -- \
+  merge s.db s-copy.db
+bad "merge of a missing store" error "missing.db: no such store" --absent m.db -- merge m.db missing.db
+bad "merge of stores of two configs" error "different config" --absent m.db --same s.db --same other.db -- \
+  merge m.db s.db other.db
+bad "merge under a regular file" error "'regular-file' is not a directory" --absent regular-file/m.db \
+  --same s.db -- merge regular-file/m.db s.db
+
+# --- output paths -------------------------------------------------------------------------------
+bad "policy under a regular file" error "regular-file/x.policy" --absent regular-file/x.policy -- \
+  train --episodes 1 --out regular-file/x.policy
+bad "policy in a missing folder" error "no-such-dir/x.policy" --absent no-such-dir -- \
+  train --episodes 1 --out no-such-dir/x.policy
+bad "curve under a regular file" error "regular-file/curve.csv" --absent x.policy \
+  --absent regular-file/curve.csv -- train --episodes 1 --out x.policy --curve regular-file/curve.csv
+bad "teacher under a regular file" error "regular-file/x.teacher" --absent regular-file/x.teacher -- \
+  train-teacher --acting-policy "$P" --sessions 1 --out regular-file/x.teacher
+bad "teach curve under a regular file" error "regular-file/curve.csv" --absent regular-file/curve.csv -- \
+  teach --episodes 1 --curve regular-file/curve.csv
+
+if [ "$failures" -gt 0 ]; then
+  echo "$failures of $count bad inputs handled badly"
+  exit 1
+fi
+echo "$count bad inputs checked"
