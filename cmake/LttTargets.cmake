@@ -23,6 +23,8 @@ function(ltt_configure_target target)
   # no fused multiply-add: replays of the reference must round exactly as it does
   target_compile_options(${target} PRIVATE -ffp-contract=off)
   if(LTT_SANITIZE)
+    # sanitizer instrumentation makes g++ 12 report false null dereferences inside std::string
+    target_compile_options(${target} PRIVATE -Wno-null-dereference)
     target_compile_options(${target} PRIVATE -fsanitize=${LTT_SANITIZE} -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all
                                              $<$<BOOL:${LTT_FUZZ}>:-fsanitize=fuzzer-no-link>)
