@@ -9,31 +9,19 @@
 #include <sstream>
 
 #include "ltt/core/error.h"
+#include "ltt/core/text_file.h"
 #include "ltt/features/feature_set.h"
 
 namespace ltt {
 namespace {
 
 [[noreturn]] void Fail(const std::string& source, int line, const std::string& what) {
-  throw Error(source + ":" + std::to_string(line) + ": " + what);
+  FailAt(source, line, what);
 }
 
 double ParseNumber(const std::string& source, int line, const std::string& what,
                    const std::string& text) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-    Fail(source, line, what + " '" + text + "' is not a number");
-  if (!std::isfinite(v)) Fail(source, line, what + " '" + text + "' is not finite");
-  return v;
-}
-
-std::string Trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
+  return ParseFiniteNumber(source, line, what, text);
 }
 
 std::string FeatureSetForCount(std::size_t n) {
@@ -213,19 +201,11 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
 }
 
 Policy ReadPolicy(const std::string& path, const std::optional<std::string>& expected) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open policy file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return ParsePolicy(buffer.str(), path, expected);
+  return ParsePolicy(ReadTextFile(path, "policy file"), path, expected);
 }
 
 std::string FormatPolicy(const Policy& p) {
-  auto number = [](double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return std::string(buf);
-  };
+  const auto number = ExactNumber;
   std::ostringstream out;
   out << "ltt-policy 1\n"
       << "features " << p.features << "\n"
@@ -247,24 +227,7 @@ std::string FormatPolicy(const Policy& p) {
 }
 
 void WritePolicy(const std::string& path, const Policy& policy) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot write policy file (is the folder there and writable?)");
-    out << FormatPolicy(policy);
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw Error(path + ": writing the policy file failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Error(path + ": cannot write policy file: " + ec.message());
-  }
+  WriteTextFileAtomically(path, FormatPolicy(policy), "policy file");
 }
 
 }  // namespace ltt

@@ -9,29 +9,18 @@
 #include <sstream>
 
 #include "ltt/core/error.h"
+#include "ltt/core/text_file.h"
 #include "ltt/features/feature_set.h"
 
 namespace ltt {
 namespace {
 
 [[noreturn]] void Fail(const std::string& source, int line, const std::string& what) {
-  throw Error(source + ":" + std::to_string(line) + ": " + what);
-}
-
-std::string Trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+  FailAt(source, line, what);
 }
 
 double Number(const std::string& source, int line, const std::string& key, const std::string& v) {
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || errno == ERANGE)
-    Fail(source, line, key + " '" + v + "' is not a number");
-  if (!std::isfinite(x)) Fail(source, line, key + " '" + v + "' is not finite");
-  return x;
+  return ParseFiniteNumber(source, line, key, v);
 }
 
 int WholeNumber(const std::string& source, int line, const std::string& key, const std::string& v,
@@ -160,19 +149,11 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
 }
 
 TeacherFile ReadTeacherFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open teacher file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return ParseTeacherFile(buffer.str(), path);
+  return ParseTeacherFile(ReadTextFile(path, "teacher file"), path);
 }
 
 std::string FormatTeacherFile(const TeacherFile& f) {
-  auto num = [](double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return std::string(buf);
-  };
+  const auto num = ExactNumber;
   std::ostringstream out;
   out << "ltt-teacher 1\n"
       << "kind " << TeacherKindName(f.config.kind) << "\n"
@@ -196,22 +177,7 @@ std::string FormatTeacherFile(const TeacherFile& f) {
 }
 
 void WriteTeacherFile(const std::string& path, const TeacherFile& file) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot write teacher file (is the folder there and writable?)");
-    out << FormatTeacherFile(file);
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      throw Error(path + ": writing the teacher file failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Error(path + ": cannot write teacher file: " + ec.message());
-  }
+  WriteTextFileAtomically(path, FormatTeacherFile(file), "teacher file");
 }
 
 }  // namespace ltt
