@@ -1,4 +1,4 @@
-add_library(ltt_test_support STATIC support/reference.cc)
+add_library(ltt_test_support STATIC support/reference.cc support/temp_dir.cc)
 target_include_directories(ltt_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ltt_test_support PUBLIC GTest::gtest ltt_core)
 target_compile_definitions(ltt_test_support PRIVATE

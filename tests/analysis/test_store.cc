@@ -10,23 +10,6 @@
 
 namespace ltt::testing {
 
-TempDir::TempDir() {
-  static std::atomic<int> counter{0};
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string test = info != nullptr ? info->name() : "none";
-  // pid and counter keep parallel ctest processes and repeated tests apart
-  path_ = std::filesystem::temp_directory_path() /
-          ("ltt_analysis_test_" + test + "_" + std::to_string(getpid()) + "_" +
-           std::to_string(counter++));
-  std::filesystem::remove_all(path_);
-  std::filesystem::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
-
 TrialRecord StudentTrial(const std::string& arm, int trial, double score, const std::string& panel,
                          int advice, std::optional<int> budget_finish) {
   TrialRecord r;

@@ -8,22 +8,9 @@
 #include <vector>
 
 #include "ltt/store/records.h"
+#include "temp_dir.h"
 
 namespace ltt::testing {
-
-// A fresh folder under the system temp folder, removed with everything in it at the end.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 // A student trial: average_score = score, mean_training_score = score / 2, a two-point curve
 // with mean_score = score at both points (so auc = 2 * score), and the given advice and

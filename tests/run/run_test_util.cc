@@ -12,35 +12,10 @@
 
 namespace ltt::testing {
 
-TempDir::TempDir() {
-  static std::atomic<int> counter{0};
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string test = info != nullptr ? info->name() : "none";
-  // pid and counter keep parallel ctest processes and repeated tests apart
-  path_ =
-      std::filesystem::temp_directory_path() /
-      ("ltt_run_test_" + test + "_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-  std::filesystem::remove_all(path_);
-  std::filesystem::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
-
 std::string WriteFile(const TempDir& dir, const std::string& name, const std::string& text) {
   const std::string path = dir.File(name);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
+  WriteBytes(path, text);
   return path;
-}
-
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
 }
 
 std::string ErrorOf(const std::function<void()>& f) {

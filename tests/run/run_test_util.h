@@ -11,27 +11,12 @@
 
 #include "ltt/run/experiment_config.h"
 #include "ltt/store/records.h"
+#include "temp_dir.h"
 
 namespace ltt::testing {
 
-// A fresh folder under the system temp folder, removed with everything in it at the end.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const std::filesystem::path& path() const { return path_; }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
 // Writes `text` to dir/name and returns the path.
 std::string WriteFile(const TempDir& dir, const std::string& name, const std::string& text);
-std::string ReadBytes(const std::string& path);
 
 // The message of the ltt::Error that `f` throws, or a note saying it threw none.
 std::string ErrorOf(const std::function<void()>& f);

@@ -23,23 +23,6 @@ struct RawDb {
 
 }  // namespace
 
-TempDir::TempDir() {
-  static std::atomic<int> counter{0};
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string test = info != nullptr ? info->name() : "none";
-  // pid and counter keep parallel ctest processes and repeated tests apart
-  path_ =
-      std::filesystem::temp_directory_path() /
-      ("ltt_store_test_" + test + "_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-  std::filesystem::remove_all(path_);
-  std::filesystem::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
-
 Manifest SampleManifest(const std::string& config_hash) {
   Manifest m;
   m.config_text = "[experiment]\nname = \"demo\"\ntrials = 3\n";
@@ -76,18 +59,6 @@ TrialRecord FailedTrial(const std::string& arm, int trial, const std::string& er
   r.episodes.push_back({0, 12.0, 30, 1});  // what ran before the failure
   r.seconds = 0.25;
   return r;
-}
-
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-void WriteBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << bytes;
 }
 
 void RawExec(const std::string& path, const std::string& sql) {

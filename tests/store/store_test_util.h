@@ -10,31 +10,15 @@
 #include <string>
 
 #include "ltt/store/records.h"
+#include "temp_dir.h"
 
 namespace ltt::testing {
-
-// A fresh folder under the system temp folder, removed with everything in it at the end.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const std::filesystem::path& path() const { return path_; }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 Manifest SampleManifest(const std::string& config_hash = "abc123");
 // A trial with a few curve points, episodes and summary entries, all derived from its key.
 TrialRecord SampleTrial(const std::string& arm, int trial, std::uint64_t seed = 7);
 TrialRecord FailedTrial(const std::string& arm, int trial, const std::string& error);
 
-std::string ReadBytes(const std::string& path);
-void WriteBytes(const std::string& path, const std::string& bytes);
 // Runs SQL on a store file directly, bypassing ResultStore (to corrupt it or look inside).
 void RawExec(const std::string& path, const std::string& sql);
 long RawCount(const std::string& path, const std::string& table);
