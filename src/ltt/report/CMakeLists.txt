@@ -8,4 +8,4 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/plot_script_text.cc
 find_package(tomlplusplus REQUIRED)
 ltt_library(ltt_report
   SOURCES report.cc ${CMAKE_CURRENT_BINARY_DIR}/plot_script_text.cc
-  DEPS ltt_store ltt_stats tomlplusplus::tomlplusplus fmt::fmt)
+  DEPS ltt_store ltt_stats ltt_run_stats tomlplusplus::tomlplusplus fmt::fmt)

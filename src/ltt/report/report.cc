@@ -13,13 +13,12 @@
 #include <optional>
 #include <sstream>
 
+#include "ltt/analysis/store_stats.h"
 #include "ltt/core/error.h"
 #include "ltt/report/paper_numbers.h"
 #include "ltt/stats/descriptives.h"
 #include "ltt/stats/distributions.h"
-#include "ltt/stats/multiple_comparisons.h"
 #include "ltt/stats/rank_correlation.h"
-#include "ltt/stats/t_test.h"
 #include "ltt/store/result_store.h"
 
 namespace ltt {
@@ -143,91 +142,44 @@ std::string Mark(const std::optional<bool>& held) {
   return !held ? "not tested" : *held ? "**held**" : "**not held**";
 }
 
-// Pairwise tests within a panel of arms (Bonferroni over all pairs of the panel).
+// The paired tests of one panel, as `ltt stats` computes them (Bonferroni over all pairs of
+// the panel; a pair whose differences do not vary is not significant).
 class Panel {
  public:
-  Panel(const StoreData& d, std::vector<std::string> arms) : arms_(std::move(arms)) {
-    // pair trials by index: keep the indices every arm has
-    std::map<int, int> count;
-    std::vector<std::map<int, double>> metrics;
-    for (const auto& a : arms_) {
-      metrics.push_back(Metric(d, a));
-      for (const auto& [t, _] : metrics.back()) ++count[t];
-    }
-    std::vector<std::vector<double>> columns(arms_.size());
-    for (const auto& [t, c] : count)
-      if (c == static_cast<int>(arms_.size()))
-        for (std::size_t i = 0; i < arms_.size(); ++i) columns[i].push_back(metrics[i][t]);
-    n_ = columns.empty() ? 0 : static_cast<int>(columns[0].size());
-    if (n_ < 2 || arms_.size() < 2) return;
-    // every pair; a pair whose differences do not vary cannot differ significantly
-    std::vector<double> p;
-    for (std::size_t i = 0; i < arms_.size(); ++i)
-      for (std::size_t j = i + 1; j < arms_.size(); ++j) {
-        PairwiseComparison c;
-        c.first = i;
-        c.second = j;
-        try {
-          c.test = PairedTTest(columns[i], columns[j]);
-        } catch (const Error&) {
-          c.test.estimate = 0;
-          for (std::size_t k = 0; k < columns[i].size(); ++k)
-            c.test.estimate += (columns[i][k] - columns[j][k]) / n_;
-          c.test.p.two_sided = 1.0;
-        }
-        p.push_back(c.test.p.two_sided);
-        comparisons_.push_back(c);
-      }
-    const std::vector<double> adjusted = BonferroniAdjust(p);
-    for (std::size_t k = 0; k < comparisons_.size(); ++k) {
-      comparisons_[k].p_adjusted = adjusted[k];
-      comparisons_[k].significant = adjusted[k] < 0.05;
-    }
-    ok_ = true;
+  Panel(const StoreStats& stats, const std::string& name) {
+    for (const PanelStats& p : stats.panels)
+      if (p.panel == name) panel_ = &p;
+    if (panel_)
+      for (const ArmComparison& c : panel_->comparisons) n_ = std::max(n_, c.n_pairs);
   }
-  bool ok() const { return ok_; }
+  bool ok() const { return panel_ != nullptr && n_ >= 2; }
   int n() const { return n_; }
-  const std::string& note() const { return note_; }
   // sign of a - b if significant after Bonferroni: +1, -1, or 0 (not significant)
   std::optional<int> Significant(const std::string& a, const std::string& b) const {
-    const auto* c = Find(a, b);
-    if (!c) return std::nullopt;
-    if (!c->second->significant) return 0;
-    const double est = c->first ? c->second->test.estimate : -c->second->test.estimate;
-    return est > 0 ? 1 : -1;
+    const auto [c, sign] = Find(a, b);
+    if (!c || c->n_pairs < 2 || !c->mean_difference) return std::nullopt;
+    if (!c->significant) return 0;
+    return sign * *c->mean_difference > 0 ? 1 : -1;
   }
   std::string Evidence(const std::string& a, const std::string& b) const {
-    const auto* c = Find(a, b);
-    if (!c) return "n/a";
-    const double est = c->first ? c->second->test.estimate : -c->second->test.estimate;
-    return fmt::format("{} - {} = {:+.1f}, Bonferroni p = {:.3g}", a, b, est,
-                       c->second->p_adjusted);
+    const auto [c, sign] = Find(a, b);
+    if (!c || !c->mean_difference) return "n/a";
+    return fmt::format("{} - {} = {:+.1f}, Bonferroni p = {}", a, b, sign * *c->mean_difference,
+                       c->p_adjusted ? fmt::format("{:.3g}", *c->p_adjusted) : "n/a");
   }
 
  private:
-  using Hit = std::pair<bool, const PairwiseComparison*>;  // (a is first, comparison)
-  const Hit* Find(const std::string& a, const std::string& b) const {
-    static thread_local Hit hit;
-    const auto ia = Index(a), ib = Index(b);
-    if (!ok_ || ia < 0 || ib < 0) return nullptr;
-    for (const auto& c : comparisons_) {
-      if (static_cast<int>(c.first) == ia && static_cast<int>(c.second) == ib)
-        return &(hit = {true, &c});
-      if (static_cast<int>(c.first) == ib && static_cast<int>(c.second) == ia)
-        return &(hit = {false, &c});
-    }
-    return nullptr;
+  // the comparison of a and b, and +1 when it is stored as a - b, -1 when as b - a
+  std::pair<const ArmComparison*, double> Find(const std::string& a, const std::string& b) const {
+    if (panel_)
+      for (const ArmComparison& c : panel_->comparisons) {
+        if (c.first == a && c.second == b) return {&c, 1.0};
+        if (c.first == b && c.second == a) return {&c, -1.0};
+      }
+    return {nullptr, 1.0};
   }
-  int Index(const std::string& arm) const {
-    for (std::size_t i = 0; i < arms_.size(); ++i)
-      if (arms_[i] == arm) return static_cast<int>(i);
-    return -1;
-  }
-  std::vector<std::string> arms_;
-  std::vector<PairwiseComparison> comparisons_;
+  const PanelStats* panel_ = nullptr;
   int n_ = 0;
-  bool ok_ = false;
-  std::string note_;
 };
 
 class ReportWriter {
@@ -439,6 +391,10 @@ void TeacherSelectionSection(const StoreData& d, ReportWriter& w) {
 
 // --- table "perf" and its learning curves --------------------------------------------------
 void AdviceDistributionSection(const StoreData& d, ReportWriter& w) {
+  StatsOptions options;
+  options.store = d.path;
+  options.resamples = 200;  // only the paired tests are used here
+  const StoreStats stats = StatsForStore(d.path, options);
   w.md
       << "## Table \"perf\": how to distribute advice\n\n"
       << "Average score = mean of the evaluation points after the training blocks (G8), mean and "
@@ -454,7 +410,7 @@ void AdviceDistributionSection(const StoreData& d, ReportWriter& w) {
   for (const std::string level : {"low", "high"}) {
     std::vector<std::string> arms;
     for (const auto& m : paper::kDistribution) arms.push_back(level + "/" + std::string(m.method));
-    const Panel panel(d, arms);
+    const Panel panel(stats, level);
     w.md << "### "
          << (level == "low" ? "Low-asymptote student (Sarsa, depth features)"
                             : "High-asymptote student (Sarsa, custom features)")
@@ -522,8 +478,7 @@ void AdviceDistributionSection(const StoreData& d, ReportWriter& w) {
     w.md << "\nLearning curves: `figures/curves_" << level << "_known.png`, `figures/curves_"
          << level << "_unknown.png`. "
          << (panel.ok() ? fmt::format("Paired tests over {} trials.", panel.n())
-                        : "Paired tests not possible: " +
-                              (panel.note().empty() ? "too few trials" : panel.note()))
+                        : std::string("Paired tests not possible: too few trials"))
          << "\n\nPaper claims:\n";
     auto sig = [&](const std::string& a, const std::string& b) {
       return panel.Significant(level + "/" + a, level + "/" + b);
