@@ -360,6 +360,14 @@ bad "a folder given as a store" error "it is a directory" -- run exp.toml --stor
 bad "stats of a non-store" error "not an ltt result store" -- stats exp.toml
 bad "stats of a missing store" error "missing.db: no such store" -- stats missing.db
 bad "stats of a truncated store" error "truncated.db" --same truncated.db -- stats truncated.db
+bad "report of a non-store" error "not an ltt result store" --absent report-out -- \
+  report exp.toml --out report-out --no-figures
+bad "report of a missing store" error "missing.db: no such results store" --absent report-out -- \
+  report missing.db --out report-out --no-figures
+bad "report of a truncated store" error "truncated.db" --absent report-out --same truncated.db -- \
+  report truncated.db --out report-out --no-figures
+bad "report under a regular file" error "regular-file/report" --absent regular-file/report \
+  --same s.db -- report s.db --out regular-file/report --no-figures
 bad "export of a non-store" error "not an ltt result store" --absent csv-out -- export exp.toml --csv csv-out
 bad "export under a regular file" error "regular-file/csv" --absent regular-file/csv --same s.db -- \
   export s.db --csv regular-file/csv

@@ -563,14 +563,15 @@ void AdviceDistributionSection(const StoreData& d, ReportWriter& w) {
 
 ReportResult WriteReport(const ReportOptions& o) {
   if (o.stores.empty()) throw Error("report: no stores given");
+  // every store is read before the folder is made, so a bad store leaves nothing behind
   std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) throw Error(o.out_dir + ": cannot create the report folder: " + ec.message());
   std::vector<StoreData> stores;
   for (const auto& path : o.stores) {
     if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such results store");
     stores.push_back(LoadStore(path));
   }
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) throw Error(o.out_dir + ": cannot create the report folder: " + ec.message());
   ReportWriter w(o.out_dir);
   w.md << "# ltt reproduction of \"Learning to Teach Reinforcement Learning Agents\"\n\n";
   if (!o.title_note.empty()) w.md << o.title_note << "\n\n";
