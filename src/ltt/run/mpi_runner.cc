@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 
 #include <chrono>
-#include <ctime>
 #include <deque>
 #include <map>
 #include <optional>
@@ -12,6 +11,7 @@
 #include "ltt/run/job_runner.h"
 #include "ltt/run/job_wire.h"
 #include "ltt/run/mpi_transport.h"
+#include "ltt/run/runner.h"
 #include "ltt/store/result_store.h"
 
 namespace ltt {
@@ -27,25 +27,6 @@ constexpr int kTagOutput = 3;    // worker -> rank 0: a JobOutput
 void ShareOutcome(MPI_Comm comm, std::string rank0_error) {
   mpi::BroadcastString(comm, rank0_error);
   if (!rank0_error.empty()) throw Error(rank0_error);
-}
-
-std::string Now() {  // as RunExperiment stamps its manifest
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-ResultStore OpenStore(const ExperimentConfig& config, const RunOptions& options) {
-  Manifest manifest;
-  manifest.config_text = config.resolved_text;
-  manifest.config_hash = config.hash;
-  manifest.ltt_version = options.ltt_version;
-  manifest.git_commit = options.git_commit;
-  manifest.created_at = Now();
-  manifest.shard_index = options.shard.index;
-  manifest.shard_count = options.shard.count;
-  return ResultStore::Open(options.store_path, manifest);
 }
 
 // Rank 0: hands out the jobs of each stage and stores what comes back.
@@ -197,7 +178,7 @@ RunSummary RunExperimentMpi(MPI_Comm comm, const ExperimentConfig& config,
   std::string error;
   if (rank == 0) {
     try {
-      store.emplace(OpenStore(config, options));
+      store.emplace(OpenRunStore(config, options));
       summary.planned = static_cast<int>(plan.size());
       for (std::size_t i = 0; i < plan.size(); ++i) {
         if (store->Has(plan[i].arm, plan[i].trial)) {

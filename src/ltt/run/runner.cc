@@ -23,9 +23,7 @@ std::string Now() {
 
 }  // namespace
 
-RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  if (options.jobs < 1) throw Error("--jobs " + std::to_string(options.jobs) + ": expected >= 1");
+ResultStore OpenRunStore(const ExperimentConfig& config, const RunOptions& options) {
   Manifest manifest;
   manifest.config_text = config.resolved_text;
   manifest.config_hash = config.hash;
@@ -34,7 +32,13 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   manifest.created_at = Now();
   manifest.shard_index = options.shard.index;
   manifest.shard_count = options.shard.count;
-  ResultStore store = ResultStore::Open(options.store_path, manifest);
+  return ResultStore::Open(options.store_path, manifest);
+}
+
+RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (options.jobs < 1) throw Error("--jobs " + std::to_string(options.jobs) + ": expected >= 1");
+  ResultStore store = OpenRunStore(config, options);
 
   const std::vector<Job> plan = PlanJobs(config, options.shard);
   RunSummary summary;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "ltt/run/plan.h"
+#include "ltt/store/result_store.h"
 
 namespace ltt {
 
@@ -30,6 +31,10 @@ struct RunSummary {
   std::vector<std::string> errors;  // one line per failed job
   double seconds = 0;
 };
+
+// Opens (or creates) options.store_path for this config and shard, its manifest stamped with
+// the version, commit and the current UTC time; refuses a store made by another config.
+ResultStore OpenRunStore(const ExperimentConfig& config, const RunOptions& options);
 
 RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& options);
 
