@@ -4,5 +4,5 @@ ltt_test(ltt_features_test
   DEPS ltt_features ltt_learn)
 # its own binary: it replaces the global operator new to count allocations
 ltt_test(ltt_features_alloc_test
-  SOURCES no_allocation_test.cc
+  SOURCES no_allocation_test.cc ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cc
   DEPS ltt_features ltt_learn ltt_pacman)

@@ -1,14 +1,12 @@
 // Extraction allocates nothing once a feature set is built: neither feature extraction on
 // many states nor a whole Sarsa learning loop through PacmanEnvironment and Student. This
-// binary replaces the global operator new to count heap allocations.
+// binary counts heap allocations (allocation_counter.h).
 #include <gtest/gtest.h>
 
 #include <array>
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "allocation_counter.h"
 #include "ltt/features/custom_features.h"
 #include "ltt/features/depth_features.h"
 #include "ltt/game/playout.h"
@@ -16,55 +14,10 @@
 #include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
 
-namespace {
-
-std::atomic<long> allocations{0};
-
-void* Allocate(std::size_t size, std::size_t alignment = 0) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (size == 0) size = 1;
-  void* p = alignment > alignof(std::max_align_t)
-                ? std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment)
-                : std::malloc(size);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-
-}  // namespace
-
-void* operator new(std::size_t size) { return Allocate(size); }
-void* operator new[](std::size_t size) { return Allocate(size); }
-void* operator new(std::size_t size, std::align_val_t a) {
-  return Allocate(size, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t size, std::align_val_t a) {
-  return Allocate(size, static_cast<std::size_t>(a));
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return Allocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return Allocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
 namespace ltt {
 namespace {
+
+using testing::AllocationCount;
 
 // States of a few seeded games, collected before anything is counted.
 std::vector<GameState> SomeStates(const Game& game) {
@@ -90,10 +43,10 @@ std::vector<GameState> SomeStates(const Game& game) {
 std::vector<int>* volatile sink = nullptr;
 
 TEST(NoAllocationTest, AllocationsAreCounted) {
-  const long before = allocations.load();
+  const long before = AllocationCount();
   sink = new std::vector<int>(100);
   delete sink;
-  EXPECT_EQ(allocations.load() - before, 2);
+  EXPECT_EQ(AllocationCount() - before, 2);
 }
 
 TEST(NoAllocationTest, ExtractingEveryMoveOfManyStates) {
@@ -113,9 +66,9 @@ TEST(NoAllocationTest, ExtractingEveryMoveOfManyStates) {
     }
   };
   extract_all(states.front());  // warm-up
-  const long before = allocations.load();
+  const long before = AllocationCount();
   for (const GameState& s : states) extract_all(s);
-  EXPECT_EQ(allocations.load() - before, 0)
+  EXPECT_EQ(AllocationCount() - before, 0)
       << "allocations while extracting " << states.size() << " states";
 }
 
@@ -130,12 +83,12 @@ TEST(NoAllocationTest, SarsaLearningThroughTheEnvironment) {
     students.emplace_back(*learners[static_cast<std::size_t>(view)], view);
   Rng rng(3);
   for (Student& student : students) RunEpisode(env, student, /*test=*/false, 1, rng);  // warm-up
-  const long before = allocations.load();
+  const long before = AllocationCount();
   long steps = 0;
   for (std::uint64_t e = 0; e < 40; ++e)
     for (Student& student : students)
       steps += RunEpisode(env, student, /*test=*/e % 4 == 3, DeriveSeed(7, e), rng).length;
-  EXPECT_EQ(allocations.load() - before, 0) << "allocations in " << steps << " learning steps";
+  EXPECT_EQ(AllocationCount() - before, 0) << "allocations in " << steps << " learning steps";
   EXPECT_GT(steps, 2000);
 }
 

@@ -2,22 +2,57 @@
 
 #include <algorithm>
 
+#include "ltt/core/check.h"
+
 namespace ltt {
 
-void PairwiseRanker::Fit(const std::vector<Group>& groups, double c, int passes) {
+void RankingGroups::Add(std::span<const double> x, std::span<const int> target, int width) {
+  LTT_CHECK_GT(width, 0);
+  LTT_CHECK_EQ(x.size(), target.size() * static_cast<std::size_t>(width));
+  if (empty()) width_ = width;
+  LTT_CHECK_EQ(width, width_);
+  starts_.push_back(static_cast<int>(target_.size()));
+  x_.insert(x_.end(), x.begin(), x.end());
+  target_.insert(target_.end(), target.begin(), target.end());
+}
+
+void RankingGroups::Clear() {
+  x_.clear();
+  target_.clear();
+  starts_.clear();
+}
+
+int RankingGroups::rows(int group) const {
+  const auto g = static_cast<std::size_t>(group);
+  const int end = g + 1 < starts_.size() ? starts_[g + 1] : static_cast<int>(target_.size());
+  return end - starts_[g];
+}
+
+std::span<const double> RankingGroups::row(int group, int i) const {
+  const auto first = static_cast<std::size_t>(starts_[static_cast<std::size_t>(group)] + i);
+  return std::span<const double>(x_).subspan(first * static_cast<std::size_t>(width_),
+                                             static_cast<std::size_t>(width_));
+}
+
+int RankingGroups::target(int group, int i) const {
+  return target_[static_cast<std::size_t>(starts_[static_cast<std::size_t>(group)] + i)];
+}
+
+void PairwiseRanker::Fit(const RankingGroups& groups, double c, int passes) {
   if (groups.empty()) return;
-  const int width = groups.front().width;
+  const int width = groups.width();
   w_.assign(static_cast<std::size_t>(width), 0.0);
   // the pair differences x_i - x_j that should score positive
-  std::vector<double> diffs;
-  for (const Group& g : groups)
-    for (int i = 0; i < g.rows; ++i)
-      for (int j = 0; j < g.rows; ++j)
-        if (g.target[static_cast<std::size_t>(i)] > g.target[static_cast<std::size_t>(j)])
+  diffs_.clear();
+  for (int g = 0; g < groups.size(); ++g)
+    for (int i = 0; i < groups.rows(g); ++i)
+      for (int j = 0; j < groups.rows(g); ++j)
+        if (groups.target(g, i) > groups.target(g, j)) {
+          const auto xi = groups.row(g, i), xj = groups.row(g, j);
           for (int k = 0; k < width; ++k)
-            diffs.push_back(g.x[static_cast<std::size_t>(i * width + k)] -
-                            g.x[static_cast<std::size_t>(j * width + k)]);
-  const std::size_t pairs = diffs.size() / static_cast<std::size_t>(std::max(width, 1));
+            diffs_.push_back(xi[static_cast<std::size_t>(k)] - xj[static_cast<std::size_t>(k)]);
+        }
+  const std::size_t pairs = diffs_.size() / static_cast<std::size_t>(width);
   if (pairs == 0) return;
   // Pegasos: minimise lambda/2 |w|^2 + mean hinge, lambda = 1 / (C * pairs)
   const double lambda = 1.0 / (c * static_cast<double>(pairs));
@@ -26,7 +61,7 @@ void PairwiseRanker::Fit(const std::vector<Group>& groups, double c, int passes)
     for (std::size_t p = 0; p < pairs; ++p) {
       ++t;
       const double eta = 1.0 / (lambda * static_cast<double>(t));
-      const double* d = &diffs[p * static_cast<std::size_t>(width)];
+      const double* d = &diffs_[p * static_cast<std::size_t>(width)];
       double margin = 0.0;
       for (int k = 0; k < width; ++k) margin += w_[static_cast<std::size_t>(k)] * d[k];
       const double shrink = 1.0 - eta * lambda;
@@ -48,7 +83,7 @@ void PredictiveAdvising::BeginStudentEpisode(int /*episode*/) {
   if (episodes_ > 1 && !groups_.empty()) {
     ranker_.Fit(groups_, c_);
     trained_ = true;
-    groups_.clear();
+    groups_.Clear();
   }
   right_ = wrong_ = tp_ = fn_ = fp_ = 0;
 }
@@ -73,18 +108,17 @@ bool PredictiveAdvising::ShouldAdvise(const AdviceContext& c, Rng& /*rng*/) {
     if (choice == advice && predicted != advice) ++fp_;
     advise = predicted != advice;
   }
-  if (!advise && choice >= 0) {
+  if (!advise && choice >= 0 && c.acting.num_features() > 0) {
     // learn what the student does: its choice's vector ranks above the others
-    PairwiseRanker::Group g;
-    g.rows = c.acting.num_actions();
-    g.width = c.acting.num_features();
+    rows_.clear();
+    targets_.clear();
     const auto chosen = c.acting.features(choice);
-    for (int i = 0; i < g.rows; ++i) {
+    for (int i = 0; i < c.acting.num_actions(); ++i) {
       const auto row = c.acting.features(i);
-      g.x.insert(g.x.end(), row.begin(), row.end());
-      g.target.push_back(std::equal(row.begin(), row.end(), chosen.begin()) ? 2 : 1);
+      rows_.insert(rows_.end(), row.begin(), row.end());
+      targets_.push_back(std::equal(row.begin(), row.end(), chosen.begin()) ? 2 : 1);
     }
-    groups_.push_back(std::move(g));
+    groups_.Add(rows_, targets_, c.acting.num_features());
   }
   return advise;
 }

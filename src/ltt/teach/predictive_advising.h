@@ -13,27 +13,45 @@
 //  * Prediction: the move with the highest rank score (first maximum).
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "ltt/teach/teacher.h"
 
 namespace ltt {
 
+// Query groups for ranking, stored flat: collecting one group per decision reuses the
+// buffers' capacity, so after the first episodes it allocates nothing.
+class RankingGroups {
+ public:
+  // one group: `rows` feature vectors of `width` values each (row-major) and their targets
+  void Add(std::span<const double> x, std::span<const int> target, int width);
+  void Clear();  // keeps the capacity
+  bool empty() const { return starts_.empty(); }
+  int size() const { return static_cast<int>(starts_.size()); }
+  int width() const { return width_; }
+  int rows(int group) const;
+  std::span<const double> row(int group, int i) const;
+  int target(int group, int i) const;
+
+ private:
+  int width_ = 0;
+  std::vector<double> x_;    // every group's rows, one after another
+  std::vector<int> target_;  // one per row
+  std::vector<int> starts_;  // first row of each group
+};
+
 // Linear pairwise ranking with a hinge loss: score(x) = w . x.
 class PairwiseRanker {
  public:
-  struct Group {
-    int rows = 0, width = 0;
-    std::vector<double> x;    // rows * width
-    std::vector<int> target;  // per row; higher ranks first
-  };
   // Fits w on all ordered pairs (i, j) with target_i > target_j inside each group.
-  void Fit(const std::vector<Group>& groups, double c, int passes = 20);
+  void Fit(const RankingGroups& groups, double c, int passes = 20);
   double Score(std::span<const double> x) const;
   const std::vector<double>& weights() const { return w_; }
 
  private:
   std::vector<double> w_;
+  std::vector<double> diffs_;  // the pairs' x_i - x_j, kept between fits for its capacity
 };
 
 class PredictiveAdvising final : public Teacher {
@@ -45,6 +63,8 @@ class PredictiveAdvising final : public Teacher {
   void BeginStudentEpisode(int episode) override;
   bool ShouldAdvise(const AdviceContext& context, Rng& rng) override;
 
+  bool trained() const { return trained_; }
+  const PairwiseRanker& ranker() const { return ranker_; }
   // bookkeeping of the reference (per episode): right/wrong predictions, TP/FN/FP
   int right() const { return right_; }
   int wrong() const { return wrong_; }
@@ -54,7 +74,9 @@ class PredictiveAdvising final : public Teacher {
   int episodes_ = 0;
   bool trained_ = false;
   PairwiseRanker ranker_;
-  std::vector<PairwiseRanker::Group> groups_;
+  RankingGroups groups_;
+  std::vector<double> rows_;  // the group being added, reused
+  std::vector<int> targets_;
   int right_ = 0, wrong_ = 0, tp_ = 0, fn_ = 0, fp_ = 0;
 };
 

@@ -1,0 +1,80 @@
+// Advising allocates nothing per step: a depth-feature Sarsa student taught through
+// AdvisedStudent (custom-feature acting policy, a budget large enough to last) by each
+// heuristic teacher. Predictive Advising keeps the groups it learns from in buffers that are
+// reused across episodes, so once they have grown to the longest episode so far it
+// allocates only when an episode is longer still, and when it refits (once per episode).
+#include <gtest/gtest.h>
+
+#include "allocation_counter.h"
+#include "ltt/learn/make_learner.h"
+#include "ltt/learn/policy_file.h"
+#include "ltt/learn/training.h"
+#include "ltt/pacman/pacman_environment.h"
+#include "ltt/teach/advised_student.h"
+#include "ltt/teach/teacher_spec.h"
+
+namespace ltt {
+namespace {
+
+using testing::AllocationCount;
+
+struct Counted {
+  long allocations = 0;
+  long steps = 0;
+  int advice = 0;
+};
+
+// Trains for `warmup` episodes, then counts the allocations of the next `episodes`.
+Counted AdvisedRun(const std::string& teacher_spec, bool intention_known, int warmup,
+                   int episodes) {
+  static const Policy policy =
+      ReadPolicy(std::string(LTT_SOURCE_DIR) + "/data/policies/acting-custom-q.policy", "custom");
+  auto game = std::make_shared<const Game>(Maze::A());
+  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {"depth", "custom"});
+  auto student = MakeLearner("sarsa", env.ViewSize(0), LearnerParams::Defaults("sarsa"));
+  LinearQ q(static_cast<int>(policy.weights.size()));
+  q.SetWeights(policy.bias, policy.weights);
+  ActingPolicy acting(std::move(q), 1, policy.params.gamma);
+  std::unique_ptr<Teacher> teacher = MakeTeacher(ParseTeacherSpec(teacher_spec));
+  Budget budget(1'000'000);
+  AdvisedStudent advised(*student, 0, acting, *teacher, budget, intention_known);
+  Rng rng(5);
+  Counted c;
+  for (int e = 0; e < warmup + episodes; ++e) {
+    if (e == warmup) c.allocations = -AllocationCount();
+    advised.set_episode(e);
+    const EpisodeResult r = RunEpisode(env, advised, /*test=*/false,
+                                       DeriveSeed(11, static_cast<std::uint64_t>(e)), rng);
+    if (e >= warmup) c.steps += r.length;
+  }
+  c.allocations += AllocationCount();
+  c.advice = budget.used();
+  return c;
+}
+
+TEST(TeachingNoAllocationTest, HeuristicTeachersAllocateNothingPerStep) {
+  for (const auto& [spec, known] : std::vector<std::pair<std::string, bool>>{
+           {"every:n=4", false}, {"importance:t=20", false}, {"mistake:t=20", true}}) {
+    const Counted c = AdvisedRun(spec, known, 2, 20);
+    EXPECT_EQ(c.allocations, 0) << spec << ": " << c.allocations << " allocations in " << c.steps
+                                << " steps";
+    EXPECT_GT(c.steps, 1000) << spec;
+    EXPECT_GT(c.advice, 0) << spec << " never advised: the run does not test advising";
+  }
+}
+
+TEST(TeachingNoAllocationTest, PredictiveAdvisingReusesItsBuffers) {
+  const int episodes = 20;
+  const Counted c = AdvisedRun("predictive:t=20", true, 5, episodes);
+  RecordProperty("allocations", std::to_string(c.allocations));
+  RecordProperty("steps", std::to_string(c.steps));
+  // per episode at most a refit's growth and the groups' growth past the longest episode
+  // (each buffer doubles, so that is rare); before buffers were reused it was ~2 per step
+  EXPECT_LE(c.allocations, 2 * episodes)
+      << c.allocations << " allocations in " << c.steps << " steps";
+  EXPECT_GT(c.steps, 1000);
+  EXPECT_GT(c.advice, 0);
+}
+
+}  // namespace
+}  // namespace ltt
