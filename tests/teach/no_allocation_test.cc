@@ -1,8 +1,9 @@
 // Advising allocates nothing per step: a depth-feature Sarsa student taught through
 // AdvisedStudent (custom-feature acting policy, a budget large enough to last) by each
-// heuristic teacher. Predictive Advising keeps the groups it learns from in buffers that are
-// reused across episodes, so once they have grown to the longest episode so far it
-// allocates only when an episode is longer still, and when it refits (once per episode).
+// heuristic teacher and by the learned teachers while they learn. Predictive Advising keeps the
+// groups it learns from in buffers that are reused across episodes, so once they have grown to the
+// longest episode so far it allocates only when an episode is longer still, and when it refits
+// (once per episode).
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
@@ -11,6 +12,7 @@
 #include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
 #include "ltt/teach/advised_student.h"
+#include "ltt/teach/learned_teacher.h"
 #include "ltt/teach/teacher_spec.h"
 
 namespace ltt {
@@ -25,8 +27,7 @@ struct Counted {
 };
 
 // Trains for `warmup` episodes, then counts the allocations of the next `episodes`.
-Counted AdvisedRun(const std::string& teacher_spec, bool intention_known, int warmup,
-                   int episodes) {
+Counted AdvisedRun(Teacher& teacher, bool intention_known, int warmup, int episodes) {
   static const Policy policy =
       ReadPolicy(std::string(LTT_SOURCE_DIR) + "/data/policies/acting-custom-q.policy", "custom");
   auto game = std::make_shared<const Game>(Maze::A());
@@ -35,9 +36,8 @@ Counted AdvisedRun(const std::string& teacher_spec, bool intention_known, int wa
   LinearQ q(static_cast<int>(policy.weights.size()));
   q.SetWeights(policy.bias, policy.weights);
   ActingPolicy acting(std::move(q), 1, policy.params.gamma);
-  std::unique_ptr<Teacher> teacher = MakeTeacher(ParseTeacherSpec(teacher_spec));
   Budget budget(1'000'000);
-  AdvisedStudent advised(*student, 0, acting, *teacher, budget, intention_known);
+  AdvisedStudent advised(*student, 0, acting, teacher, budget, intention_known);
   Rng rng(5);
   Counted c;
   for (int e = 0; e < warmup + episodes; ++e) {
@@ -52,6 +52,11 @@ Counted AdvisedRun(const std::string& teacher_spec, bool intention_known, int wa
   return c;
 }
 
+Counted AdvisedRun(const std::string& spec, bool intention_known, int warmup, int episodes) {
+  const std::unique_ptr<Teacher> teacher = MakeTeacher(ParseTeacherSpec(spec));
+  return AdvisedRun(*teacher, intention_known, warmup, episodes);
+}
+
 TEST(TeachingNoAllocationTest, HeuristicTeachersAllocateNothingPerStep) {
   for (const auto& [spec, known] : std::vector<std::pair<std::string, bool>>{
            {"every:n=4", false}, {"importance:t=20", false}, {"mistake:t=20", true}}) {
@@ -60,6 +65,23 @@ TEST(TeachingNoAllocationTest, HeuristicTeachersAllocateNothingPerStep) {
                                 << " steps";
     EXPECT_GT(c.steps, 1000) << spec;
     EXPECT_GT(c.advice, 0) << spec << " never advised: the run does not test advising";
+  }
+}
+
+TEST(TeachingNoAllocationTest, LearnedTeachersWhileTheyLearn) {
+  for (const TeacherKind kind : {TeacherKind::kQTeachOff, TeacherKind::kQTeachOn}) {
+    LearnedTeacherConfig config;
+    config.kind = kind;
+    config.intention_known = kind == TeacherKind::kQTeachOn;
+    config.budget = 1'000'000;
+    LearnedTeacher teacher(config);
+    teacher.SetTraining(true, 0.3);  // exploring and learning: the path of train-teacher
+    teacher.BeginSession();
+    const Counted c = AdvisedRun(teacher, config.intention_known, 2, 20);
+    EXPECT_EQ(c.allocations, 0) << teacher.name() << ": " << c.allocations << " allocations in "
+                                << c.steps << " steps";
+    EXPECT_GT(c.steps, 1000) << teacher.name();
+    EXPECT_GT(c.advice, 0) << teacher.name();
   }
 }
 
