@@ -1,9 +1,8 @@
 // Advising allocates nothing per step: a depth-feature Sarsa student taught through
 // AdvisedStudent (custom-feature acting policy, a budget large enough to last) by each
-// heuristic teacher and by the learned teachers while they learn. Predictive Advising keeps the
-// groups it learns from in buffers that are reused across episodes, so once they have grown to the
-// longest episode so far it allocates only when an episode is longer still, and when it refits
-// (once per episode).
+// heuristic teacher, and by the Q-Teaching teachers while they learn. Predictive Advising
+// keeps the groups it learns from in buffers reused across episodes, so it allocates only
+// when an episode outgrows every earlier one, and when it refits (once per episode).
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
