@@ -88,6 +88,19 @@ TEST(LearnedTeacherTest, ZimmerRewardIsScaledStudentRewardPlusImprovementBonus) 
   EXPECT_DOUBLE_EQ(t.pending_reward(), 3.0);
 }
 
+TEST(LearnedTeacherTest, ZimmerBonusComparesWithTheLastTenEpisodesOnly) {
+  LearnedTeacher t = Forced(TeacherKind::kZimmer, true, false);
+  const Scripted s;
+  // two poor episodes, then ten at 1000: the two have left the window by the 13th
+  for (int e = 0; e < 12; ++e) {
+    t.ShouldAdvise(s.Context(0), rng);
+    t.EndStudentEpisode(e < 2 ? 0.0 : 1000.0);
+  }
+  t.ShouldAdvise(s.Context(0), rng);
+  t.EndStudentEpisode(1500.0);
+  EXPECT_DOUBLE_EQ(t.pending_reward(), 5.0);  // (1500 - 1000) / 100, not (1500 - 833) / 100
+}
+
 TEST(LearnedTeacherTest, ConfigurationsThatNeedIntentionAreRefused) {
   LearnedTeacherConfig c;
   c.kind = TeacherKind::kQTeachOn;

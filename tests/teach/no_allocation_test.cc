@@ -1,6 +1,6 @@
 // Advising allocates nothing per step: a depth-feature Sarsa student taught through
 // AdvisedStudent (custom-feature acting policy, a budget large enough to last) by each
-// heuristic teacher, and by the Q-Teaching teachers while they learn. Predictive Advising
+// heuristic teacher, and by the learned teachers while they learn. Predictive Advising
 // keeps the groups it learns from in buffers reused across episodes, so it allocates only
 // when an episode outgrows every earlier one, and when it refits (once per episode).
 #include <gtest/gtest.h>
@@ -68,10 +68,11 @@ TEST(TeachingNoAllocationTest, HeuristicTeachersAllocateNothingPerStep) {
 }
 
 TEST(TeachingNoAllocationTest, LearnedTeachersWhileTheyLearn) {
-  for (const TeacherKind kind : {TeacherKind::kQTeachOff, TeacherKind::kQTeachOn}) {
+  for (const TeacherKind kind :
+       {TeacherKind::kQTeachOff, TeacherKind::kQTeachOn, TeacherKind::kZimmer}) {
     LearnedTeacherConfig config;
     config.kind = kind;
-    config.intention_known = kind == TeacherKind::kQTeachOn;
+    config.intention_known = kind != TeacherKind::kQTeachOff;
     config.budget = 1'000'000;
     LearnedTeacher teacher(config);
     teacher.SetTraining(true, 0.3);  // exploring and learning: the path of train-teacher

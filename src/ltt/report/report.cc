@@ -15,6 +15,7 @@
 
 #include "ltt/analysis/store_stats.h"
 #include "ltt/core/error.h"
+#include "ltt/core/summary.h"
 #include "ltt/report/paper_numbers.h"
 #include "ltt/stats/descriptives.h"
 #include "ltt/stats/distributions.h"
@@ -92,14 +93,14 @@ MeanCi Ci(const std::vector<double>& v) {
   MeanCi c;
   c.n = static_cast<int>(v.size());
   if (v.empty()) return c;
-  double s = 0;
-  for (double x : v) s += x;
-  c.mean = s / static_cast<double>(v.size());
-  if (v.size() >= 2) {
-    const Descriptives d = Describe(v);
-    c.low = d.ci.low;
-    c.high = d.ci.high;
+  if (v.size() < 2) {  // a mean without an interval
+    c.mean = Summarize(v).mean;
+    return c;
   }
+  const Descriptives d = Describe(v);
+  c.mean = d.summary.mean;
+  c.low = d.ci.low;
+  c.high = d.ci.high;
   return c;
 }
 

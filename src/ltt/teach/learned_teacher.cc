@@ -56,7 +56,7 @@ void LearnedTeacher::BeginSession() {
   started_ = ended_ = false;
   advised_last_ = false;
   pending_reward_ = 0.0;
-  recent_scores_.clear();
+  recent_count_ = recent_next_ = 0;
 }
 
 void LearnedTeacher::BuildTeachingObservation(const AdviceContext& c) {
@@ -112,14 +112,17 @@ void LearnedTeacher::AfterStudentStep(double reward, bool /*episode_end*/) {
 
 void LearnedTeacher::EndStudentEpisode(double score) {
   if (config_.kind != TeacherKind::kZimmer || ended_) return;
-  if (started_ && !recent_scores_.empty()) {
+  if (started_ && recent_count_ > 0) {
+    // summed oldest first, as the scores came
     double mean = 0.0;
-    for (double s : recent_scores_) mean += s;
-    mean /= static_cast<double>(recent_scores_.size());
+    for (int i = recent_count_; i > 0; --i)
+      mean += recent_scores_[static_cast<std::size_t>((recent_next_ - i + kRecent) % kRecent)];
+    mean /= static_cast<double>(recent_count_);
     pending_reward_ += std::max(0.0, (score - mean) / 100.0);
   }
-  recent_scores_.push_back(score);
-  if (recent_scores_.size() > 10) recent_scores_.pop_front();
+  recent_scores_[static_cast<std::size_t>(recent_next_)] = score;
+  recent_next_ = (recent_next_ + 1) % kRecent;
+  recent_count_ = std::min(recent_count_ + 1, kRecent);
 }
 
 void LearnedTeacher::EndSession() {

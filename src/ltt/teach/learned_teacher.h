@@ -14,7 +14,7 @@
 // out or at the horizon (G13). Learner: alpha 0.002, lambda 0.9, gamma 0.999 (G12).
 #pragma once
 
-#include <deque>
+#include <array>
 #include <string>
 
 #include "ltt/learn/q_lambda.h"
@@ -82,7 +82,10 @@ class LearnedTeacher final : public Teacher {
   bool started_ = false, ended_ = false;
   bool advised_last_ = false;
   double pending_reward_ = 0.0;
-  std::deque<double> recent_scores_;  // Zimmer: the session's last 10 episode scores
+  // Zimmer: the session's last kRecent episode scores, a ring (no allocation per episode)
+  static constexpr int kRecent = 10;
+  std::array<double, kRecent> recent_scores_{};
+  int recent_count_ = 0, recent_next_ = 0;  // scores held; slot the next one goes to
   Observation teaching_obs_;
 };
 
