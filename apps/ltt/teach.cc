@@ -3,12 +3,12 @@
 #include <fmt/core.h>
 
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "ltt/core/error.h"
+#include "ltt/core/text_file.h"
 #include "ltt/pacman/pacman_teaching.h"
 #include "ltt/teach/teacher_spec.h"
 #include "progress.h"
@@ -42,12 +42,7 @@ void RunTeach(const TeachOptions& o) {
   c.setup.protocol.eval_every = o.eval_every;
   c.setup.protocol.eval_games = o.eval_games;
   c.update_acting = o.update_acting;
-  if (!o.curve.empty()) {  // fail before training, not after
-    const std::string probe = o.curve + ".tmp";
-    if (!std::ofstream(probe))
-      throw Error(o.curve + ": cannot write the curve file (is the folder there and writable?)");
-    std::remove(probe.c_str());
-  }
+  if (!o.curve.empty()) CheckWritable(o.curve, "curve file");
   Progress progress("teach", o.episodes);
   const auto start = std::chrono::steady_clock::now();
   const TeachingTrialResult r = RunPacmanTrial(c, o.seed, [&](int done) { progress.Update(done); });
@@ -56,13 +51,7 @@ void RunTeach(const TeachOptions& o) {
   if (r.diverged)
     throw Error(fmt::format("training diverged (NaN or infinite weight) in episode {} (seed {})",
                             r.diverged_episode, o.seed));
-  if (!o.curve.empty()) {
-    std::ofstream out(o.curve);
-    if (!out) throw Error(o.curve + ": cannot write the curve file");
-    out << "episodes,mean_score,sd_score\n";
-    for (const EvaluationPoint& p : r.curve)
-      out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
-  }
+  if (!o.curve.empty()) WriteTextFileAtomically(o.curve, CurveCsv(r.curve), "curve file");
   if (o.json) {
     nlohmann::json j = {{"student", o.student},
                         {"teacher", o.teacher},
@@ -113,11 +102,7 @@ void RunTrainTeacher(const TrainTeacherOptions& o) {
   c.setup.zimmer_span = o.span;
   c.setup.intention_known = o.intention == "known";
   c.setup.epsilon_start = o.epsilon;
-  {  // fail before training, not after
-    std::ofstream probe(o.out + ".tmp");
-    if (!probe) throw Error(o.out + ": cannot write here (is the folder there and writable?)");
-  }
-  std::remove((o.out + ".tmp").c_str());
+  CheckWritable(o.out, "teacher file");
   Progress progress("train-teacher", o.sessions);
   const auto start = std::chrono::steady_clock::now();
   TeacherFile file = TrainPacmanTeacher(c, o.seed, [&](int done) { progress.Update(done); });

@@ -3,13 +3,13 @@
 #include <fmt/core.h>
 
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "ltt/core/error.h"
 #include "ltt/core/summary.h"
+#include "ltt/core/text_file.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
@@ -28,29 +28,6 @@ struct TrainOptions {
   std::string command_line;
 };
 
-void WriteCurve(const std::string& path, const std::vector<EvaluationPoint>& curve) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out)
-      throw Error(path + ": cannot write the curve file (is the folder there and writable?)");
-    out << "episodes,mean_score,sd_score\n";
-    for (const EvaluationPoint& p : curve)
-      out << fmt::format("{},{:.17g},{:.17g}\n", p.episodes, p.mean_score, p.sd_score);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw Error(path + ": cannot write the curve file");
-}
-
-void CheckWritable(const std::string& path) {
-  // fail before hours of training, not after
-  const std::string probe = path + ".probe";
-  std::ofstream out(probe);
-  if (!out) throw Error(path + ": cannot write here (is the folder there and writable?)");
-  out.close();
-  std::remove(probe.c_str());
-}
-
 void RunTrain(const TrainOptions& o) {
   LearnerParams params = LearnerParams::Defaults(o.learner);
   if (o.alpha) params.alpha = *o.alpha;
@@ -59,8 +36,8 @@ void RunTrain(const TrainOptions& o) {
   if (o.lambda) params.lambda = *o.lambda;
   if (o.beta) params.beta = *o.beta;
   params.Validate();
-  CheckWritable(o.out);
-  if (!o.curve.empty()) CheckWritable(o.curve);
+  CheckWritable(o.out, "policy file");
+  if (!o.curve.empty()) CheckWritable(o.curve, "curve file");
 
   auto game = std::make_shared<const Game>(Maze::A());
   PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {o.features});
@@ -86,7 +63,7 @@ void RunTrain(const TrainOptions& o) {
   policy.seed = o.seed;
   policy.command = o.command_line;
   WritePolicy(o.out, policy);
-  if (!o.curve.empty()) WriteCurve(o.curve, result.curve);
+  if (!o.curve.empty()) WriteTextFileAtomically(o.curve, CurveCsv(result.curve), "curve file");
 
   std::vector<double> scores;
   long steps = 0;

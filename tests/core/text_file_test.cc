@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "ltt/core/error.h"
+#include "temp_dir.h"
 
 namespace ltt {
 namespace {
@@ -44,6 +45,18 @@ TEST(TextFileTest, AtomicWriteAndRead) {
   EXPECT_EQ(ErrorOf([&] { ReadTextFile(missing, "test file"); }),
             missing + ": cannot open test file");
   std::filesystem::remove_all(dir);
+}
+
+TEST(TextFileTest, CheckWritableProbesAndCleansUp) {
+  const testing::TempDir dir;
+  const std::string ok = dir.File("out.policy");
+  CheckWritable(ok, "policy file");
+  EXPECT_FALSE(std::filesystem::exists(ok));  // nothing is left: not the file, not the probe
+  EXPECT_FALSE(std::filesystem::exists(ok + ".probe"));
+  const std::string missing = dir.File("no/out.policy");
+  EXPECT_EQ(ErrorOf([&] { CheckWritable(missing, "policy file"); }),
+            missing + ": cannot write policy file here (is the folder there and writable?)");
+  EXPECT_FALSE(std::filesystem::exists(dir.File("no")));
 }
 
 }  // namespace

@@ -47,6 +47,19 @@ std::string ReadTextFile(const std::string& path, const std::string& what) {
   return buffer.str();
 }
 
+void CheckWritable(const std::string& path, const std::string& what) {
+  const std::string probe = path + ".probe";
+  bool ok = false;
+  {
+    std::ofstream out(probe, std::ios::binary | std::ios::trunc);
+    ok = static_cast<bool>(out);
+  }
+  std::error_code ec;
+  if (ok) std::filesystem::remove(probe, ec);
+  if (!ok)
+    throw Error(path + ": cannot write " + what + " here (is the folder there and writable?)");
+}
+
 void WriteTextFileAtomically(const std::string& path, const std::string& text,
                              const std::string& what) {
   const std::string tmp = path + ".tmp";

@@ -24,6 +24,11 @@ std::string ExactNumber(double v);
 // The file's bytes; ltt::Error "path: cannot open <what>" when it cannot be read.
 std::string ReadTextFile(const std::string& path, const std::string& what);
 
+// Fails early, before hours of work whose result could not be saved: throws ltt::Error
+// "path: cannot write <what> here (is the folder there and writable?)" unless a file can be
+// created beside `path` (the probe is removed again).
+void CheckWritable(const std::string& path, const std::string& what);
+
 // Writes through path + ".tmp" and a rename, so a failed write leaves no partial file.
 // `what` names the file in errors, e.g. "policy file".
 void WriteTextFileAtomically(const std::string& path, const std::string& text,

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ltt/core/summary.h"
+#include "ltt/core/text_file.h"
 
 namespace ltt {
 
@@ -92,6 +93,14 @@ EvaluationStats Evaluate(Environment& env, Learner& learner, int view, int episo
   stats.mean_abs_td_error_pct = td_count > 0 ? 100.0 * td_sum / static_cast<double>(td_count) : 0.0;
   stats.mean_length = episodes > 0 ? length_sum / episodes : 0.0;
   return stats;
+}
+
+std::string CurveCsv(const std::vector<EvaluationPoint>& curve) {
+  std::string out = "episodes,mean_score,sd_score\n";
+  for (const EvaluationPoint& p : curve)
+    out += std::to_string(p.episodes) + "," + ExactNumber(p.mean_score) + "," +
+           ExactNumber(p.sd_score) + "\n";
+  return out;
 }
 
 }  // namespace ltt

@@ -39,6 +39,9 @@ struct EvaluationPoint {
   double sd_score = 0.0;
 };
 
+// The curve as CSV (episodes,mean_score,sd_score; numbers exact), as train and teach write it.
+std::string CurveCsv(const std::vector<EvaluationPoint>& curve);
+
 struct TrainingProtocol {
   int episodes = 1000;
   int eval_every = 10;  // 0: no curve
