@@ -86,6 +86,7 @@ struct TrainTeacherOptions {
               out;
   int sessions = 500, budget = 1000, horizon = 500, span = 1000;
   double epsilon = 0.5;
+  LearnedTeacherConfig options;  // learner parameters and teaching-state options
   std::uint64_t seed = 1;
   bool json = false;
 };
@@ -102,6 +103,7 @@ void RunTrainTeacher(const TrainTeacherOptions& o) {
   c.setup.zimmer_span = o.span;
   c.setup.intention_known = o.intention == "known";
   c.setup.epsilon_start = o.epsilon;
+  c.options = o.options;
   CheckWritable(o.out, "teacher file");
   Progress progress("train-teacher", o.sessions);
   const auto start = std::chrono::steady_clock::now();
@@ -118,6 +120,7 @@ void RunTrainTeacher(const TrainTeacherOptions& o) {
     std::cout << nlohmann::json({{"teacher", o.teacher},
                                  {"sessions", o.sessions},
                                  {"mean_session_episodes", file.mean_session_episodes},
+                                 {"mean_budget_finish", file.mean_budget_finish},
                                  {"seconds", seconds},
                                  {"out", o.out}})
                      .dump(2)
@@ -127,6 +130,8 @@ void RunTrainTeacher(const TrainTeacherOptions& o) {
   fmt::print("trained {} (intention {}) for {} sessions with {} students in {:.1f} s\n", o.teacher,
              o.intention, o.sessions, o.student, seconds);
   fmt::print("session time    {:.1f} student episodes per session\n", file.mean_session_episodes);
+  fmt::print("budget finish   episode {:.1f} on average (training sessions)\n",
+             file.mean_budget_finish);
   fmt::print("teacher written to {}\n", o.out);
 }
 
@@ -197,6 +202,23 @@ void AddTrainTeacher(CLI::App& app) {
   cmd->add_option("--epsilon", o->epsilon, "Initial teaching exploration (decays linearly to 0)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_option("--teacher-alpha", o->options.params.alpha, "Teacher's learning rate")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--teacher-gamma", o->options.params.gamma,
+                  "Teacher's discount per student decision")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--teacher-lambda", o->options.params.lambda, "Teacher's trace decay")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--gap-feature", o->options.gap_scale,
+                  "Add the acting policy's importance gap / SCALE to the teaching state "
+                  "(0: the paper's state, no gap feature)")
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  cmd->add_flag("!--no-acting-state", o->options.acting_state,
+                "Leave the acting policy's features out of the teaching state");
   cmd->add_option("--seed", o->seed, "Root seed")->capture_default_str();
   cmd->add_option("--out", o->out, "Teacher file to write")->required();
   cmd->add_flag("--json", o->json, "Print one JSON object");

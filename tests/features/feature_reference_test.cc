@@ -1,5 +1,6 @@
 // Both feature sets against the reference recordings, every state and every legal move,
-// with exact equality; and the teacher Q-values of teacher-policies/customQ.txt.
+// with exact equality; and the teacher Q-values of teacher-policies/customQ.txt, both from
+// that file and from the project's copy of it (data/policies/paper-acting-custom-q.policy).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -101,6 +102,13 @@ void CheckCases(const std::vector<StateCase>& cases) {
       ReadPolicy(testing::ReferenceFile("teacher-policies/customQ.txt"), "custom");
   LinearQ teacher_q(7);
   teacher_q.SetWeights(teacher.bias, teacher.weights);
+  // the project's shipped copy of that teacher, the paper's acting policy, in its own format
+  const Policy shipped =
+      ReadPolicy(std::string(LTT_SOURCE_DIR) + "/data/policies/paper-acting-custom-q.policy");
+  ASSERT_FALSE(shipped.plain_format);
+  ASSERT_EQ(shipped.features, "custom");
+  LinearQ shipped_q(7);
+  shipped_q.SetWeights(shipped.bias, shipped.weights);
   int pairs = 0;
   for (const StateCase& c : cases) {
     const GameState s = ParseState(*maze, c.state);
@@ -119,6 +127,7 @@ void CheckCases(const std::vector<StateCase>& cases) {
       const std::vector<double> from_all(all.begin() + i * 7, all.begin() + (i + 1) * 7);
       EXPECT_EQ(from_all, cu) << "ExtractAll differs from Extract";
       EXPECT_EQ(teacher_q.Value(cu), row.teacher_q) << "teacher Q, state " << c.state;
+      EXPECT_EQ(shipped_q.Value(cu), row.teacher_q) << "shipped paper policy, state " << c.state;
       ++pairs;
     }
   }

@@ -5,7 +5,9 @@
 
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
+#include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
+#include "ltt/teach/advised_student.h"
 #include "ltt/teach/teaching_run.h"
 
 namespace ltt {
@@ -101,6 +103,38 @@ TEST(LearnedTeacherTest, ZimmerBonusComparesWithTheLastTenEpisodesOnly) {
   EXPECT_DOUBLE_EQ(t.pending_reward(), 5.0);  // (1500 - 1000) / 100, not (1500 - 833) / 100
 }
 
+// The weight on one teaching-state feature of the advise block, read back through Q_T:
+// with every other weight zero, Q_T(advise) is exactly that feature's value.
+double AdviseFeature(LearnedTeacherConfig c, int index, const AdviceContext& context) {
+  LearnedTeacher t(c);
+  std::vector<double> w(static_cast<std::size_t>(c.num_weights()), 0.0);
+  w[static_cast<std::size_t>(c.state_size() + 1 + index)] = 1.0;
+  t.q_learner().q().SetWeights(0.0, w);
+  t.SetTraining(false, 0.0);
+  t.BeginSession();
+  t.ShouldAdvise(context, rng);
+  return t.q_learner().cached_q(1);
+}
+
+TEST(LearnedTeacherTest, GapFeatureAddsTheScaledGapAndTheMistakeSize) {
+  const Scripted s;
+  LearnedTeacherConfig c;
+  EXPECT_EQ(c.state_size(), 3 + 7);  // the paper's state: f1, f2, f3, phi_Sigma
+  c.gap_scale = 100.0;
+  EXPECT_EQ(c.state_size(), 3 + 1 + 7);
+  EXPECT_DOUBLE_EQ(AdviseFeature(c, 3, s.Context(std::nullopt)), 0.6);  // gap 60 / 100
+  c.intention_known = true;                                             // f4, gap, mistake
+  EXPECT_EQ(c.state_size(), 4 + 2 + 7);
+  // the student intends action 0 (Q 50): advice would gain 80 - 50
+  EXPECT_DOUBLE_EQ(AdviseFeature(c, 4, s.Context(0)), 0.6);
+  EXPECT_DOUBLE_EQ(AdviseFeature(c, 5, s.Context(0)), 0.3);
+  EXPECT_DOUBLE_EQ(AdviseFeature(c, 5, s.Context(1)), 0.0);  // it intends the best move
+  c.acting_state = false;
+  EXPECT_EQ(c.state_size(), 4 + 2);
+  c.gap_scale = -1.0;
+  EXPECT_THROW(c.Validate(), Error);
+}
+
 TEST(LearnedTeacherTest, ConfigurationsThatNeedIntentionAreRefused) {
   LearnedTeacherConfig c;
   c.kind = TeacherKind::kQTeachOn;
@@ -157,6 +191,38 @@ TEST_F(SessionTest, QTeachingSessionEndsAtTheHorizon) {
 TEST_F(SessionTest, ZimmerSessionSpansTheWholeRun) {
   const TeacherTrainingResult r = Train(TeacherKind::kZimmer, 20, 4, 2);
   for (int episodes : r.session_episodes) EXPECT_EQ(episodes, 4);
+}
+
+// Zimmer's reward is the student's later progress: the episodes after the budget ran out
+// still reach the teacher (their scores are its reward), and the session lasts the span.
+class CountingZimmer final : public Teacher {
+ public:
+  std::string name() const override { return "counting"; }
+  bool observes_whole_run() const override { return true; }
+  bool ShouldAdvise(const AdviceContext&, Rng&) override { return true; }
+  void AfterStudentStep(double, bool) override { ++steps; }
+  void EndStudentEpisode(double) override { ++episodes; }
+  void EndSession() override { ++sessions_ended; }
+  int steps = 0, episodes = 0, sessions_ended = 0;
+};
+
+TEST_F(SessionTest, ATeacherThatObservesTheWholeRunSeesEpisodesAfterTheBudget) {
+  auto student = MakeLearner("sarsa", 16, LearnerParams::Defaults("sarsa"));
+  CountingZimmer teacher;
+  Budget budget(5);  // spent within the first episode
+  AdvisedStudent advised(*student, 0, acting, teacher, budget, true);
+  Rng r(3);
+  long steps = 0;
+  for (int e = 0; e < 3; ++e) {
+    advised.set_episode(e);
+    steps += RunEpisode(env, advised, false, 100 + static_cast<std::uint64_t>(e), r).length;
+  }
+  EXPECT_TRUE(budget.exhausted());
+  EXPECT_EQ(teacher.episodes, 3);
+  EXPECT_EQ(teacher.steps, steps);
+  EXPECT_EQ(teacher.sessions_ended, 0);  // the session lasts until the run stops teaching
+  advised.StopTeaching();
+  EXPECT_EQ(teacher.sessions_ended, 1);
 }
 
 TEST_F(SessionTest, TrainingIsDeterministicAndLearns) {

@@ -22,6 +22,11 @@ TeacherFile Example() {
   return f;
 }
 
+std::string replace_in(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
 std::string ErrorOf(const std::string& text) {
   try {
     ParseTeacherFile(text, "t.teacher");
@@ -43,6 +48,35 @@ TEST(TeacherFileTest, RoundTrip) {
   EXPECT_EQ(FormatTeacherFile(back), FormatTeacherFile(f));
   const LearnedTeacher t = back.MakeTeacher();
   EXPECT_EQ(t.q_learner().q().weights(), f.weights);
+}
+
+TEST(TeacherFileTest, TeachingStateOptionsRoundTripAndOlderFilesLoad) {
+  TeacherFile f = Example();
+  f.config.gap_scale = 150.0;
+  f.config.acting_state = false;
+  f.mean_budget_finish = 4.25;
+  f.weights.assign(static_cast<std::size_t>(f.config.num_weights()), 0.5);
+  const std::string text = FormatTeacherFile(f);
+  EXPECT_NE(text.find("gap-feature 150\n"), std::string::npos);
+  EXPECT_NE(text.find("acting-state no\n"), std::string::npos);
+  const TeacherFile back = ParseTeacherFile(text, "mem");
+  EXPECT_EQ(back.config.gap_scale, 150.0);
+  EXPECT_FALSE(back.config.acting_state);
+  EXPECT_EQ(back.mean_budget_finish, 4.25);
+  EXPECT_EQ(back.weights.size(), f.weights.size());
+  // a file of the paper's teaching state names none of the options, as files did before
+  const std::string plain = FormatTeacherFile(Example());
+  EXPECT_EQ(plain.find("gap-feature"), std::string::npos);
+  EXPECT_EQ(plain.find("acting-state"), std::string::npos);
+  std::string old = plain;
+  old.erase(old.find("budget-finish"),
+            old.find('\n', old.find("budget-finish")) - old.find("budget-finish") + 1);
+  const TeacherFile loaded = ParseTeacherFile(old, "old");
+  EXPECT_EQ(loaded.config.gap_scale, 0.0);
+  EXPECT_TRUE(loaded.config.acting_state);
+  EXPECT_NE(
+      ErrorOf(replace_in(text, "acting-state no", "acting-state maybe")).find("expected yes or no"),
+      std::string::npos);
 }
 
 TEST(TeacherFileTest, MalformedFiles) {

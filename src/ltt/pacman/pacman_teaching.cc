@@ -56,7 +56,7 @@ TeacherFile TrainPacmanTeacher(const PacmanTeacherTraining& c, std::uint64_t see
   PacmanEnvironment env(game, std::make_shared<StandardGhosts>(),
                         Views(c.student.features, c.acting));
   ActingPolicy acting = MakeActing(*c.acting, env);
-  LearnedTeacherConfig tc;
+  LearnedTeacherConfig tc = c.options;
   tc.kind = ParseTeacherKind(c.kind);
   tc.intention_known = c.setup.intention_known;
   tc.budget = c.setup.budget;
@@ -72,6 +72,7 @@ TeacherFile TrainPacmanTeacher(const PacmanTeacherTraining& c, std::uint64_t see
   file.sessions = c.setup.sessions;
   file.seed = seed;
   file.mean_session_episodes = r.mean_session_episodes;
+  file.mean_budget_finish = r.mean_budget_finish;
   return file;
 }
 

@@ -32,6 +32,9 @@ struct PacmanTeacherTraining {
   std::string kind = "qteach-off";  // qteach-off | qteach-on | zimmer
   const Policy* acting = nullptr;
   TeacherTrainingSetup setup;
+  // the teacher's learner parameters and teaching-state options; its kind, intention,
+  // budget, horizon and acting size come from the fields above
+  LearnedTeacherConfig options;
   Rules rules = Rules::Paper();
 };
 

@@ -320,6 +320,11 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Int("span", b.span, 1, 100000000);
     r.Int("budget", b.budget, 1, 100000000);
     r.Double("epsilon", b.epsilon, 0, 1);
+    r.Double("alpha", b.alpha, 0, 1);
+    r.Double("gamma", b.gamma, 0, 1);
+    r.Double("lambda", b.lambda, 0, 1);
+    r.Double("gap_feature", b.gap_feature, 0, 1e9);
+    r.Bool("acting_state", b.acting_state);
     r.NoOthers();
     try {
       StudentSpec::Parse(b.student);

@@ -32,6 +32,10 @@ struct TeacherBlock {  // [[teacher]]: a learned teacher trained before the arms
   std::string acting;  // an [[acting]] name (instance 0)
   int sessions = 500, horizon = 500, span = 1000, budget = 1000;
   double epsilon = 0.5;
+  // the teacher's own learner (Watkins Q(lambda) over advise / no-advise)
+  double alpha = 0.002, gamma = 0.999, lambda = 0.9;
+  double gap_feature = 0.0;  // > 0: the importance gap / this joins the teaching state
+  bool acting_state = true;  // the acting policy's features of a* in the teaching state
 };
 
 struct ArmBlock {  // [[arm]]: one condition, run for every trial index

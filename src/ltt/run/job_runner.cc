@@ -97,13 +97,21 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
   training.setup.budget = t.budget;
   training.setup.intention_known = t.intention == "known";
   training.setup.epsilon_start = t.epsilon;
+  training.options.params.alpha = t.alpha;
+  training.options.params.gamma = t.gamma;
+  training.options.params.lambda = t.lambda;
+  training.options.gap_scale = t.gap_feature;
+  training.options.acting_state = t.acting_state;
   TeacherFile file = TrainPacmanTeacher(training, job.seed);
   file.command = "experiment " + c.name + ", [[teacher]] " + t.name;
   JobOutput out;
-  out.record.summary = {
-      {"kind", "teacher"},      {"name", t.name},
-      {"teacher_kind", t.kind}, {"intention", t.intention},
-      {"sessions", t.sessions}, {"mean_session_episodes", file.mean_session_episodes}};
+  out.record.summary = {{"kind", "teacher"},
+                        {"name", t.name},
+                        {"teacher_kind", t.kind},
+                        {"intention", t.intention},
+                        {"sessions", t.sessions},
+                        {"mean_session_episodes", file.mean_session_episodes},
+                        {"mean_budget_finish", file.mean_budget_finish}};
   out.artifact_name = TeacherArtifact(t.name);
   out.artifact_text = FormatTeacherFile(file);
   return out;

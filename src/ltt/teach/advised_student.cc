@@ -78,21 +78,25 @@ void AdvisedStudent::AfterStep(Environment& env, double reward, Rng& rng) {
     env.Observe(view_, obs_);
     student_.AfterStep(reward, &obs_, rng);
   }
-  if (!consulted_step_) return;
+  if (!consulted_step_) {
+    if (Observing()) teacher_.AfterStudentStep(reward, env.terminal());
+    return;
+  }
   acting_reward_ = reward;
   if (env.terminal() && acting_pending_) {
     acting_.Learn(acting_prev_, acting_action_, reward, nullptr);
     acting_pending_ = false;
   }
   teacher_.AfterStudentStep(reward, env.terminal());
-  if (budget_.exhausted() && !session_ended_) {
+  if (budget_.exhausted() && !session_ended_ && !teacher_.observes_whole_run()) {
     teacher_.EndSession();
     session_ended_ = true;
   }
 }
 
 void AdvisedStudent::EndEpisode(Environment& env, bool test) {
-  if (!test && consulted_episode_) teacher_.EndStudentEpisode(env.episode_return());
+  if (!test && (consulted_episode_ || Observing()))
+    teacher_.EndStudentEpisode(env.episode_return());
 }
 
 }  // namespace ltt

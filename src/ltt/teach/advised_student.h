@@ -36,6 +36,11 @@ class AdvisedStudent final : public Agent {
   const Budget& budget() const { return budget_; }
 
  private:
+  // after the budget ran out, a teacher that observes the whole run still gets its rewards
+  bool Observing() const {
+    return !test_ && teaching_ && !session_ended_ && teacher_.observes_whole_run();
+  }
+
   Learner& student_;
   int view_;
   ActingPolicy& acting_;

@@ -1,6 +1,7 @@
 #include "ltt/teach/learned_teacher.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "ltt/core/error.h"
 
@@ -28,6 +29,9 @@ std::string TeacherKindName(TeacherKind kind) {
 void LearnedTeacherConfig::Validate() const {
   if (budget < 1) throw Error("teacher budget " + std::to_string(budget) + ": expected >= 1");
   if (horizon < 1) throw Error("teacher horizon " + std::to_string(horizon) + ": expected >= 1");
+  if (!(gap_scale >= 0.0) || !std::isfinite(gap_scale))
+    throw Error("teacher gap scale " + std::to_string(gap_scale) +
+                ": expected 0 (no gap feature) or a positive number");
   if (acting_features < 1 || num_weights() > kMaxFeatures)
     throw Error("acting features " + std::to_string(acting_features) + ": expected 1.." +
                 std::to_string(kMaxFeatures / 2 - 5));
@@ -70,8 +74,19 @@ void LearnedTeacher::BuildTeachingObservation(const AdviceContext& c) {
   x[k++] = static_cast<double>(c.budget_left) / config_.budget;
   x[k++] = std::min(1.0, static_cast<double>(c.student_episode) / config_.horizon);
   if (config_.intention_known) x[k++] = c.intended && *c.intended != c.values.best ? 1.0 : 0.0;
-  const auto phi = c.acting.features(c.values.best);
-  for (std::size_t i = 0; i < phi.size() && k < static_cast<std::size_t>(n); ++i) x[k++] = phi[i];
+  if (config_.gap_scale > 0) {
+    x[k++] = c.values.gap / config_.gap_scale;
+    if (config_.intention_known) {
+      const int intended = c.intended.value_or(c.values.best);
+      x[k++] = (c.values.q[static_cast<std::size_t>(c.values.best)] -
+                c.values.q[static_cast<std::size_t>(intended)]) /
+               config_.gap_scale;
+    }
+  }
+  if (config_.acting_state) {
+    const auto phi = c.acting.features(c.values.best);
+    for (std::size_t i = 0; i < phi.size() && k < static_cast<std::size_t>(n); ++i) x[k++] = phi[i];
+  }
   for (int a = 0; a < 2; ++a) {
     teaching_obs_.set_action(a, a);
     auto row = teaching_obs_.mutable_features(a);

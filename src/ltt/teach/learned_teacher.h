@@ -33,6 +33,14 @@ struct LearnedTeacherConfig {
   int horizon = 500;             // H, normaliser of f3 (Zimmer: episodes per session)
   int acting_features = 7;       // size of phi_Sigma
   LearnerParams params = Defaults();
+  // Beyond the paper's teaching state (each off by default, so the paper's state is kept):
+  // gap_scale > 0 adds the acting policy's importance gap / gap_scale as a feature, so a
+  // linear Q_T can learn a threshold on how important a state is, and, when the intention
+  // is known, the size of the student's mistake (Q_Sigma(s, a*) - Q_Sigma(s, intended)) /
+  // gap_scale; acting_state = false drops phi_Sigma(s, a*). (No reward scale: with linear
+  // Q_T from zero weights, scaling the reward scales every weight and changes no choice.)
+  double gap_scale = 0.0;
+  bool acting_state = true;
 
   static LearnerParams Defaults() {
     LearnerParams p;
@@ -43,7 +51,10 @@ struct LearnedTeacherConfig {
     return p;
   }
   // |x|: the teaching features of one action block, without its bias
-  int state_size() const { return 3 + (intention_known ? 1 : 0) + acting_features; }
+  int state_size() const {
+    return 3 + (intention_known ? 1 : 0) + (gap_scale > 0 ? (intention_known ? 2 : 1) : 0) +
+           (acting_state ? acting_features : 0);
+  }
   int num_weights() const { return 2 * (state_size() + 1); }
   void Validate() const;  // throws ltt::Error naming the bad value
 };
@@ -56,6 +67,8 @@ class LearnedTeacher final : public Teacher {
   bool needs_intention() const override {
     return config_.kind != TeacherKind::kQTeachOff || config_.intention_known;
   }
+  // Zimmer's reward is the student's progress, so it sees the episodes after the budget too
+  bool observes_whole_run() const override { return config_.kind == TeacherKind::kZimmer; }
   const LearnedTeacherConfig& config() const { return config_; }
 
   // Training: epsilon-greedy teaching actions and learning; otherwise greedy and frozen.

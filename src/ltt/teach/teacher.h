@@ -7,6 +7,9 @@
 //   AfterStudentStep(r, end)    after the step that followed a consulted decision
 //   EndStudentEpisode(score)    after a training episode in which it was consulted
 //   EndSession()                once: the budget ran out, or the run stops consulting it
+// A teacher that observes the whole run (Zimmer's: its reward is the student's later
+// progress) keeps getting AfterStudentStep and EndStudentEpisode after the budget ran out,
+// until the run stops teaching; only then does its session end.
 // Test (evaluation) episodes never reach a teacher.
 #pragma once
 
@@ -35,6 +38,7 @@ class Teacher {
   virtual std::string name() const = 0;
   // Teachers that compare with the student's intended action refuse to run without it.
   virtual bool needs_intention() const { return false; }
+  virtual bool observes_whole_run() const { return false; }
   virtual void BeginStudentEpisode(int /*episode*/) {}
   virtual bool ShouldAdvise(const AdviceContext& context, Rng& rng) = 0;
   virtual void AfterStudentStep(double /*reward*/, bool /*episode_end*/) {}

@@ -96,6 +96,12 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       f.config.params.lambda = Number(source, line, key, v);
     } else if (key == "gamma") {
       f.config.params.gamma = Number(source, line, key, v);
+    } else if (key == "gap-feature") {
+      f.config.gap_scale = Number(source, line, key, v);
+    } else if (key == "acting-state") {
+      if (v != "yes" && v != "no")
+        Fail(source, line, "acting-state '" + v + "': expected yes or no");
+      f.config.acting_state = v == "yes";
     } else if (key == "sessions") {
       f.sessions = WholeNumber(source, line, key, v, 0);
     } else if (key == "seed") {
@@ -108,6 +114,8 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       f.command = v;
     } else if (key == "session-episodes") {
       f.mean_session_episodes = Number(source, line, key, v);
+    } else if (key == "budget-finish") {
+      f.mean_budget_finish = Number(source, line, key, v);
     } else if (key == "bias") {
       f.bias = Number(source, line, key, v);
       have_bias = true;
@@ -164,9 +172,14 @@ std::string FormatTeacherFile(const TeacherFile& f) {
       << "acting-size " << f.config.acting_features << "\n"
       << "alpha " << num(f.config.params.alpha) << "\n"
       << "lambda " << num(f.config.params.lambda) << "\n"
-      << "gamma " << num(f.config.params.gamma) << "\n"
-      << "sessions " << f.sessions << "\n"
+      << "gamma " << num(f.config.params.gamma) << "\n";
+  // written only when they differ from the paper's teaching state, so such files stay as
+  // they were and older ltt versions still read them
+  if (f.config.gap_scale > 0) out << "gap-feature " << num(f.config.gap_scale) << "\n";
+  if (!f.config.acting_state) out << "acting-state no\n";
+  out << "sessions " << f.sessions << "\n"
       << "session-episodes " << num(f.mean_session_episodes) << "\n"
+      << "budget-finish " << num(f.mean_budget_finish) << "\n"
       << "seed " << f.seed << "\n";
   if (!f.command.empty()) out << "command " << f.command << "\n";
   out << "bias " << num(f.bias) << "\n"

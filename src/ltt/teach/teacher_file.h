@@ -5,7 +5,8 @@
 //   intention unknown          known | unknown (adds f4)
 //   budget 1000  horizon 500  acting-features custom  acting-size 7
 //   alpha 0.002  lambda 0.9  gamma 0.999
-//   sessions 500  seed 1  command ltt train-teacher ...
+//   gap-feature 100  acting-state no      (only when they differ from the paper's state)
+//   sessions 500  session-episodes 5.3  budget-finish 2.1  seed 1  command ltt train-teacher ...
 //   bias 0.5
 //   weights 22                 then that many lines; must equal 2 * (state size + 1)
 //   end
@@ -26,6 +27,7 @@ struct TeacherFile {
   std::uint64_t seed = 0;
   std::string command;
   double mean_session_episodes = 0;  // the paper's "session time"
+  double mean_budget_finish = 0;     // mean episode the budget ran out in training sessions
   double bias = 0;
   std::vector<double> weights;
 

@@ -89,11 +89,10 @@ TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_
       RunEpisode(env, advised, /*test=*/false, seeds.TrainingEpisode(e), rng);
       episodes = e + 1;
       // Q-Teaching sessions end with the budget; Zimmer's span the whole run
-      if (budget.exhausted() && (!zimmer || !setup.zimmer_run_after_budget)) break;
+      if (budget.exhausted() && !zimmer) break;
     }
-    active += episodes;
-    if (zimmer) episodes = span;  // the session nominally spans the whole run
     advised.StopTeaching();
+    active += advised.budget_finish_episode() ? *advised.budget_finish_episode() + 1 : episodes;
     result.session_episodes.push_back(episodes);
     result.budget_finish.push_back(
         advised.budget_finish_episode() ? *advised.budget_finish_episode() + 1 : 0);
@@ -104,6 +103,11 @@ TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_
   if (setup.sessions > 0) {
     result.mean_session_episodes = static_cast<double>(total) / setup.sessions;
     result.mean_active_episodes = static_cast<double>(active) / setup.sessions;
+    long finished = 0, finish_sum = 0;
+    for (int f : result.budget_finish)
+      if (f > 0) ++finished, finish_sum += f;
+    if (finished > 0)
+      result.mean_budget_finish = static_cast<double>(finish_sum) / static_cast<double>(finished);
   }
   return result;
 }

@@ -45,11 +45,10 @@ TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int stu
 
 struct TeacherTrainingSetup {
   int sessions = 500;
-  int horizon = 500;       // H: Q-Teaching sessions end at this student episode
-  int zimmer_span = 1000;  // Zimmer: a session spans the student's whole training run
-  // Zimmer's teacher stops learning when the budget is spent (no choice is left), so by
-  // default the rest of the span is not simulated: it cannot change the teacher
-  bool zimmer_run_after_budget = false;
+  int horizon = 500;  // H: Q-Teaching sessions end at this student episode
+  // Zimmer: a session spans the student's whole training run, also after the budget ran
+  // out, because the student's later scores are the teacher's reward
+  int zimmer_span = 1000;
   int budget = 1000;
   bool intention_known = false;
   double epsilon_start = 0.5;  // epsilon_k = epsilon_start * (1 - k / sessions)  (G12)
@@ -60,6 +59,7 @@ struct TeacherTrainingResult {
   std::vector<int> budget_finish;     // 1-based episode the budget ran out, 0 if it lasted
   double mean_session_episodes = 0;   // the paper's "session time" (Zimmer: the span)
   double mean_active_episodes = 0;    // episodes until the teacher's last decision
+  double mean_budget_finish = 0;      // over the sessions whose budget ran out (0: none did)
 };
 
 using StudentFactory = std::function<std::unique_ptr<Learner>()>;
