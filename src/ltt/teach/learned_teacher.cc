@@ -91,9 +91,13 @@ void LearnedTeacher::BuildTeachingObservation(const AdviceContext& c) {
     teaching_obs_.set_action(a, a);
     auto row = teaching_obs_.mutable_features(a);
     std::fill(row.begin(), row.end(), 0.0);
-    for (int i = 0; i < n; ++i)
-      row[static_cast<std::size_t>(a * block + i)] = x[static_cast<std::size_t>(i)];
-    row[static_cast<std::size_t>(a * block + n)] = 1.0;  // the action's own bias
+    // separate values: each action its own block; shared value: block 0 for both, and
+    // block 1 (the advantage of advising) for the advise action too
+    for (int b = config_.shared_value ? 0 : a; b <= a; ++b) {
+      for (int i = 0; i < n; ++i)
+        row[static_cast<std::size_t>(b * block + i)] = x[static_cast<std::size_t>(i)];
+      row[static_cast<std::size_t>(b * block + n)] = 1.0;  // the block's own bias
+    }
   }
 }
 

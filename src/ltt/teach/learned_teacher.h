@@ -41,6 +41,11 @@ struct LearnedTeacherConfig {
   // Q_T from zero weights, scaling the reward scales every weight and changes no choice.)
   double gap_scale = 0.0;
   bool acting_state = true;
+  // shared_value: Q_T(no-advise) = V(x) and Q_T(advise) = V(x) + A(x), one value block both
+  // actions share plus an advise-only block, instead of one independent block per action
+  // (the same number of weights), so the small difference between the two is learned
+  // directly rather than as the difference of two large, separately learned values.
+  bool shared_value = false;
 
   static LearnerParams Defaults() {
     LearnerParams p;
