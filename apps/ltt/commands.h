@@ -17,6 +17,7 @@ void AddTrain(CLI::App& app);
 void AddEvaluate(CLI::App& app);
 void AddWatch(CLI::App& app);
 void AddTeach(CLI::App& app);
+void AddGaps(CLI::App& app);
 void AddTrainTeacher(CLI::App& app);
 void AddRun(CLI::App& app);
 void AddReport(CLI::App& app);

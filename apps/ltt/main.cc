@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   ltt::cli::AddWatch(app);
   ltt::cli::AddTeach(app);
   ltt::cli::AddTrainTeacher(app);
+  ltt::cli::AddGaps(app);
   ltt::cli::AddRun(app);
   ltt::cli::AddReport(app);
   ltt::cli::AddStats(app);

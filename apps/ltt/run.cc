@@ -21,7 +21,10 @@ struct RunCliOptions {
 };
 
 const char* KindName(JobKind k) {
-  return k == JobKind::kActing ? "acting" : k == JobKind::kTeacher ? "teacher" : "trial";
+  return k == JobKind::kActing    ? "acting"
+         : k == JobKind::kSelect  ? "select"
+         : k == JobKind::kTeacher ? "teacher"
+                                  : "trial";
 }
 
 void RunRun(const RunCliOptions& o) {

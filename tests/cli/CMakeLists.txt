@@ -8,5 +8,7 @@ add_test(NAME cli.bad_inputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.curve_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/curve_files_test.sh $<TARGET_FILE:ltt>)
+add_test(NAME cli.gaps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gaps_test.sh $<TARGET_FILE:ltt>)
 set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.bad_inputs cli.curve_files
+                     cli.gaps
                      PROPERTIES LABELS cli TIMEOUT 600)

@@ -221,6 +221,26 @@ rules = "chess"
 [[arm]]
 name = "a"
 EOF
+toml select-top.toml <<'EOF'
+[experiment]
+name = "bad"
+[[acting]]
+name = "q"
+select = "top"
+EOF
+toml select-per-trial.toml <<'EOF'
+[experiment]
+name = "bad"
+[[acting]]
+name = "q"
+count = 3
+select = "best"
+[[arm]]
+name = "every"
+teacher = "every"
+acting = "q"
+acting_per_trial = true
+EOF
 toml no-name.toml <<'EOF'
 [experiment]
 trials = 2
@@ -239,6 +259,8 @@ bad "unknown intention" usage "--intention" -- teach --intention maybe
 bad "zero worker threads" usage "--jobs" --absent s2.db -- run exp.toml -j 0 --store s2.db
 bad "missing policy file" usage "missing.policy" -- evaluate --policy missing.policy
 bad "unknown flag" usage "--bogus" -- simulate --bogus
+bad "missing acting policy for gaps" usage "missing.policy" -- gaps --acting-policy missing.policy
+bad "gaps without an acting policy" usage "--acting-policy" -- gaps --episodes 1
 
 # --- flag values ltt checks --------------------------------------------------------------------
 bad "alpha out of range" error "alpha = 5" --absent x.policy -- train --alpha 5 --episodes 1 --out x.policy
@@ -264,6 +286,18 @@ bad "unknown student parameter" error "zeta" -- teach --student sarsa:custom:zet
 bad "teacher needing the intention" error "mistake" -- \
   teach --teacher mistake:t=100 --acting-policy "$P" --episodes 1
 bad "unknown bench workload" error "nosuch" -- bench nosuch
+bad "gaps threshold not a number" error "--over '25,x': 'x' is not a number" -- \
+  gaps --acting-policy "$P" --over 25,x --episodes 1
+bad "gaps with an empty threshold" error "--over '25,,50'" -- \
+  gaps --acting-policy "$P" --over 25,,50 --episodes 1
+bad "gaps with a trailing comma" error "--over '25,'" -- gaps --acting-policy "$P" --over 25, --episodes 1
+bad "gaps of an unknown student" error "student 'sarsa:bogus'" -- \
+  gaps --acting-policy "$P" --student sarsa:bogus --episodes 1
+bad "gaps of a student without features" error "'itself': expected ALGORITHM:FEATURES" -- \
+  gaps --acting-policy "$P" --student itself --episodes 1
+bad "gaps of its own games with a teacher" error "--teacher early" -- \
+  gaps --acting-policy "$P" --student self --teacher early --episodes 1
+bad "gaps with a NaN acting policy" error "nan.policy:15" -- gaps --acting-policy nan.policy --episodes 1
 
 # --- state strings ------------------------------------------------------------------------------
 bad "state with 3 fields" error "3 comma-separated fields" -- inspect --state 0,0,0
@@ -346,6 +380,10 @@ bad "unknown section" error "results" --absent e.db -- run unknown-section.toml 
 bad "nothing to run" error "nothing to run" --absent e.db -- run nothing.toml --store e.db
 bad "unknown rules" error "chess" --absent e.db -- run rules-chess.toml --store e.db
 bad "experiment without a name" error "experiment.name" --absent e.db -- run no-name.toml --store e.db
+bad "unknown acting selection" error "acting[0].select: 'top': expected one of best, each" \
+  --absent e.db -- run select-top.toml --store e.db
+bad "best instance per trial" error "arm[0].acting_per_trial: true: [[acting]] 'q' has select" \
+  --absent e.db -- run select-per-trial.toml --store e.db
 
 # --- stores -------------------------------------------------------------------------------------
 bad "store of another config" error "s.db: store was made by a different config" --same s.db -- \

@@ -108,9 +108,28 @@ TEST_F(ConfigErrorTest, DuplicateNamesWithinAKind) {
 TEST_F(ConfigErrorTest, ArmNamesMayNotLookLikePrerequisiteJobs) {
   // the store keys an [[acting]]'s records as acting/NAME: an arm of that name would collide
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[arm]]\nname = \"acting/p\"\n"),
-            "FILE:4: arm[0].name: 'acting/p': arm names may not start with acting/ or teacher/");
+            "FILE:4: arm[0].name: 'acting/p': arm names may not start with acting/, select/ or "
+            "teacher/");
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[arm]]\nname = \"teacher/t\"\n"),
-            "FILE:4: arm[0].name: 'teacher/t': arm names may not start with acting/ or teacher/");
+            "FILE:4: arm[0].name: 'teacher/t': arm names may not start with acting/, select/ or "
+            "teacher/");
+  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[arm]]\nname = \"select/q\"\n"),
+            "FILE:4: arm[0].name: 'select/q': arm names may not start with acting/, select/ or "
+            "teacher/");
+}
+
+TEST_F(ConfigErrorTest, SelectIsEachOrBestAndBestIsOnePolicyForEveryTrial) {
+  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"q\"\nselect = \"top\"\n"),
+            "FILE:5: acting[0].select: 'top': expected one of best, each");
+  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"q\"\ncount = 3\n"
+                     "select = \"best\"\n[[arm]]\nname = \"every\"\nteacher = \"every\"\n"
+                     "acting = \"q\"\nacting_per_trial = true\n"),
+            "FILE:12: arm[0].acting_per_trial: true: [[acting]] 'q' has select = \"best\", one "
+            "policy for every trial (set acting_per_trial = false, or select = \"each\" there)");
+  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"q\"\ncount = 3\n"
+                     "select = \"best\"\n[[arm]]\nname = \"every\"\nteacher = \"every\"\n"
+                     "acting = \"q\"\n"),
+            "(no ltt::Error thrown)");
 }
 
 TEST_F(ConfigErrorTest, AdvisingTeacherNeedsAnActingPolicy) {

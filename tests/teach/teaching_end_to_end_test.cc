@@ -80,5 +80,35 @@ TEST(TeachingEndToEndTest, RefusesBadConfigurations) {
   EXPECT_THROW(RunPacmanTrial(no_policy, 1), Error);
 }
 
+// `ltt gaps`: recording the acting policy's gaps changes nothing about the run, and records
+// one gap per training decision, also without a teacher and once the budget is spent.
+TEST(TeachingEndToEndTest, GapsAreRecordedAtEveryTrainingDecisionWithoutChangingTheRun) {
+  for (const std::string teacher : {"none", "early", "importance:t=100"}) {
+    PacmanTrialConfig c = Config(teacher, 6);
+    c.setup.budget = 150;
+    c.setup.protocol.eval_every = 3;  // test episodes record nothing
+    c.setup.protocol.eval_games = 2;
+    const TeachingTrialResult plain = RunPacmanTrial(c, 5);
+    std::vector<double> gaps;
+    c.setup.gaps = &gaps;
+    const TeachingTrialResult recorded = RunPacmanTrial(c, 5);
+    ASSERT_EQ(plain.episodes.size(), recorded.episodes.size()) << teacher;
+    long decisions = 0;
+    for (std::size_t e = 0; e < plain.episodes.size(); ++e) {
+      EXPECT_EQ(plain.episodes[e].score, recorded.episodes[e].score) << teacher << " " << e;
+      EXPECT_EQ(plain.episodes[e].advice, recorded.episodes[e].advice) << teacher << " " << e;
+      decisions += plain.episodes[e].length;
+    }
+    EXPECT_EQ(plain.curve.size(), recorded.curve.size());
+    EXPECT_EQ(static_cast<long>(gaps.size()), decisions) << teacher;
+    for (double g : gaps) EXPECT_GE(g, 0.0);
+  }
+  PacmanTrialConfig no_policy = Config("none", 1);
+  no_policy.acting = nullptr;
+  std::vector<double> gaps;
+  no_policy.setup.gaps = &gaps;
+  EXPECT_THROW(RunPacmanTrial(no_policy, 1), Error);
+}
+
 }  // namespace
 }  // namespace ltt

@@ -32,7 +32,7 @@ using analysis_detail::StringOr;
 constexpr std::uint64_t kIqmStream = 1;
 constexpr std::uint64_t kPoiStream = 2;
 
-enum class Kind { kTrial, kActing, kTeacher, kOther };
+enum class Kind { kTrial, kActing, kTeacher, kSelection, kOther };
 
 // FNV-1a: bootstrap seeds are derived from arm names rather than positions, so adding an arm
 // to a store leaves every other arm's intervals unchanged.
@@ -55,10 +55,12 @@ Kind KindOf(const TrialRecord& r) {
   if (kind == "trial") return Kind::kTrial;
   if (kind == "acting") return Kind::kActing;
   if (kind == "teacher") return Kind::kTeacher;
+  if (kind == "selection") return Kind::kSelection;
   if (!kind.empty() || !r.failed) return Kind::kOther;
   // a trial that failed before it could write its summary still belongs to its arm
   if (r.arm.starts_with("acting/")) return Kind::kActing;
   if (r.arm.starts_with("teacher/")) return Kind::kTeacher;
+  if (r.arm.starts_with("select/")) return Kind::kSelection;
   return Kind::kTrial;
 }
 
@@ -433,6 +435,8 @@ StoreStats Compute(const std::vector<TrialRecord>& records, const StatsOptions& 
       }
       case Kind::kTeacher:
         s.teachers.push_back(DescribeTeacher(*r));
+        break;
+      case Kind::kSelection:  // which acting instance was picked: its record says it all
         break;
       case Kind::kOther:
         ++s.ignored_records;

@@ -109,7 +109,7 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
       Fail(source, header_line,
            "'" + Trim(lines[first]) + "': expected 'ltt-policy 1' (a newer ltt wrote this file?)");
   }
-  bool have_features = false, have_bias = false, ended = false;
+  bool have_features = false, have_bias = false, have_eval_mean = false, ended = false;
   long weight_count = -1;
   for (std::size_t i = first + 1; i < lines.size(); ++i) {
     const int line = static_cast<int>(i) + 1;
@@ -154,6 +154,14 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
       p.seed = v;
     } else if (key == "command") {
       p.command = value;
+    } else if (key == "eval_games") {
+      const double v = ParseNumber(source, line, "eval_games", value);
+      if (v < 1 || v > 1e15 || v != std::floor(v))
+        Fail(source, line, "eval_games '" + value + "': expected a whole number in 1..10^15");
+      p.eval_games = static_cast<long>(v);
+    } else if (key == "eval_mean") {
+      p.eval_mean = ParseNumber(source, line, "eval_mean", value);
+      have_eval_mean = true;
     } else if (key == "bias") {
       p.bias = ParseNumber(source, line, "bias", value);
       have_bias = true;
@@ -178,7 +186,7 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
       Fail(source, line,
            "unknown key '" + key +
                "' (expected features, algorithm, alpha, epsilon, gamma, lambda, beta, rho, "
-               "episodes, seed, command, bias, weights or end)");
+               "episodes, seed, command, eval_games, eval_mean, bias, weights or end)");
     }
   }
   const int last = static_cast<int>(lines.size());
@@ -186,6 +194,8 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
   if (!have_bias) Fail(source, last, "no 'bias' line");
   if (weight_count < 0) Fail(source, last, "no 'weights' line");
   if (!ended) Fail(source, last, "no 'end' line (truncated file?)");
+  if ((p.eval_games > 0) != have_eval_mean)
+    Fail(source, last, "eval_games and eval_mean come together: one of them is missing");
   const int needed = FeatureSetSize(p.features);
   if (static_cast<int>(p.weights.size()) != needed)
     Fail(source, last,
@@ -219,6 +229,9 @@ std::string FormatPolicy(const Policy& p) {
       << "episodes " << p.episodes << "\n"
       << "seed " << p.seed << "\n";
   if (!p.command.empty()) out << "command " << p.command << "\n";
+  if (p.eval_games > 0)
+    out << "eval_games " << p.eval_games << "\n"
+        << "eval_mean " << number(p.eval_mean) << "\n";
   out << "bias " << number(p.bias) << "\n"
       << "weights " << p.weights.size() << "\n";
   for (double w : p.weights) out << number(w) << "\n";

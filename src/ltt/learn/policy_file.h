@@ -9,6 +9,8 @@
 //   episodes 1000              training episodes behind the weights
 //   seed 7
 //   command ltt train ...      how to regenerate the file
+//   eval_games 500             optional, together: the mean score of a greedy evaluation
+//   eval_mean 3603.25            (what `ltt run` selects the best of several instances by)
 //   bias -12.25
 //   weights 7                  then exactly that many lines, one weight each
 //   end                        (a truncated file has no end line)
@@ -31,6 +33,8 @@ struct Policy {
   long episodes = 0;
   std::uint64_t seed = 0;
   std::string command;
+  long eval_games = 0;     // games behind eval_mean; 0: not recorded
+  double eval_mean = 0.0;  // mean score of eval_games greedy games
   double bias = 0.0;
   std::vector<double> weights;
   bool plain_format = false;  // read from a reference plain file

@@ -1,5 +1,6 @@
 #include "ltt/learn/training.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ltt/core/summary.h"
@@ -53,7 +54,7 @@ TrainingResult Train(Environment& env, Agent& agent, const TrainingProtocol& pro
 }
 
 EvaluationStats Evaluate(Environment& env, Learner& learner, int view, int episodes,
-                         std::uint64_t seed) {
+                         std::uint64_t seed, std::vector<double>* gaps) {
   EvaluationStats stats;
   stats.episodes = episodes;
   Rng rng(DeriveSeed(seed, 0, 14));  // never drawn from in test mode, kept for the API
@@ -67,6 +68,14 @@ EvaluationStats Evaluate(Environment& env, Learner& learner, int view, int episo
     while (!env.terminal()) {
       const int index = learner.executed();
       const double q_sa = learner.cached_q(index);
+      if (gaps) {
+        double hi = learner.cached_q(0), lo = hi;
+        for (int a = 1; a < learner.current().num_actions(); ++a) {
+          hi = std::max(hi, learner.cached_q(a));
+          lo = std::min(lo, learner.cached_q(a));
+        }
+        gaps->push_back(hi - lo);
+      }
       const double reward = env.Step(learner.current().action(index));
       const bool over = env.terminal();
       if (over) {

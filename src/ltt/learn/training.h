@@ -68,7 +68,9 @@ struct EvaluationStats {
   std::vector<double> scores;
 };
 
+// With `gaps`, the importance gap max_a Q(s,a) - min_a Q(s,a) over the legal moves of every
+// state the games visit is appended to it (spec/teaching.md §1).
 EvaluationStats Evaluate(Environment& env, Learner& learner, int view, int episodes,
-                         std::uint64_t seed);
+                         std::uint64_t seed, std::vector<double>* gaps = nullptr);
 
 }  // namespace ltt

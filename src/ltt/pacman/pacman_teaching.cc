@@ -29,15 +29,20 @@ TeachingTrialResult RunPacmanTrial(const PacmanTrialConfig& c, std::uint64_t see
   if (advising && !c.acting) throw Error("teacher '" + c.teacher + "' needs an acting policy");
   if (c.setup.budget < 0)
     throw Error("budget " + std::to_string(c.setup.budget) + ": expected >= 0");
+  // recording the gaps needs the acting policy even when no advice is given
+  const bool gaps = c.setup.gaps != nullptr;
+  if (gaps && !c.acting) throw Error("recording the gaps needs an acting policy");
   auto game = std::make_shared<const Game>(Maze::A(), c.rules);
   PacmanEnvironment env(game, std::make_shared<StandardGhosts>(),
-                        Views(c.student.features, advising ? c.acting : nullptr));
+                        Views(c.student.features, advising || gaps ? c.acting : nullptr));
   auto learner = MakeLearner(c.student.algorithm, env.ViewSize(0), c.student.params);
   const RunSeeds seeds{seed};
-  if (!advising)
+  if (!advising && !gaps)
     return RunTeachingTrial(env, *learner, 0, nullptr, nullptr, c.setup, seeds, progress);
   ActingPolicy acting = MakeActing(*c.acting, env);
   acting.set_learning(c.update_acting);
+  if (!advising)
+    return RunTeachingTrial(env, *learner, 0, &acting, nullptr, c.setup, seeds, progress);
   std::unique_ptr<Teacher> teacher = MakeTeacher(spec, c.learned);
   if (auto* learned = dynamic_cast<LearnedTeacher*>(teacher.get())) {
     if (learned->config().acting_features != env.ViewSize(acting.view()))

@@ -285,6 +285,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Int("episodes", a.episodes, 1, 100000000);
     r.Int("count", a.count, 1, 100000);
     r.Int("eval_games", a.eval_games, 1, 1000000);
+    r.String("select", a.select, {"each", "best"});
     r.Double("alpha", a.alpha, 1e-12, 1);
     r.Double("epsilon", a.epsilon, 0, 1);
     r.Double("gamma", a.gamma, 0, 1);
@@ -339,10 +340,12 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Required("name");
     r.String("name", a.name);
     unique(r, t, "arm", a.name);
-    // the store keys prerequisite jobs as acting/NAME and teacher/NAME: an arm must not collide
-    if (a.name.rfind("acting/", 0) == 0 || a.name.rfind("teacher/", 0) == 0)
+    // the store keys prerequisite jobs as acting/NAME, select/NAME and teacher/NAME: an arm
+    // must not collide
+    if (a.name.rfind("acting/", 0) == 0 || a.name.rfind("teacher/", 0) == 0 ||
+        a.name.rfind("select/", 0) == 0)
       r.Fail(t.get("name"), "name",
-             "'" + a.name + "': arm names may not start with acting/ or teacher/");
+             "'" + a.name + "': arm names may not start with acting/, select/ or teacher/");
     r.String("panel", a.panel);
     r.String("student", a.student);
     r.String("teacher", a.teacher);
@@ -370,6 +373,12 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     // checked for every teacher: a trial loads the named policy even when it gives no advice
     if (!a.acting.empty() && !c.FindActing(a.acting))
       r.Fail(t.get("acting"), "acting", "'" + a.acting + "': no [[acting]] with that name");
+    if (const ActingBlock* ab = c.FindActing(a.acting);
+        ab && a.acting_per_trial && ab->select == "best")
+      r.Fail(t.get("acting_per_trial"), "acting_per_trial",
+             "true: [[acting]] '" + a.acting +
+                 "' has select = \"best\", one policy for every trial (set acting_per_trial = "
+                 "false, or select = \"each\" there)");
     if (!spec.learned() && !a.learned.empty() && !c.FindTeacher(a.learned))
       r.Fail(t.get("learned"), "learned", "'" + a.learned + "': no [[teacher]] with that name");
     if (spec.learned()) {

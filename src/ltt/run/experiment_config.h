@@ -21,6 +21,9 @@ struct ActingBlock {  // [[acting]]: an acting policy, trained or given
   int episodes = 1000;   // training episodes
   int count = 1;         // independent instances (different seeds)
   int eval_games = 500;  // greedy games for mean / SD / CV / TD-error %
+  // "each": every instance is a policy of its own; "best": the instance with the highest
+  // evaluation mean (ties: the lowest index) is the one every user gets (spec/teaching.md §3)
+  std::string select = "each";
   double alpha = 0.001, epsilon = 0.05, gamma = 0.999, lambda = 0.0, beta = 0.0001;
 };
 
@@ -29,7 +32,7 @@ struct TeacherBlock {  // [[teacher]]: a learned teacher trained before the arms
   std::string kind = "qteach-off";  // qteach-off | qteach-on | zimmer
   std::string intention = "unknown";
   std::string student = "sarsa:depth";
-  std::string acting;  // an [[acting]] name (instance 0)
+  std::string acting;  // an [[acting]] name (instance 0, or the selected one)
   int sessions = 500, horizon = 500, span = 1000, budget = 1000;
   double epsilon = 0.5;
 };

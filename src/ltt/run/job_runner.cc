@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "ltt/core/distribution.h"
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
@@ -63,7 +64,17 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
     policy.command =
         "experiment " + c.name + ", [[acting]] " + a.name + " #" + std::to_string(job.trial);
   }
-  const EvaluationStats s = Evaluate(env, *learner, 0, a.eval_games, DeriveSeed(job.seed, 0, 40));
+  std::vector<double> gaps;
+  const EvaluationStats s =
+      Evaluate(env, *learner, 0, a.eval_games, DeriveSeed(job.seed, 0, 40), &gaps);
+  // the importance gaps of the states its own greedy games visit (shares as fractions)
+  constexpr double kGapQuantiles[] = {0.5, 0.9};
+  constexpr double kGapThresholds[] = {100, 200};
+  const Distribution g = Describe(gaps, kGapQuantiles, kGapThresholds);
+  if (a.select == "best") {  // what the selection job compares
+    policy.eval_games = a.eval_games;
+    policy.eval_mean = s.mean;
+  }
   out.record.summary = {{"kind", "acting"},
                         {"group", a.name},
                         {"index", job.trial},
@@ -75,16 +86,58 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
                         {"mean_length", s.mean_length},
                         {"games", a.eval_games},
                         {"gamma", policy.params.gamma},
-                        {"algorithm", policy.algorithm}};
+                        {"algorithm", policy.algorithm},
+                        {"gap_p50", g.quantiles[0]},
+                        {"gap_p90", g.quantiles[1]},
+                        {"gap_share_100", g.shares[0]},
+                        {"gap_share_200", g.shares[1]}};
   out.artifact_name = ActingArtifact(a.name, job.trial);
   out.artifact_text = FormatPolicy(policy);
   return out;
 }
 
+// select = "best": the instance with the highest evaluation mean (the first on ties), as
+// recorded in the instances' policy files; its text becomes acting/<name>#best.
+JobOutput RunSelect(const ExperimentConfig& c, const Job& job,
+                    const std::map<std::string, std::string>& artifacts) {
+  const ActingBlock& a = c.acting[static_cast<std::size_t>(job.block)];
+  JobOutput out;
+  nlohmann::json means = nlohmann::json::array();
+  int best = 0;
+  double best_mean = 0.0;
+  for (int i = 0; i < a.count; ++i) {
+    const std::string name = ActingArtifact(a.name, i);
+    const Policy p = ParsePolicy(Artifact(artifacts, name), name);
+    if (p.eval_games != a.eval_games)
+      throw Error(name + ": records an evaluation of " + std::to_string(p.eval_games) +
+                  " games, expected " + std::to_string(a.eval_games));
+    means.push_back(p.eval_mean);
+    if (i == 0 || p.eval_mean > best_mean) {
+      best = i;
+      best_mean = p.eval_mean;
+    }
+  }
+  out.record.summary = {{"kind", "selection"}, {"group", a.name},   {"select", a.select},
+                        {"chosen", best},      {"mean", best_mean}, {"games", a.eval_games},
+                        {"count", a.count},    {"means", means}};
+  out.artifact_name = SelectedActingArtifact(a.name);
+  out.artifact_text = Artifact(artifacts, ActingArtifact(a.name, best));
+  return out;
+}
+
+// The instance a selected policy came from, told by its seed (each instance has its own).
+int SelectedInstance(const ExperimentConfig& c, const ActingBlock& a, const Policy& p) {
+  if (a.count == 1) return 0;
+  for (int i = 0; i < a.count; ++i)
+    if (ActingSeed(c, a, i) == p.seed) return i;
+  throw Error("acting/" + a.name + "#best: its seed " + std::to_string(p.seed) +
+              " is none of the instances'");
+}
+
 JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
                      const std::map<std::string, std::string>& artifacts) {
   const TeacherBlock& t = c.teachers[static_cast<std::size_t>(job.block)];
-  const std::string acting_name = ActingArtifact(t.acting, 0);
+  const std::string acting_name = ActingInput(c, t.acting, 0);
   const Policy acting = ParsePolicy(Artifact(artifacts, acting_name), acting_name);
   PacmanTeacherTraining training;
   training.student = StudentSpec::Parse(t.student);
@@ -124,11 +177,13 @@ JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
   tc.update_acting = arm.update_acting;
   Policy acting;
   TeacherFile learned;
-  const int instance = ActingInstance(c, arm, job.trial);
+  int instance = ActingInstance(c, arm, job.trial);
   if (!arm.acting.empty()) {
-    const std::string name = ActingArtifact(arm.acting, instance);
+    const std::string name = ActingInput(c, arm.acting, instance);
     acting = ParsePolicy(Artifact(artifacts, name), name);
     tc.acting = &acting;
+    if (const ActingBlock* a = c.FindActing(arm.acting); a->select == "best")
+      instance = SelectedInstance(c, *a, acting);
   }
   if (!arm.learned.empty()) {
     const std::string name = TeacherArtifact(arm.learned);
@@ -171,12 +226,16 @@ JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
 
 std::vector<std::string> JobInputs(const ExperimentConfig& c, const Job& job) {
   std::vector<std::string> in;
+  if (job.kind == JobKind::kSelect) {
+    const ActingBlock& a = c.acting[static_cast<std::size_t>(job.block)];
+    for (int i = 0; i < a.count; ++i) in.push_back(ActingArtifact(a.name, i));
+  }
   if (job.kind == JobKind::kTeacher)
-    in.push_back(ActingArtifact(c.teachers[static_cast<std::size_t>(job.block)].acting, 0));
+    in.push_back(ActingInput(c, c.teachers[static_cast<std::size_t>(job.block)].acting, 0));
   if (job.kind == JobKind::kTrial) {
     const ArmBlock& arm = c.arms[static_cast<std::size_t>(job.block)];
     if (!arm.acting.empty())
-      in.push_back(ActingArtifact(arm.acting, ActingInstance(c, arm, job.trial)));
+      in.push_back(ActingInput(c, arm.acting, ActingInstance(c, arm, job.trial)));
     if (!arm.learned.empty()) in.push_back(TeacherArtifact(arm.learned));
   }
   return in;
@@ -191,6 +250,9 @@ JobOutput RunJob(const ExperimentConfig& c, const Job& job,
       case JobKind::kActing:
         out = RunActing(c, job);
         break;
+      case JobKind::kSelect:
+        out = RunSelect(c, job, artifacts);
+        break;
       case JobKind::kTeacher:
         out = RunTeacher(c, job, artifacts);
         break;
@@ -204,6 +266,7 @@ JobOutput RunJob(const ExperimentConfig& c, const Job& job,
     out.record.error = e.what();
     out.record.summary = {{"kind", job.kind == JobKind::kTrial    ? "trial"
                                    : job.kind == JobKind::kActing ? "acting"
+                                   : job.kind == JobKind::kSelect ? "selection"
                                                                   : "teacher"}};
   }
   out.record.arm = job.arm;

@@ -174,7 +174,7 @@ RunSummary RunExperimentMpi(MPI_Comm comm, const ExperimentConfig& config,
   const std::vector<Job> plan = PlanJobs(config, options.shard);
   RunSummary summary;
   std::optional<ResultStore> store;
-  std::vector<std::size_t> todo[3];  // plan indices of what is not stored yet, by stage
+  std::vector<std::size_t> todo[kStages];  // plan indices of what is not stored yet, by stage
   std::string error;
   if (rank == 0) {
     try {

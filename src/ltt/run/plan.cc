@@ -41,7 +41,18 @@ Shard Shard::Parse(const std::string& text) {
 std::string ActingArtifact(const std::string& name, int instance) {
   return "acting/" + name + "#" + std::to_string(instance);
 }
+std::string SelectedActingArtifact(const std::string& name) { return "acting/" + name + "#best"; }
 std::string TeacherArtifact(const std::string& name) { return "teacher/" + name; }
+
+std::uint64_t ActingSeed(const ExperimentConfig& c, const ActingBlock& a, int instance) {
+  return DeriveSeed(c.seed ^ NameKey(a.name), static_cast<std::uint64_t>(instance), 32);
+}
+
+std::string ActingInput(const ExperimentConfig& c, const std::string& acting, int instance) {
+  const ActingBlock* a = c.FindActing(acting);
+  if (a && a->select == "best") return SelectedActingArtifact(acting);
+  return ActingArtifact(acting, instance);
+}
 
 int ActingInstance(const ExperimentConfig& config, const ArmBlock& arm, int trial) {
   const ActingBlock* a = config.FindActing(arm.acting);
@@ -53,10 +64,13 @@ std::vector<Job> PlanJobs(const ExperimentConfig& c, const Shard& shard) {
   std::vector<Job> jobs;
   for (std::size_t b = 0; b < c.acting.size(); ++b)
     for (int i = 0; i < c.acting[b].count; ++i)
-      jobs.push_back(
-          {JobKind::kActing, "acting/" + c.acting[b].name, i,
-           DeriveSeed(c.seed ^ NameKey(c.acting[b].name), static_cast<std::uint64_t>(i), 32),
-           static_cast<int>(b)});
+      jobs.push_back({JobKind::kActing, "acting/" + c.acting[b].name, i,
+                      ActingSeed(c, c.acting[b], i), static_cast<int>(b)});
+  // picking the best instance draws nothing: its seed is only a label
+  for (std::size_t b = 0; b < c.acting.size(); ++b)
+    if (c.acting[b].select == "best")
+      jobs.push_back({JobKind::kSelect, "select/" + c.acting[b].name, 0,
+                      DeriveSeed(c.seed ^ NameKey(c.acting[b].name), 0, 34), static_cast<int>(b)});
   for (std::size_t b = 0; b < c.teachers.size(); ++b)
     jobs.push_back({JobKind::kTeacher, "teacher/" + c.teachers[b].name, 0,
                     DeriveSeed(c.seed ^ NameKey(c.teachers[b].name), 0, 33), static_cast<int>(b)});

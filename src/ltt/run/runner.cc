@@ -49,13 +49,14 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   const bool store_prerequisites = options.shard.index == 0;
   auto stored = [&](const Job& job) {
     if (job.kind == JobKind::kTrial || store_prerequisites) return store.Has(job.arm, job.trial);
+    const std::size_t b = static_cast<std::size_t>(job.block);
     const std::string artifact =
-        job.kind == JobKind::kActing
-            ? ActingArtifact(config.acting[static_cast<std::size_t>(job.block)].name, job.trial)
-            : TeacherArtifact(config.teachers[static_cast<std::size_t>(job.block)].name);
+        job.kind == JobKind::kActing   ? ActingArtifact(config.acting[b].name, job.trial)
+        : job.kind == JobKind::kSelect ? SelectedActingArtifact(config.acting[b].name)
+                                       : TeacherArtifact(config.teachers[b].name);
     return store.GetArtifact(artifact).has_value();
   };
-  std::vector<const Job*> todo[3];
+  std::vector<const Job*> todo[kStages];
   for (const Job& job : plan) {
     if (stored(job)) {
       ++summary.skipped;
@@ -63,10 +64,11 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
     }
     todo[static_cast<int>(job.kind)].push_back(&job);
   }
-  const int total = static_cast<int>(todo[0].size() + todo[1].size() + todo[2].size());
+  int total = 0;
+  for (const auto& stage : todo) total += static_cast<int>(stage.size());
   std::atomic<int> finished{0};
   std::mutex mutex;  // guards summary and the progress callback
-  for (int stage = 0; stage < 3; ++stage) {
+  for (int stage = 0; stage < kStages; ++stage) {
     // what earlier stages produced (this run or a previous one), read-only during the stage
     std::map<std::string, std::string> artifacts;
     for (const std::string& name : store.ArtifactNames())

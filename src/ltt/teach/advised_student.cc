@@ -39,16 +39,22 @@ void AdvisedStudent::StartEpisode(Environment& env, bool test, Rng& rng) {
 
 int AdvisedStudent::Act(Environment& env, Rng& rng) {
   consulted_step_ = false;
-  if (!test_ && teaching_ && !budget_.exhausted()) {
-    // the acting policy's view is computed only while advice is possible, and not at all
-    // when it is the student's own view (the student has just extracted it)
+  const bool advising = !test_ && teaching_ && !budget_.exhausted();
+  if (advising || (!test_ && gaps_ != nullptr)) {
+    // the acting policy's view is computed only while advice is possible (or its gaps are
+    // recorded), and not at all when it is the student's own view (the student has just
+    // extracted it)
     if (acting_.view() == view_)
       acting_obs_.CopyFrom(student_.current());
     else
       env.Observe(acting_.view(), acting_obs_);
     LTT_DCHECK(acting_obs_.num_actions() == student_.current().num_actions());
+  }
+  if (!advising && !test_ && gaps_ != nullptr) gaps_->push_back(acting_.Evaluate(acting_obs_).gap);
+  if (advising) {
     if (acting_pending_) acting_.Learn(acting_prev_, acting_action_, acting_reward_, &acting_obs_);
     const ActingValues values = acting_.Evaluate(acting_obs_);
+    if (gaps_ != nullptr) gaps_->push_back(values.gap);
     std::optional<int> intended;
     if (intention_known_) intended = student_.chosen();
     const AdviceContext context{acting_obs_,     values,   intended, budget_.remaining(),

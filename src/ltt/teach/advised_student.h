@@ -7,6 +7,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "ltt/learn/agent.h"
 #include "ltt/teach/budget.h"
@@ -24,6 +25,9 @@ class AdvisedStudent final : public Agent {
   void set_episode(int episode) { episode_ = episode; }
   // Stop consulting the teacher from now on (a teacher-training session ended).
   void StopTeaching();
+  // When set, the acting policy's gap at every training decision is appended to `gaps`,
+  // also once the budget is spent (the teacher is then not consulted; `ltt gaps`).
+  void set_gap_record(std::vector<double>* gaps) { gaps_ = gaps; }
 
   void StartEpisode(Environment& env, bool test, Rng& rng) override;
   int Act(Environment& env, Rng& rng) override;
@@ -52,6 +56,7 @@ class AdvisedStudent final : public Agent {
   double acting_reward_ = 0.0;
   Observation acting_prev_;
   std::optional<int> finish_episode_;
+  std::vector<double>* gaps_ = nullptr;
 };
 
 }  // namespace ltt

@@ -16,6 +16,14 @@ EvaluationPoint Evaluation(Environment& env, Student& plain, const TrainingProto
   return {episodes_done, s.mean, s.sd};
 }
 
+// No advice, for recording the gaps of a student trained alone: consulting it changes
+// nothing, so the student's run is the one it has without a teacher.
+class NeverAdvise final : public Teacher {
+ public:
+  std::string name() const override { return "none"; }
+  bool ShouldAdvise(const AdviceContext& /*context*/, Rng& /*rng*/) override { return false; }
+};
+
 }  // namespace
 
 TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int student_view,
@@ -26,9 +34,13 @@ TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int stu
   Student plain(student, student_view);  // test episodes: never advised
   Budget budget(setup.budget);
   std::unique_ptr<AdvisedStudent> advised;
-  if (teacher && acting)
+  NeverAdvise silent;
+  if (!teacher && acting && setup.gaps) teacher = &silent;
+  if (teacher && acting) {
     advised = std::make_unique<AdvisedStudent>(student, student_view, *acting, *teacher, budget,
                                                setup.intention_known);
+    advised->set_gap_record(setup.gaps);
+  }
   Agent& trainee = advised ? static_cast<Agent&>(*advised) : static_cast<Agent&>(plain);
   Rng rng(seeds.Exploration());
   const TrainingProtocol& protocol = setup.protocol;

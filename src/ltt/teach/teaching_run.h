@@ -17,6 +17,9 @@ struct TeachingSetup {
   TrainingProtocol protocol;     // 1000 episodes, evaluation every 10 with 30 games
   int budget = 1000;             // B
   bool intention_known = false;  // does the student announce its intended action?
+  // When set (and there is an acting policy), the acting policy's gap at every training
+  // decision is appended here; a null teacher then becomes one that never advises.
+  std::vector<double>* gaps = nullptr;
 };
 
 struct EpisodeStats {
