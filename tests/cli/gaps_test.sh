@@ -12,10 +12,10 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 # the value of a top-level "key": number line of ltt's JSON (printed with 2-space indents)
 json_value() { sed -n "s/^  \"$2\": \\(.*\\),\$/\\1/p; s/^  \"$2\": \\(.*\\)\$/\\1/p" <<<"$1" | head -n 1; }
-# the share of the "over" entry for threshold $2
+# the share of the "over" entry for threshold $2 (keys come sorted: share, then threshold)
 json_share() {
-  awk -v t="$2" '/"threshold":/ { gsub(/[ ,]/, ""); split($0, a, ":"); cur = a[2] }
-                 /"share":/ { gsub(/[ ,]/, ""); split($0, a, ":"); if (cur + 0 == t + 0) print a[2] }' <<<"$1"
+  awk -v t="$2" '/"share":/ { gsub(/[ ,]/, ""); split($0, a, ":"); share = a[2] }
+                 /"threshold":/ { gsub(/[ ,]/, ""); split($0, a, ":"); if (a[2] + 0 == t + 0) print share }' <<<"$1"
 }
 
 declare -A share200

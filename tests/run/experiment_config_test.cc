@@ -124,7 +124,7 @@ TEST_F(ConfigErrorTest, SelectIsEachOrBestAndBestIsOnePolicyForEveryTrial) {
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"q\"\ncount = 3\n"
                      "select = \"best\"\n[[arm]]\nname = \"every\"\nteacher = \"every\"\n"
                      "acting = \"q\"\nacting_per_trial = true\n"),
-            "FILE:12: arm[0].acting_per_trial: true: [[acting]] 'q' has select = \"best\", one "
+            "FILE:11: arm[0].acting_per_trial: true: [[acting]] 'q' has select = \"best\", one "
             "policy for every trial (set acting_per_trial = false, or select = \"each\" there)");
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"q\"\ncount = 3\n"
                      "select = \"best\"\n[[arm]]\nname = \"every\"\nteacher = \"every\"\n"

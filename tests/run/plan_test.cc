@@ -48,7 +48,7 @@ TEST(PlanTest, CountsAndOrderPerStage) {
   TempDir dir;
   const ExperimentConfig c = LoadText(dir, PlanText());
   const std::vector<Job> jobs = PlanJobs(c);
-  int count[3] = {0, 0, 0};
+  int count[kStages] = {0, 0, 0, 0};
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     ++count[static_cast<int>(jobs[i].kind)];
     if (i > 0) {
@@ -56,8 +56,9 @@ TEST(PlanTest, CountsAndOrderPerStage) {
     }
   }
   EXPECT_EQ(count[0], 4) << "3 trained instances and one given policy (its count is ignored)";
-  EXPECT_EQ(count[1], 1);
-  EXPECT_EQ(count[2], 12);
+  EXPECT_EQ(count[1], 0) << "no [[acting]] selects the best";
+  EXPECT_EQ(count[2], 1);
+  EXPECT_EQ(count[3], 12);
   const std::map<Key, Job> by = ByKey(jobs);  // also: no (arm, trial) twice
   EXPECT_EQ(by.size(), jobs.size());
   for (int i = 0; i < 3; ++i) EXPECT_EQ(by.count({"acting/trained", i}), 1u);
@@ -65,6 +66,29 @@ TEST(PlanTest, CountsAndOrderPerStage) {
   EXPECT_EQ(by.count({"teacher/off", 0}), 1u);
   EXPECT_EQ(by.at({"every", 3}).block, 1);
   EXPECT_EQ(by.at({"acting/given", 0}).block, 1);
+}
+
+TEST(PlanTest, SelectBestAddsOneSelectionJobAndItsUsersReadTheSelectedPolicy) {
+  TempDir dir;
+  const ExperimentConfig each = LoadText(dir, PlanText());
+  const ExperimentConfig c = LoadText(
+      dir, PlanText(), "", {"acting.trained.select=best", "arm.every.acting_per_trial=false"});
+  const std::vector<Job> jobs = PlanJobs(c);
+  ASSERT_EQ(jobs.size(), PlanJobs(each).size() + 1);
+  const Job& select = jobs[4];
+  EXPECT_EQ(select.kind, JobKind::kSelect);
+  EXPECT_EQ(select.arm, "select/trained");
+  EXPECT_EQ(select.trial, 0);
+  EXPECT_EQ(c.acting[static_cast<std::size_t>(select.block)].name, "trained");
+  EXPECT_EQ(SelectedActingArtifact("trained"), "acting/trained#best");
+  EXPECT_EQ(ActingInput(c, "trained", 2), "acting/trained#best");
+  EXPECT_EQ(ActingInput(c, "given", 0), "acting/given#0");
+  EXPECT_EQ(ActingInput(each, "trained", 2), "acting/trained#2");
+  // the instances keep their seeds: selecting changes which one is used, not what they are
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(jobs[static_cast<std::size_t>(i)].seed,
+              PlanJobs(each)[static_cast<std::size_t>(i)].seed);
+  EXPECT_EQ(ActingSeed(c, c.acting[0], 1), jobs[1].seed);
 }
 
 TEST(PlanTest, TrialSeedsArePairedAcrossArmsAndDifferAcrossTrials) {
