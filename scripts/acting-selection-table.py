@@ -2,11 +2,12 @@
 """The tables of docs/results/acting-selection.md from an acting-selection store.
 
 Usage: scripts/acting-selection-table.py STORE LTT OUT_DIR [--seeds 1,2,3,4,5] [--episodes 20]
+                                         [--teacher none]
 
 For each policy (the two given files, the selected best of each gamma and the median instance
 of each gamma) it prints the acting record's own-games statistics (mean, CV, gap p50 / p90,
 share of states with gap > 100 / > 200) and runs `ltt gaps` for a no-advice sarsa:depth
-student over its first training episodes, once per seed; the student columns are the means
+student (advised by --teacher, default none) over its first training episodes, once per seed; the student columns are the means
 over the seeds (and the range of the share > 200). The policies are written to OUT_DIR.
 """
 import argparse
@@ -23,6 +24,7 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--seeds", default="1,2,3,4,5")
     ap.add_argument("--episodes", type=int, default=20)
+    ap.add_argument("--teacher", default="none")
     a = ap.parse_args()
     seeds = [int(s) for s in a.seeds.split(",")]
     db = sqlite3.connect(a.store)
@@ -64,7 +66,8 @@ def main():
         for seed in seeds:
             out = subprocess.run(
                 [a.ltt, "gaps", "--acting-policy", path, "--student", "sarsa:depth", "--episodes",
-                 str(a.episodes), "--seed", str(seed), "--over", "100,200", "--json"],
+                 str(a.episodes), "--seed", str(seed), "--teacher", a.teacher, "--over", "100,200",
+                 "--json"],
                 check=True, capture_output=True, text=True).stdout
             stats.append(json.loads(out))
         def avg(f):
