@@ -5,6 +5,8 @@
 // when an episode outgrows every earlier one, and when it refits (once per episode).
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "allocation_counter.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
@@ -26,7 +28,8 @@ struct Counted {
 };
 
 // Trains for `warmup` episodes, then counts the allocations of the next `episodes`.
-Counted AdvisedRun(Teacher& teacher, bool intention_known, int warmup, int episodes) {
+Counted AdvisedRun(Teacher& teacher, bool intention_known, int warmup, int episodes,
+                   std::vector<double>* gaps = nullptr, int budget_size = 1'000'000) {
   static const Policy policy =
       ReadPolicy(std::string(LTT_SOURCE_DIR) + "/data/policies/acting-custom-q.policy", "custom");
   auto game = std::make_shared<const Game>(Maze::A());
@@ -35,8 +38,9 @@ Counted AdvisedRun(Teacher& teacher, bool intention_known, int warmup, int episo
   LinearQ q(static_cast<int>(policy.weights.size()));
   q.SetWeights(policy.bias, policy.weights);
   ActingPolicy acting(std::move(q), 1, policy.params.gamma);
-  Budget budget(1'000'000);
+  Budget budget(budget_size);
   AdvisedStudent advised(*student, 0, acting, teacher, budget, intention_known);
+  advised.set_gap_record(gaps);
   Rng rng(5);
   Counted c;
   for (int e = 0; e < warmup + episodes; ++e) {
@@ -64,6 +68,21 @@ TEST(TeachingNoAllocationTest, HeuristicTeachersAllocateNothingPerStep) {
                                 << " steps";
     EXPECT_GT(c.steps, 1000) << spec;
     EXPECT_GT(c.advice, 0) << spec << " never advised: the run does not test advising";
+  }
+}
+
+// ltt gaps: recording the gap of every training decision into a vector with room for them
+// allocates nothing either, while the budget lasts and once it is spent.
+TEST(TeachingNoAllocationTest, RecordingGapsAllocatesNothingPerStep) {
+  for (const int budget : {1'000'000, 10}) {
+    const std::unique_ptr<Teacher> teacher = MakeTeacher(ParseTeacherSpec("importance:t=20"));
+    std::vector<double> gaps;
+    gaps.reserve(1 << 20);
+    const Counted c = AdvisedRun(*teacher, false, 2, 20, &gaps, budget);
+    EXPECT_EQ(c.allocations, 0) << "budget " << budget << ": " << c.allocations
+                                << " allocations in " << c.steps << " steps";
+    EXPECT_GT(c.steps, 1000);
+    EXPECT_GT(static_cast<long>(gaps.size()), c.steps) << "the warm-up's decisions as well";
   }
 }
 
