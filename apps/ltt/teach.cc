@@ -161,7 +161,7 @@ void AddTeach(CLI::App& app) {
       ->check(CLI::IsMember({"known", "unknown"}))
       ->capture_default_str();
   cmd->add_flag("--update-acting", o->update_acting,
-                "Q-learning updates of the acting policy while teaching (G15)");
+                "Q-learning updates of the acting policy while teaching (default: frozen)");
   cmd->add_option("--curve", o->curve, "Write the learning curve (CSV) here");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] { RunTeach(*o); });

@@ -21,7 +21,7 @@ struct PacmanTrialConfig {
   const TeacherFile* learned = nullptr;  // for learned teachers (else their policy=FILE)
   TeachingSetup setup;
   Rules rules = Rules::Paper();
-  bool update_acting = false;  // G15
+  bool update_acting = false;  // learn Q_Sigma while teaching (off: it stays frozen)
 };
 
 TeachingTrialResult RunPacmanTrial(const PacmanTrialConfig& config, std::uint64_t seed,

@@ -44,7 +44,7 @@ struct ArmBlock {  // [[arm]]: one condition, run for every trial index
   bool acting_per_trial = false;  // trial i uses acting instance i (mod count)
   int budget = 1000;
   std::string intention = "unknown";
-  bool update_acting = false;  // G15
+  bool update_acting = false;  // learn the acting policy while teaching (off: frozen)
 };
 
 struct ExperimentConfig {

@@ -1,7 +1,8 @@
 // The teacher's acting policy Q_Sigma: what to advise. A frozen linear Q-function over its
 // own feature view; advice is its greedy action (first maximum). It also gives the
 // importance gap max_a Q - min_a Q used by the heuristics (spec/teaching.md §1).
-// Optional (G15): one-step Q-learning updates of Q_Sigma during teaching.
+// Optional: one-step Q-learning updates of Q_Sigma during teaching (off by default: every
+// method shares one frozen acting policy).
 #pragma once
 
 #include <array>
@@ -28,7 +29,7 @@ class ActingPolicy {
   const LinearQ& q() const { return q_; }
   ActingValues Evaluate(const Observation& obs) const;
 
-  // G15 (off by default): a one-step Q-learning update of Q_Sigma on an observed transition.
+  // Off by default: a one-step Q-learning update of Q_Sigma on an observed transition.
   void set_learning(bool on, double alpha = 0.001) {
     learning_ = on;
     alpha_ = alpha;

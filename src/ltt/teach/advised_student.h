@@ -46,7 +46,7 @@ class AdvisedStudent final : public Agent {
   int episode_ = 0, step_ = 0, advice_this_episode_ = 0;
   bool test_ = false, consulted_step_ = false, consulted_episode_ = false;
   bool teaching_ = true, session_ended_ = false;
-  // G15: the last consulted transition, for optional Q_Sigma updates
+  // the last consulted transition, for the optional Q_Sigma updates
   bool acting_pending_ = false;
   int acting_action_ = 0;
   double acting_reward_ = 0.0;

@@ -1,6 +1,6 @@
 // Every-N-Steps (the paper's Every-4-Steps): advise when the number of decisions already
 // taken in the current episode is a multiple of N, so the first decision of every episode
-// is advised (G5, the human-study snapshot's rule).
+// is advised (the phase rule of the reference's human-study snapshot).
 #pragma once
 
 #include "ltt/core/check.h"

@@ -2,16 +2,17 @@
 // Zimmer et al.'s teacher adapted to Pac-Man. Both learn WHEN to advise with Watkins
 // Q(lambda) over teaching actions {no-advise, advise}; the acting policy Q_Sigma says WHAT.
 //
-// Teaching state (G11), all in [0, 1]:
+// Teaching state (our choice: the paper does not list it), all in [0, 1]:
 //   x = [f1 advised last decision, f2 budget left / B, f3 student episode / H,
 //        (f4 intended != greedy, known-intention variants only), phi_Sigma(s, a*)]
 // Q_T is linear with one weight block (x, 1) per teaching action.
 // Rewards: Q-Teaching r_T = Q_Sigma(s, a*) - Q_Sigma(s, a^) on advice, 0 otherwise, with
-// a^ = argmin Q_Sigma (off-student) or the announced intention (on-student). Zimmer (G14,
-// our own stand-in for a Mountain-Car reward): the student's step reward / 100, plus at
+// a^ = argmin Q_Sigma (off-student) or the announced intention (on-student). Zimmer (our own
+// stand-in for a Mountain-Car reward): the student's step reward / 100, plus at
 // each episode end max(0, (G_e - mean of the previous 10 episodes' scores) / 100).
 // A session is one student's training; the teacher's episode ends when the budget runs
-// out or at the horizon (G13). Learner: alpha 0.002, lambda 0.9, gamma 0.999 (G12).
+// out or at the horizon. Learner: alpha 0.002, lambda 0.9, gamma 0.999 (the paper gives
+// alpha and lambda; gamma is our choice). docs/decisions.md explains each choice.
 #pragma once
 
 #include <array>

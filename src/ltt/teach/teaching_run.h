@@ -30,7 +30,7 @@ struct TeachingTrialResult {
   std::vector<EpisodeStats> episodes;  // training episodes
   int advice_used = 0;
   std::optional<int> budget_finish_episode;  // 1-based training episode, if the budget ran out
-  double average_score = 0;        // G8: mean of the evaluation points after training blocks
+  double average_score = 0;        // mean of the evaluation points after training blocks
   double mean_training_score = 0;  // mean score of the training episodes
   bool diverged = false;           // a weight became NaN or infinite (checked every episode)
   int diverged_episode = 0;
@@ -52,7 +52,7 @@ struct TeacherTrainingSetup {
   bool zimmer_run_after_budget = false;
   int budget = 1000;
   bool intention_known = false;
-  double epsilon_start = 0.5;  // epsilon_k = epsilon_start * (1 - k / sessions)  (G12)
+  double epsilon_start = 0.5;  // epsilon_k = epsilon_start * (1 - k / sessions)
 };
 
 struct TeacherTrainingResult {

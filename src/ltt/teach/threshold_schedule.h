@@ -1,5 +1,5 @@
 // When a gap-based heuristic may fire, shared by Importance Advising and Mistake
-// Correcting. Plain: gap > t (strict, G6). The reference's variants, as options:
+// Correcting. Plain: gap > t (strict). The reference's variants, as options:
 //  * spacing m: a counter c (never reset per episode) must reach m before advice, then
 //    c := 0; every call that does not advise does c += 1;
 //  * decaying threshold (factor f, gamma g): theta = max(t, floor(p * f * t)), p starts at g,
