@@ -6,6 +6,39 @@ import csv
 import os
 import sys
 
+COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"]
+LINESTYLES = ["-", "--", ":", "-."]
+MARKERS = ["o", "s", "^", "D", "v", "x", "*"]
+HATCHES = ["", "//", "..", "xx", "\\\\", "oo", "++"]
+
+# Readable names of the advice-quality teachers (the [[acting]] names of the experiments).
+TEACHER_NAMES = {
+    "q-gamma-0.05": "Q-learning, γ 0.05",
+    "q-gamma-0.2": "Q-learning, γ 0.2",
+    "q-gamma-0.6": "Q-learning, γ 0.6",
+    "q-gamma-0.9": "Q-learning, γ 0.9",
+    "q-gamma-0.999": "Q-learning, γ 0.999",
+    "r-learning": "R-learning, β 0.0001",
+}
+
+# Rows and columns of the correlation figure.
+CORRELATION_NAMES = {
+    "mean": "teacher mean score",
+    "variance": "teacher score variance",
+    "cv": "teacher score CV",
+    "td": "teacher TD-error %",
+    "student": "student average score",
+}
+
+
+def styles(n):
+    """n line styles, each a (colour, linestyle, marker) triple, no two alike: the colour
+    cycles every 10 lines, the line style every 4 and the marker every 7, so the first 10
+    lines differ in colour, and colour and line style together repeat only after 20 lines."""
+    return [(COLOURS[i % len(COLOURS)], LINESTYLES[i % len(LINESTYLES)],
+             MARKERS[i % len(MARKERS)]) for i in range(n)]
+
 
 def read(path):
     with open(path, newline="") as f:
@@ -31,24 +64,28 @@ def main(out):
         plt.close(fig)
         print(path)
 
-    # learning curves with 95% CI bands, one figure per panel
+    # learning curves with 95% CI bands, one figure per panel and intention
     curves = os.path.join(data, "curves.csv")
+    meta_path = os.path.join(data, "figures.csv")
+    meta = {r["figure"]: r for r in read(meta_path)} if os.path.exists(meta_path) else {}
     if os.path.exists(curves):
         rows = read(curves)
-        for panel in sorted({r["figure"] for r in rows}):
+        for panel in dict.fromkeys(r["figure"] for r in rows):
             fig, ax = plt.subplots(figsize=(7, 4.5))
-            for arm in dict.fromkeys(r["arm"] for r in rows if r["figure"] == panel):
-                pts = [r for r in rows if r["figure"] == panel and r["arm"] == arm]
+            labels = list(dict.fromkeys(r["label"] for r in rows if r["figure"] == panel))
+            for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
+                pts = [r for r in rows if r["figure"] == panel and r["label"] == label]
                 x = [float(p["episodes"]) for p in pts]
                 m = [float(p["mean"]) for p in pts]
                 lo = [float(p["ci_low"]) for p in pts]
                 hi = [float(p["ci_high"]) for p in pts]
-                ax.plot(x, m, label=arm)
-                ax.fill_between(x, lo, hi, alpha=0.2)
-            ax.set_xlabel("training episodes")
-            ax.set_ylabel("average score (30-game evaluation)")
-            level, intention = panel.split("_")
-            ax.set_title("%s-asymptote student, intention %s" % (level.capitalize(), "known" if intention == "known" else "not known"))
+                ax.plot(x, m, color=colour, linestyle=linestyle, marker=marker,
+                        markevery=max(1, len(x) // 10), markersize=4, label=label)
+                ax.fill_between(x, lo, hi, color=colour, alpha=0.15)
+            info = meta.get(panel, {})
+            ax.set_xlabel(info.get("xlabel", "training episodes"))
+            ax.set_ylabel(info.get("ylabel", "average score (points)"))
+            ax.set_title(info.get("title", panel))
             ax.legend(fontsize=8)
             save(fig, "curves_" + panel + ".png")
 
@@ -60,19 +97,24 @@ def main(out):
         fig, ax = plt.subplots(figsize=(9, 4.5))
         width = 0.8 / max(1, len(teachers))
         for j, t in enumerate(teachers):
-            xs, ys, errs = [], [], []
+            xs, ys, lo, hi = [], [], [], []
             for i, s in enumerate(students):
                 for r in rows:
                     if r["student"] == s and r["teacher"] == t:
                         xs.append(i + j * width)
                         ys.append(float(r["improvement"]))
-                        errs.append(float(r["ci_high"]) - float(r["improvement"]))
-            ax.bar(xs, ys, width, yerr=errs, capsize=2, label=t)
+                        lo.append(float(r["improvement"]) - float(r["ci_low"]))
+                        hi.append(float(r["ci_high"]) - float(r["improvement"]))
+            ax.bar(xs, ys, width, yerr=[lo, hi], capsize=2, color=COLOURS[j % len(COLOURS)],
+                   hatch=HATCHES[j % len(HATCHES)], edgecolor="black", linewidth=0.4,
+                   label=TEACHER_NAMES.get(t, t))
         ax.axhline(0, color="black", linewidth=0.8)
         ax.set_xticks([i + 0.4 - width / 2 for i in range(len(students))])
-        ax.set_xticklabels(["student " + s for s in students])
-        ax.set_ylabel("improvement over no advice")
-        ax.legend(fontsize=8, ncol=3)
+        ax.set_xticklabels(["student γ " + s for s in students])
+        ax.set_xlabel("student's discount γ")
+        ax.set_ylabel("improvement over no advice (score points)")
+        ax.set_title("Advice quality of each teacher (Every-4-Steps)")
+        ax.legend(fontsize=8, ncol=3, title="teacher")
         save(fig, "advice_quality.png")
 
     corr = os.path.join(data, "correlation.csv")
@@ -80,29 +122,34 @@ def main(out):
         rows = read(corr)
         names = [r["name"] for r in rows]
         values = [[float(r[n]) for n in names] for r in rows]
-        fig, ax = plt.subplots(figsize=(5.5, 5))
+        fig, ax = plt.subplots(figsize=(6.5, 5.5))
         im = ax.imshow(values, vmin=-1, vmax=1, cmap="coolwarm")
+        labels = [CORRELATION_NAMES.get(n, n) for n in names]
         ax.set_xticks(range(len(names)))
-        ax.set_xticklabels(names, rotation=45, ha="right")
+        ax.set_xticklabels(labels, rotation=45, ha="right")
         ax.set_yticks(range(len(names)))
-        ax.set_yticklabels(names)
+        ax.set_yticklabels(labels)
         for i in range(len(names)):
             for j in range(len(names)):
                 ax.text(j, i, "%.2f" % values[i][j], ha="center", va="center", fontsize=8)
-        fig.colorbar(im)
-        ax.set_title("Spearman correlations")
+        fig.colorbar(im, label="Spearman r")
+        ax.set_title("What predicts a good teacher: Spearman correlations")
         save(fig, "correlation.png")
 
     budget = os.path.join(data, "budget_use.csv")
     if os.path.exists(budget):
         rows = read(budget)
-        fig, ax = plt.subplots(figsize=(7, 4.5))
-        for arm in dict.fromkeys(r["arm"] for r in rows):
-            pts = [r for r in rows if r["arm"] == arm]
-            ax.plot([float(p["episode"]) for p in pts], [float(p["advice_used"]) for p in pts], label=arm)
+        fig, ax = plt.subplots(figsize=(8, 5.5))
+        labels = list(dict.fromkeys(r["label"] for r in rows))
+        for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
+            pts = [r for r in rows if r["label"] == label]
+            x = [float(p["episode"]) for p in pts]
+            ax.plot(x, [float(p["advice_used"]) for p in pts], color=colour, linestyle=linestyle,
+                    marker=marker, markevery=0.1, markersize=4, label=label)
         ax.set_xscale("log")
-        ax.set_xlabel("training episode")
-        ax.set_ylabel("advice used so far (mean over trials)")
+        ax.set_xlabel("student's training episode (log scale)")
+        ax.set_ylabel("advice used so far (pieces of advice, mean over trials)")
+        ax.set_title("Budget use")
         ax.legend(fontsize=7, ncol=2)
         save(fig, "budget_use.png")
     return 0

@@ -10,3 +10,11 @@ add_test(NAME cli.curve_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/curve_files_test.sh $<TARGET_FILE:ltt>)
 set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.bad_inputs cli.curve_files
                      PROPERTIES LABELS cli TIMEOUT 600)
+# The figure script's styles and a figure from synthetic data, with Debian's python3.
+find_program(LTT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(LTT_PYTHON3)
+  add_test(NAME cli.plot_report
+           COMMAND ${LTT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plot_report_test.py
+                   ${PROJECT_SOURCE_DIR}/scripts/plot_report.py)
+  set_tests_properties(cli.plot_report PROPERTIES LABELS cli TIMEOUT 120)
+endif()

@@ -1,0 +1,68 @@
+"""Checks of scripts/plot_report.py: every line of a figure has its own style, and a report's
+figures have readable legends (run by ctest with Debian's python3)."""
+import importlib.util
+import os
+import sys
+import unittest
+
+SCRIPT = sys.argv.pop(1) if len(sys.argv) > 1 else "scripts/plot_report.py"
+spec = importlib.util.spec_from_file_location("plot_report", SCRIPT)
+plot_report = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(plot_report)
+
+
+class StylesTest(unittest.TestCase):
+    def test_every_line_of_a_figure_is_unique(self):
+        for n in range(1, 41):
+            s = plot_report.styles(n)
+            self.assertEqual(len(set(s)), n, "styles repeat among %d lines" % n)
+
+    def test_colour_and_line_style_never_repeat_together(self):
+        # the budget-use figure has 14 lines (more with extra panels)
+        s = plot_report.styles(20)
+        self.assertEqual(len({(c, l) for c, l, _ in s}), 20)
+
+    def test_ten_lines_have_ten_colours(self):
+        self.assertEqual(len({c for c, _, _ in plot_report.styles(10)}), 10)
+
+    def test_teacher_names_are_readable_and_distinct(self):
+        names = plot_report.TEACHER_NAMES
+        for key, name in names.items():
+            self.assertNotEqual(key, name)
+        self.assertEqual(len(set(names.values())), len(names))
+
+
+class FiguresTest(unittest.TestCase):
+    def test_fourteen_budget_lines_and_labelled_curves(self):
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            self.skipTest("matplotlib is not installed")
+        import csv
+        import tempfile
+        with tempfile.TemporaryDirectory() as out:
+            os.makedirs(os.path.join(out, "data"))
+            labels = ["low: method %d (known)" % i for i in range(14)]
+            with open(os.path.join(out, "data", "budget_use.csv"), "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["label", "episode", "advice_used"])
+                for i, label in enumerate(labels):
+                    for e in range(1, 6):
+                        w.writerow([label, e, i * e])
+            with open(os.path.join(out, "data", "curves.csv"), "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["figure", "label", "episodes", "mean", "ci_low", "ci_high"])
+                for label in ["Zimmer (known)", "No advice"]:
+                    for e in (0, 10):
+                        w.writerow(["low_known", label, e, 100, 90, 110])
+            with open(os.path.join(out, "data", "figures.csv"), "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["figure", "title", "xlabel", "ylabel"])
+                w.writerow(["low_known", "Low, known", "training episodes", "score (points)"])
+            self.assertEqual(plot_report.main(out), 0)
+            for name in ("budget_use.png", "curves_low_known.png"):
+                self.assertTrue(os.path.getsize(os.path.join(out, "figures", name)) > 0)
+
+
+if __name__ == "__main__":
+    unittest.main()
