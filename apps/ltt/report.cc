@@ -25,8 +25,7 @@ struct ReportCliOptions {
 };
 
 void PrintResult(const ReportResult& r) {
-  fmt::print("report written to {} ({} of {} paper claims held)\n", r.report_path, r.claims_held,
-             r.claims_total);
+  fmt::print("report written to {}\n{}\n", r.report_path, ClaimsLine(r));
   if (r.figures_skipped)
     fmt::print("{}\n", r.figures_note);
   else

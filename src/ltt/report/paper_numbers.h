@@ -1,4 +1,5 @@
-// The paper's published numbers, as restated in spec/teaching.md §5, for side-by-side tables.
+// The paper's published numbers (its tables and the values its text quotes), for side-by-side
+// tables.
 #pragma once
 
 #include <array>
@@ -40,15 +41,18 @@ inline constexpr std::array<Distribution, 8> kDistribution = {{
 // Spearman correlations of figure "RLearningCor" (one-tailed, p < 0.05 where significant).
 struct Correlation {
   std::string_view x, y, label;
-  double r;  // the paper's value (|r| bound for the last one)
+  double r;                     // the paper's value, or the effect it reports
+  std::string_view paper_text;  // the paper's value as printed
   std::string_view claim;
 };
 inline constexpr std::array<Correlation, 4> kCorrelations = {{
-    {"cv", "student", "teacher CV vs student score", -0.3, "negative and significant"},
-    {"mean", "student", "teacher mean vs student score", 0.3,
-     "positive, not significant (borderline)"},
-    {"td", "mean", "teacher TD-error % vs teacher mean", -0.66, "negative and significant"},
-    {"td", "student", "teacher TD-error % vs student score", 0.05, "no correlation (|r| < 0.05)"},
+    {"cv", "student", "teacher CV vs student score", -0.3, "-0.3", "negative and significant"},
+    {"mean", "student", "teacher mean vs student score", 0.3, "0.3",
+     "positive, \"insignificant on the limit\""},
+    {"td", "mean", "teacher TD-error % vs teacher mean", -0.66, "-0.66",
+     "negative and significant"},
+    {"td", "student", "teacher TD-error % vs student score", -0.05, "r < -0.05 (as printed)",
+     "no correlation"},
 }};
 
 }  // namespace ltt::paper

@@ -1,6 +1,7 @@
 // `ltt report`: reads the results stores of the paper's experiments and writes report.md
 // (every table next to the paper's numbers, significance marks, and the paper's claims
-// marked held / not held), the figures' data as CSV, and the figures themselves by running
+// marked held / not held / underpowered, or "not tested at this scale" when a store was not
+// made at the paper's sizes), the figures' data as CSV, and the figures themselves by running
 // the embedded matplotlib script with Debian's python3 (skipped, and said so, without it).
 #pragma once
 
@@ -23,8 +24,15 @@ struct ReportResult {
   bool figures_skipped = false;
   std::string figures_note;
   int claims_held = 0, claims_total = 0;
+  int claims_underpowered = 0;        // "no difference" claims the test could not have refuted
+  int claims_not_at_paper_sizes = 0;  // from stores made at other sizes: not counted
+  int claims_not_tested = 0;          // without the data
 };
 
 ReportResult WriteReport(const ReportOptions& options);
+
+// The summary line of the claims: "k of n claims tested at the paper's sizes held, ..." or,
+// when no store was made at the paper's sizes, a line that counts none.
+std::string ClaimsLine(const ReportResult& result);
 
 }  // namespace ltt

@@ -1,0 +1,110 @@
+// Figure "RLearningCor": which of a teacher's own statistics predict its student's score.
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "ltt/core/error.h"
+#include "ltt/report/paper_numbers.h"
+#include "ltt/report/sections.h"
+#include "ltt/stats/power.h"
+#include "ltt/stats/rank_correlation.h"
+
+namespace ltt::report {
+
+void TeacherSelectionSection(const StoreData& d, ReportWriter& w) {
+  std::map<std::string, std::vector<double>> v;
+  const auto student = Metric(d, "every-4");
+  if (const auto* acting = d.Arm("acting/q-teacher")) {
+    for (const TrialRecord& r : *acting) {
+      const auto it = student.find(r.trial);
+      if (it == student.end()) continue;
+      const double sd = Number(r.summary, "sd");
+      v["mean"].push_back(Number(r.summary, "mean"));
+      v["variance"].push_back(sd * sd);
+      v["cv"].push_back(Number(r.summary, "cv"));
+      v["td"].push_back(Number(r.summary, "td_error_pct"));
+      v["student"].push_back(it->second);
+    }
+  }
+  const std::size_t n = v["student"].size();
+  w.md << "## Figure \"RLearningCor\": what predicts a good teacher\n\n";
+  w.ScaleNote(d);
+  w.md << fmt::format(
+      "{} independently trained Q-learning teachers ({} training episodes each), each evaluated "
+      "alone on {} games and each advising one student (Every-4-Steps, {} training episodes). "
+      "Spearman correlations, one-tailed in the paper's direction; a claim of no correlation or "
+      "of no significance is held only if the test had power {} to find the paper's effect "
+      "(Fisher z). Figure: `figures/correlation.png`.\n\n",
+      n, d.ActingInt("q-teacher", "episodes"), d.ActingInt("q-teacher", "eval_games"), d.episodes(),
+      kPowerNeeded);
+  w.md << "| pair | r (ours) | p (one-tailed; two-tailed for no correlation) | r (paper) | paper "
+          "says |\n|---|---|---|---|---|\n";
+  const std::vector<std::string> names = {"mean", "variance", "cv", "td", "student"};
+  auto csv = w.Csv("correlation.csv", "name,mean,variance,cv,td,student");
+  for (const auto& a : names) {
+    csv << a;
+    for (const auto& b : names) {
+      double r = kNaN;
+      if (n >= 3) {
+        try {
+          r = a == b ? 1.0 : Spearman(v[a], v[b]).r;
+        } catch (const Error&) {
+        }
+      }
+      csv << "," << (std::isfinite(r) ? r : 0.0);
+    }
+    csv << "\n";
+  }
+  w.AddCaption("figures/correlation.png",
+               fmt::format("Figure \"RLearningCor\": Spearman correlations between the {} "
+                           "teachers' mean score, score variance, CV, TD-error % and their "
+                           "students' average score (one student trial per teacher).",
+                           n));
+  std::vector<Claim> pending;
+  for (const auto& c : paper::kCorrelations) {
+    std::optional<RankCorrelation> rc;
+    if (n >= 3) {
+      try {
+        rc = Spearman(v[std::string(c.x)], v[std::string(c.y)]);
+      } catch (const Error&) {
+      }
+    }
+    const bool null_claim = c.x == "td" && c.y == "student";
+    // the one-tailed direction is the paper's; the no-correlation claim is two-tailed
+    const double p = !rc          ? kNaN
+                     : null_claim ? rc->p.two_sided
+                     : c.r < 0    ? rc->p.less
+                                  : rc->p.greater;
+    w.md << "| " << c.label << " | " << (rc ? F(rc->r, 2) : "n/a") << " | " << F(p, 3) << " | "
+         << c.paper_text << " | " << c.claim << " |\n";
+    Verdict verdict = Verdict::kNotTested;
+    std::string evidence = "too few teachers";
+    if (rc) {
+      // power to find the paper's effect; for "no correlation", the figure's smallest effect
+      // the paper calls significant (|r| = 0.3, CV vs student score)
+      const double effect = null_claim ? 0.3 : c.r;
+      const double power = n >= 4 ? SpearmanPower(effect, n, 0.05, !null_claim) : kNaN;
+      const bool powered = std::isfinite(power) && power >= kPowerNeeded;
+      if (null_claim)
+        verdict = p < 0.05 ? Verdict::kNotHeld : powered ? Verdict::kHeld : Verdict::kUnderpowered;
+      else if (c.x == "mean")  // positive, not significant
+        verdict = rc->r <= 0 || p < 0.05 ? Verdict::kNotHeld
+                  : powered              ? Verdict::kHeld
+                                         : Verdict::kUnderpowered;
+      else
+        verdict = FromBool(rc->r * c.r > 0 && p < 0.05);
+      evidence = fmt::format("r = {:.2f}, {} p = {:.3g}, n = {}, power {} to find |r| = {}", rc->r,
+                             null_claim ? "two-tailed" : "one-tailed", p, n, F(power, 2),
+                             std::fabs(effect));
+    }
+    pending.push_back({std::string(c.label) + ": " + std::string(c.claim), verdict, evidence});
+  }
+  w.md << "\nThe paper prints the last one as \"not to its teaching performance (r<-0.05)\". A "
+          "correlation below -0.05 would contradict \"not\", so we read it as a typo for a "
+          "correlation near zero (about -0.05) and test \"no correlation\": a two-tailed p of "
+          "0.05 or more, with power to find |r| = 0.3.\n\nPaper claims:\n";
+  for (Claim& c : pending) w.AddClaim("RLearningCor", std::move(c), d.paper_sizes());
+  w.md << "\n";
+}
+
+}  // namespace ltt::report

@@ -1,0 +1,240 @@
+// The report on synthetic stores: claims are judged as the paper states them, stores made at
+// other sizes count no claims, extra panels are reported, budget finishes say over how many
+// trials, and the acting policy's own statistics are shown.
+#include "ltt/report/report.h"
+
+#include <fmt/core.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "ltt/report/report_common.h"
+#include "ltt/store/result_store.h"
+#include "temp_dir.h"
+
+namespace ltt {
+namespace {
+
+using testing::ReadBytes;
+using testing::TempDir;
+
+// 2000 + offset + a per-trial level shared by every arm + a per-arm jitter of size amp
+double Score(double offset, int t, int k, double amp) {
+  return 2000 + offset + ((t * 37) % 11 - 5) * 10.0 + (((t * 7 + k * 13) % 5) - 2) * amp;
+}
+
+struct ArmSpec {
+  std::string name, panel, teacher, intention;
+  double offset = 0, amp = 5;
+  int finished = 0;  // trials (the first ones) whose budget ran out
+};
+
+std::string Config(int trials, const std::vector<ArmSpec>& arms) {
+  std::string c = fmt::format(
+      "[experiment]\nname = \"advice-distribution\"\nseed = 1\ntrials = {}\n\n[protocol]\n"
+      "episodes = 1000\neval_every = 10\neval_games = 30\n\n[[acting]]\nname = \"shared\"\n"
+      "file = \"x.policy\"\neval_games = 500\n",
+      trials);
+  for (const auto& a : arms)
+    c += fmt::format(
+        "\n[[arm]]\nname = \"{}\"\npanel = \"{}\"\nstudent = \"sarsa:depth\"\nteacher = "
+        "\"{}\"\nintention = \"{}\"\n{}",
+        a.name, a.panel, a.teacher, a.intention,
+        a.teacher == "none" ? "" : "acting = \"shared\"\n");
+  return c;
+}
+
+// The low panel of table "perf" (and any extra arms): every method 100 points above no
+// advice unless `tweak` changes it.
+std::vector<ArmSpec> LowPanel() {
+  return {{"low/none", "low", "none", "unknown", -100},
+          {"low/early", "low", "early", "unknown", -50},
+          {"low/importance", "low", "importance:t=200", "unknown", 0},
+          {"low/qteach-off-unknown", "low", "qteach-off", "unknown", 0},
+          {"low/zimmer", "low", "zimmer", "known", 60},
+          {"low/qteach-off-known", "low", "qteach-off", "known", 40},
+          {"low/mistake", "low", "mistake:t=100", "known", 20, 5, 4},
+          {"low/qteach-on", "low", "qteach-on", "known", 15}};
+}
+
+std::string WriteStore(const TempDir& dir, const std::string& file, int trials,
+                       const std::vector<ArmSpec>& arms, bool acting_gaps = true) {
+  Manifest m;
+  m.config_text = Config(trials, arms);
+  m.config_hash = "test";
+  const std::string path = dir.File(file);
+  ResultStore store = ResultStore::Open(path, m);
+  for (std::size_t k = 0; k < arms.size(); ++k)
+    for (int t = 0; t < trials; ++t) {
+      TrialRecord r;
+      r.arm = arms[k].name;
+      r.trial = t;
+      const double s = Score(arms[k].offset, t, static_cast<int>(k), arms[k].amp);
+      r.curve = {{0, 250, 1, 0}, {1000, s, 1, 10}};
+      r.episodes = {{0, s, 100, 10}, {1, s, 100, 0}};
+      r.summary = {{"kind", "trial"},
+                   {"panel", arms[k].panel},
+                   {"average_score", s},
+                   {"budget_finish_episode", nullptr}};
+      if (t < arms[k].finished) r.summary["budget_finish_episode"] = 900 + t;
+      store.Put(r);
+    }
+  TrialRecord acting;
+  acting.arm = "acting/shared";
+  acting.summary = {{"kind", "acting"}, {"group", "shared"}, {"index", 0},  {"mean", 3600.0},
+                    {"sd", 1080.0},     {"cv", 0.3},         {"games", 500}};
+  if (acting_gaps) acting.summary["gap_p50"] = 42.5;
+  store.Put(acting);
+  return path;
+}
+
+std::string Report(const TempDir& dir, const std::vector<std::string>& stores,
+                   ReportResult* result = nullptr) {
+  ReportOptions o;
+  o.stores = stores;
+  o.out_dir = dir.File("report");
+  o.figures = false;
+  const ReportResult r = WriteReport(o);
+  if (result) *result = r;
+  return ReadBytes(r.report_path);
+}
+
+// the first line of the report that contains `needle` ("" if none)
+std::string LineWith(const std::string& md, const std::string& needle) {
+  std::istringstream in(md);
+  for (std::string line; std::getline(in, line);)
+    if (line.find(needle) != std::string::npos) return line;
+  return "";
+}
+
+const char* const kOffFirst = "off-student-policy Q-Teaching performs best";
+
+TEST(ReportTest, AtLeastClaimWithTheWrongSignIsNotHeld) {
+  TempDir dir;
+  auto arms = LowPanel();
+  arms[3].offset = -5;  // off-student Q-Teaching 5 points below Importance Advising: n.s.
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, arms)});
+  const std::string line = LineWith(md, kOffFirst);
+  ASSERT_FALSE(line.empty()) << md;
+  EXPECT_NE(line.find("**not held**"), std::string::npos) << line;
+}
+
+TEST(ReportTest, AtLeastClaimWithTheSignAndPowerIsHeld) {
+  TempDir dir;
+  auto arms = LowPanel();
+  arms[3].offset = 5;  // 5 points above, not significant, and the test could find 21.85
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, arms)});
+  const std::string line = LineWith(md, kOffFirst);
+  EXPECT_NE(line.find("**held**"), std::string::npos) << line;
+  EXPECT_NE(line.find("(6 pairs in the figure)"), std::string::npos) << line;
+}
+
+TEST(ReportTest, AtLeastClaimWithoutPowerIsUnderpowered) {
+  TempDir dir;
+  auto arms = LowPanel();
+  arms[3].offset = 5;
+  arms[3].amp = arms[2].amp = 300;  // noise far above the paper's 21.85 difference
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, arms)});
+  EXPECT_NE(LineWith(md, kOffFirst).find("**underpowered**"), std::string::npos) << md;
+  EXPECT_NE(md.find("underpowered"), std::string::npos);
+}
+
+TEST(ReportTest, KnownFigureIsItsOwnBonferroniFamily) {
+  TempDir dir;
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, LowPanel())});
+  const std::string line = LineWith(md, "Zimmer above off-student Q-Teaching");
+  EXPECT_NE(line.find("(10 pairs in the figure)"), std::string::npos) << line;
+  EXPECT_NE(line.find("**held**"), std::string::npos) << line;  // 20 points, tiny noise
+  // Mistake Correcting "comes third" is an order of means, not a significance claim
+  EXPECT_NE(LineWith(md, "comes third").find("**held**"), std::string::npos);
+}
+
+TEST(ReportTest, PaperSizedStoreCountsItsClaims) {
+  TempDir dir;
+  ReportResult r;
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, LowPanel())}, &r);
+  EXPECT_EQ(md.find("Not comparable"), std::string::npos);
+  EXPECT_GT(r.claims_held, 0);
+  EXPECT_EQ(r.claims_not_at_paper_sizes, 0);
+  EXPECT_NE(md.find("claims tested at the paper's sizes held"), std::string::npos);
+}
+
+TEST(ReportTest, SmallStoreIsNotComparableAndCountsNoClaims) {
+  TempDir dir;
+  ReportResult r;
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 3, LowPanel())}, &r);
+  EXPECT_NE(md.find("Not comparable with the paper"), std::string::npos);
+  EXPECT_NE(md.find("trials 3 (paper: 30)"), std::string::npos);
+  EXPECT_NE(md.find("not tested at this scale"), std::string::npos);
+  for (const char* verdict : {"**held**", "**not held**", "**underpowered**"})
+    EXPECT_EQ(md.find(verdict), std::string::npos) << verdict;
+  EXPECT_EQ(r.claims_held, 0);
+  EXPECT_EQ(r.claims_not_at_paper_sizes, r.claims_total);
+  EXPECT_NE(md.find("No claim was counted"), std::string::npos);
+  EXPECT_EQ(md.find("claims tested at the paper's sizes held"), std::string::npos);
+  EXPECT_EQ(ClaimsLine(r).find(" of "), std::string::npos) << ClaimsLine(r);
+}
+
+TEST(ReportTest, BudgetFinishSaysOverHowManyTrials) {
+  TempDir dir;
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, LowPanel())});
+  EXPECT_NE(LineWith(md, "| Mistake Correcting | known |").find("901.5 (4 of 30)"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(LineWith(md, "| Early Advising | not known |").find("lasted (0 of 30)"),
+            std::string::npos);
+}
+
+TEST(ReportTest, GainOverNoAdviceBesideThePapers) {
+  TempDir dir;
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, LowPanel())});
+  EXPECT_NE(md.find("| method | intention | gain (ours) | gain (paper) |"), std::string::npos);
+  // Zimmer: 160 above no advice here; the paper's 2145.35 - 1485.01
+  const std::string gain = md.substr(md.find("gain (paper)"));
+  EXPECT_NE(LineWith(gain, "| Zimmer | known |").find("| 660.3 |"), std::string::npos) << gain;
+}
+
+TEST(ReportTest, ActingPolicyScoreAndGapsOrDashes) {
+  TempDir dir;
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, LowPanel())});
+  const std::string line = LineWith(md, "| shared | 500 |");
+  EXPECT_NE(line.find("3600.0"), std::string::npos) << md;
+  EXPECT_NE(line.find("42.5"), std::string::npos) << line;
+  EXPECT_NE(line.find("–"), std::string::npos) << line;  // gap_p90 is not recorded
+  TempDir other;
+  const std::string without = Report(other, {WriteStore(other, "s.db", 30, LowPanel(), false)});
+  EXPECT_NE(LineWith(without, "| shared | 500 |").find("| – | – | – | – |"), std::string::npos);
+}
+
+TEST(ReportTest, PanelsThePaperDoesNotHaveAreReportedWithoutClaims) {
+  TempDir dir;
+  auto arms = LowPanel();
+  arms.push_back({"low-trained/none", "low-trained", "none", "unknown", -100});
+  arms.push_back({"low-trained/early", "low-trained", "early", "unknown", -20});
+  ReportResult with_extra, without;
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, arms)}, &with_extra);
+  EXPECT_NE(md.find("### Panels the paper does not have"), std::string::npos);
+  EXPECT_NE(md.find("Panel \"low-trained\""), std::string::npos);
+  const std::string extra = md.substr(md.find("Panel \"low-trained\""));
+  EXPECT_NE(LineWith(extra, "| Early Advising | not known |"), "");
+  TempDir plain;
+  Report(plain, {WriteStore(plain, "s.db", 30, LowPanel())}, &without);
+  EXPECT_EQ(with_extra.claims_total, without.claims_total);  // no claims for the extra panel
+}
+
+TEST(ReportTest, PaperSizesFromTheStoredConfig) {
+  EXPECT_TRUE(report::PaperSizeDeviations(toml::parse(Config(30, LowPanel()))).empty());
+  const auto tiny = report::PaperSizeDeviations(
+      toml::parse("[experiment]\ntrials = 2\n[protocol]\nepisodes = 3\n[[acting]]\nname = \"t\"\n"
+                  "episodes = 5\neval_games = 3\n[[teacher]]\nname = \"z\"\nsessions = 2\n[[arm]]\n"
+                  "name = \"a\"\n"));
+  const std::vector<std::string> expected = {"trials 2 (paper: 30)",
+                                             "training episodes 3 (paper: 1000)",
+                                             "acting policy t: training episodes 5 (paper: 1000)",
+                                             "acting policy t: evaluation games 3 (paper: 500)",
+                                             "teacher z: training sessions 2 (paper: 500)"};
+  EXPECT_EQ(tiny, expected);
+}
+
+}  // namespace
+}  // namespace ltt
