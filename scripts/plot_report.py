@@ -50,6 +50,7 @@ def main(out):
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
     except ImportError:
         print("matplotlib is not available", file=sys.stderr)
         return 1
@@ -147,6 +148,7 @@ def main(out):
             ax.plot(x, [float(p["advice_used"]) for p in pts], color=colour, linestyle=linestyle,
                     marker=marker, markevery=0.1, markersize=4, label=label)
         ax.set_xscale("log")
+        ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
         ax.set_xlabel("student's training episode (log scale)")
         ax.set_ylabel("advice used so far (pieces of advice, mean over trials)")
         ax.set_title("Budget use")

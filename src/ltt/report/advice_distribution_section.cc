@@ -51,7 +51,7 @@ std::vector<PanelInfo> Panels(const StoreData& d) {
       }
       it->arms.push_back(a);
     }
-  // the paper's panels in the order of its table (best first), the others as in the file
+  // the paper's panels in the row order of its low-asymptote table, the others as in the file
   for (auto& p : out)
     if (p.name == "low" || p.name == "high")
       std::stable_sort(p.arms.begin(), p.arms.end(), [](const ArmInfo& a, const ArmInfo& b) {
