@@ -222,6 +222,40 @@ TEST(ReportTest, PanelsThePaperDoesNotHaveAreReportedWithoutClaims) {
   EXPECT_EQ(with_extra.claims_total, without.claims_total);  // no claims for the extra panel
 }
 
+// Without the teachers store, table "teacherperf" comes from advice-quality's own teachers.
+TEST(ReportTest, TeacherTableFromTheAdviceQualityStore) {
+  TempDir dir;
+  const std::vector<std::pair<std::string, double>> teachers = {
+      {"q-gamma-0.05", 2700}, {"q-gamma-0.2", 2650},   {"q-gamma-0.6", 2600},
+      {"q-gamma-0.9", 3600},  {"q-gamma-0.999", 2550}, {"r-learning", 2500}};
+  Manifest m;
+  m.config_text = "[experiment]\nname = \"advice-quality\"\nseed = 2013\n";
+  for (const auto& [name, mean] : teachers)
+    m.config_text += "\n[[acting]]\nname = \"" + name + "\"\n";
+  m.config_hash = "test";
+  const std::string path = dir.File("q.db");
+  {
+    ResultStore store = ResultStore::Open(path, m);
+    for (const auto& [name, mean] : teachers) {
+      TrialRecord r;
+      r.arm = "acting/" + name;
+      r.summary = {{"kind", "acting"}, {"mean", mean}, {"sd", mean / 4},
+                   {"cv", 0.25},       {"games", 500}, {"td_error_pct", 1.0}};
+      store.Put(r);
+    }
+  }
+  ReportResult result;
+  const std::string md = Report(dir, {path}, &result);
+  EXPECT_NE(md.find("From the advice-quality store. Each teacher trained 1000 episodes, then "
+                    "played 500 greedy games alone."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(LineWith(md, "| Q-learning, gamma 0.9 |").find("3600.0"), std::string::npos);
+  EXPECT_NE(LineWith(md, "the gamma 0.9 Q-learner is the best actor").find("**held**"),
+            std::string::npos);
+  EXPECT_NE(LineWith(md, "came up second").find("**held**"), std::string::npos);
+}
+
 TEST(ReportTest, PaperSizesFromTheStoredConfig) {
   EXPECT_TRUE(report::PaperSizeDeviations(toml::parse(Config(30, LowPanel()))).empty());
   const auto tiny = report::PaperSizeDeviations(
