@@ -30,9 +30,9 @@ struct TeachingTrialResult {
   std::vector<EpisodeStats> episodes;  // training episodes
   int advice_used = 0;
   std::optional<int> budget_finish_episode;  // 1-based training episode, if the budget ran out
-  double average_score = 0;        // mean of the evaluation points after training blocks
-  double mean_training_score = 0;  // mean score of the training episodes
-  bool diverged = false;           // a weight became NaN or infinite (checked every episode)
+  double average_score = 0;                  // mean of the evaluation points after training blocks
+  double mean_training_score = 0;            // mean score of the training episodes
+  bool diverged = false;  // a weight became NaN or infinite (checked every episode)
   int diverged_episode = 0;
 };
 
