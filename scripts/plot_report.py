@@ -140,7 +140,7 @@ def main(out):
     budget = os.path.join(data, "budget_use.csv")
     if os.path.exists(budget):
         rows = read(budget)
-        fig, ax = plt.subplots(figsize=(8, 5.5))
+        fig, ax = plt.subplots(figsize=(8, 7.5))
         labels = list(dict.fromkeys(r["label"] for r in rows))
         for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
             pts = [r for r in rows if r["label"] == label]
@@ -152,7 +152,8 @@ def main(out):
         ax.set_xlabel("student's training episode (log scale)")
         ax.set_ylabel("advice used so far (pieces of advice, mean over trials)")
         ax.set_title("Budget use")
-        ax.legend(fontsize=7, ncol=2)
+        # below the axes: with 14 lines a legend inside would hide some of them
+        ax.legend(fontsize=7, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.14))
         save(fig, "budget_use.png")
     return 0
 
