@@ -219,9 +219,12 @@ void AddTrainTeacher(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("!--no-acting-state", o->options.acting_state,
                 "Leave the acting policy's features out of the teaching state");
-  cmd->add_flag("--shared-value", o->options.shared_value,
-                "Q_T(advise) = V + A, Q_T(no-advise) = V: one shared value block and an advise-only "
-                "block, instead of an independent block per teaching action");
+  cmd->add_flag("!--no-budget-feature", o->options.budget_feature,
+                "Leave the budget left (f2) out of the teaching state");
+  cmd->add_flag(
+      "--shared-value", o->options.shared_value,
+      "Q_T(advise) = V + A, Q_T(no-advise) = V: one shared value block and an advise-only "
+      "block, instead of an independent block per teaching action");
   cmd->add_option("--seed", o->seed, "Root seed")->capture_default_str();
   cmd->add_option("--out", o->out, "Teacher file to write")->required();
   cmd->add_flag("--json", o->json, "Print one JSON object");

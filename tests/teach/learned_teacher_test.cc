@@ -131,8 +131,33 @@ TEST(LearnedTeacherTest, GapFeatureAddsTheScaledGapAndTheMistakeSize) {
   EXPECT_DOUBLE_EQ(AdviseFeature(c, 5, s.Context(1)), 0.0);  // it intends the best move
   c.acting_state = false;
   EXPECT_EQ(c.state_size(), 4 + 2);
+  c.budget_feature = false;  // f1, f3, f4, gap, mistake
+  EXPECT_EQ(c.state_size(), 3 + 2);
+  EXPECT_DOUBLE_EQ(AdviseFeature(c, 1, s.Context(0)), 0.2);  // f3: episode 100 / H 500
   c.gap_scale = -1.0;
   EXPECT_THROW(c.Validate(), Error);
+}
+
+TEST(LearnedTeacherTest, SharedValueGivesBothActionsTheValueBlock) {
+  // weight 1 on the first feature (f1 = 0 here) and 2 on the bias of block 0, 5 on the bias
+  // of block 1: separate values give no-advise 2 and advise 5; the shared form gives
+  // no-advise V = 2 and advise V + A = 7
+  for (const bool shared : {false, true}) {
+    LearnedTeacherConfig c;
+    c.shared_value = shared;
+    LearnedTeacher t(c);
+    std::vector<double> w(static_cast<std::size_t>(c.num_weights()), 0.0);
+    const int block = c.state_size() + 1;
+    w[static_cast<std::size_t>(block - 1)] = 2.0;
+    w[static_cast<std::size_t>(2 * block - 1)] = 5.0;
+    t.q_learner().q().SetWeights(0.0, w);
+    t.SetTraining(false, 0.0);
+    t.BeginSession();
+    const Scripted s;
+    EXPECT_TRUE(t.ShouldAdvise(s.Context(std::nullopt), rng));
+    EXPECT_DOUBLE_EQ(t.q_learner().cached_q(0), 2.0);
+    EXPECT_DOUBLE_EQ(t.q_learner().cached_q(1), shared ? 7.0 : 5.0);
+  }
 }
 
 TEST(LearnedTeacherTest, ConfigurationsThatNeedIntentionAreRefused) {

@@ -326,6 +326,8 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Double("lambda", b.lambda, 0, 1);
     r.Double("gap_feature", b.gap_feature, 0, 1e9);
     r.Bool("acting_state", b.acting_state);
+    r.Bool("budget_feature", b.budget_feature);
+    r.String("value_form", b.value_form, {"separate", "shared"});
     r.NoOthers();
     try {
       StudentSpec::Parse(b.student);

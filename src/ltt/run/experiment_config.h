@@ -37,8 +37,10 @@ struct TeacherBlock {  // [[teacher]]: a learned teacher trained before the arms
   double epsilon = 0.5;
   // the teacher's own learner (Watkins Q(lambda) over advise / no-advise)
   double alpha = 0.002, gamma = 0.999, lambda = 0.9;
-  double gap_feature = 0.0;  // > 0: the importance gap / this joins the teaching state
-  bool acting_state = true;  // the acting policy's features of a* in the teaching state
+  double gap_feature = 0.0;             // > 0: the importance gap / this joins the teaching state
+  bool acting_state = true;             // the acting policy's features of a* in the teaching state
+  bool budget_feature = true;           // the budget left in the teaching state (the paper's f2)
+  std::string value_form = "separate";  // separate | shared (Q(advise) = V + A)
 };
 
 struct ArmBlock {  // [[arm]]: one condition, run for every trial index

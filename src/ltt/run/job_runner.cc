@@ -155,6 +155,8 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
   training.options.params.lambda = t.lambda;
   training.options.gap_scale = t.gap_feature;
   training.options.acting_state = t.acting_state;
+  training.options.budget_feature = t.budget_feature;
+  training.options.shared_value = t.value_form == "shared";
   TeacherFile file = TrainPacmanTeacher(training, job.seed);
   file.command = "experiment " + c.name + ", [[teacher]] " + t.name;
   JobOutput out;

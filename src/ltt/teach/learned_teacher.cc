@@ -71,7 +71,7 @@ void LearnedTeacher::BuildTeachingObservation(const AdviceContext& c) {
   std::array<double, kMaxFeatures> x{};
   std::size_t k = 0;
   x[k++] = advised_last_ ? 1.0 : 0.0;
-  x[k++] = static_cast<double>(c.budget_left) / config_.budget;
+  if (config_.budget_feature) x[k++] = static_cast<double>(c.budget_left) / config_.budget;
   x[k++] = std::min(1.0, static_cast<double>(c.student_episode) / config_.horizon);
   if (config_.intention_known) x[k++] = c.intended && *c.intended != c.values.best ? 1.0 : 0.0;
   if (config_.gap_scale > 0) {

@@ -42,6 +42,8 @@ struct LearnedTeacherConfig {
   // Q_T from zero weights, scaling the reward scales every weight and changes no choice.)
   double gap_scale = 0.0;
   bool acting_state = true;
+  // budget_feature = false leaves f2 (budget left / B) out of the teaching state
+  bool budget_feature = true;
   // shared_value: Q_T(no-advise) = V(x) and Q_T(advise) = V(x) + A(x), one value block both
   // actions share plus an advise-only block, instead of one independent block per action
   // (the same number of weights), so the small difference between the two is learned
@@ -58,8 +60,8 @@ struct LearnedTeacherConfig {
   }
   // |x|: the teaching features of one action block, without its bias
   int state_size() const {
-    return 3 + (intention_known ? 1 : 0) + (gap_scale > 0 ? (intention_known ? 2 : 1) : 0) +
-           (acting_state ? acting_features : 0);
+    return 2 + (budget_feature ? 1 : 0) + (intention_known ? 1 : 0) +
+           (gap_scale > 0 ? (intention_known ? 2 : 1) : 0) + (acting_state ? acting_features : 0);
   }
   int num_weights() const { return 2 * (state_size() + 1); }
   void Validate() const;  // throws ltt::Error naming the bad value

@@ -102,6 +102,10 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       if (v != "yes" && v != "no")
         Fail(source, line, "acting-state '" + v + "': expected yes or no");
       f.config.acting_state = v == "yes";
+    } else if (key == "budget-feature") {
+      if (v != "yes" && v != "no")
+        Fail(source, line, "budget-feature '" + v + "': expected yes or no");
+      f.config.budget_feature = v == "yes";
     } else if (key == "value-form") {
       if (v != "shared" && v != "separate")
         Fail(source, line, "value-form '" + v + "': expected shared or separate");
@@ -182,6 +186,7 @@ std::string FormatTeacherFile(const TeacherFile& f) {
   if (f.config.gap_scale > 0) out << "gap-feature " << num(f.config.gap_scale) << "\n";
   if (!f.config.acting_state) out << "acting-state no\n";
   if (f.config.shared_value) out << "value-form shared\n";
+  if (!f.config.budget_feature) out << "budget-feature no\n";
   out << "sessions " << f.sessions << "\n"
       << "session-episodes " << num(f.mean_session_episodes) << "\n"
       << "budget-finish " << num(f.mean_budget_finish) << "\n"
