@@ -140,21 +140,30 @@ def main(out):
     budget = os.path.join(data, "budget_use.csv")
     if os.path.exists(budget):
         rows = read(budget)
-        fig, ax = plt.subplots(figsize=(8, 7.5))
-        labels = list(dict.fromkeys(r["label"] for r in rows))
-        for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
-            pts = [r for r in rows if r["label"] == label]
-            x = [float(p["episode"]) for p in pts]
-            ax.plot(x, [float(p["advice_used"]) for p in pts], color=colour, linestyle=linestyle,
-                    marker=marker, markevery=0.1, markersize=4, label=label)
-        ax.set_xscale("log")
-        ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
-        ax.set_xlabel("student's training episode (log scale)")
-        ax.set_ylabel("advice used so far (pieces of advice, mean over trials)")
-        ax.set_title("Budget use")
-        # below the axes: with 14 lines a legend inside would hide some of them
-        ax.legend(fontsize=7, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.14))
-        save(fig, "budget_use.png")
+        # the paper's panels (labels "low: ..." and "high: ...") in one figure, any other
+        # panels in a second, so that neither has more lines than can be told apart
+        paper = [r for r in rows if r["label"].split(":")[0] in ("low", "high")]
+        other = [r for r in rows if r["label"].split(":")[0] not in ("low", "high")]
+        for part, name, title in ((paper, "budget_use.png", "Budget use"),
+                                  (other, "budget_use_other.png", "Budget use, other panels")):
+            if not part:
+                continue
+            fig, ax = plt.subplots(figsize=(8, 7.5))
+            labels = list(dict.fromkeys(r["label"] for r in part))
+            for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
+                pts = [r for r in part if r["label"] == label]
+                x = [float(p["episode"]) for p in pts]
+                ax.plot(x, [float(p["advice_used"]) for p in pts], color=colour,
+                        linestyle=linestyle, marker=marker, markevery=0.1, markersize=4,
+                        label=label)
+            ax.set_xscale("log")
+            ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+            ax.set_xlabel("student's training episode (log scale)")
+            ax.set_ylabel("advice used so far (pieces of advice, mean over trials)")
+            ax.set_title(title)
+            # below the axes: with 14 lines a legend inside would hide some of them
+            ax.legend(fontsize=7, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.14))
+            save(fig, name)
     return 0
 
 

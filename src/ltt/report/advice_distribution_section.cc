@@ -68,7 +68,15 @@ const paper::Distribution* PaperMethod(const std::string& method) {
 
 std::string Label(const ArmInfo& a) {
   const auto* m = PaperMethod(a.method);
-  return m ? std::string(m->label) : a.method;
+  if (m) return std::string(m->label);
+  // a paper method run with its teacher's paper-faithful state, beside the variant
+  const std::string suffix = "-paper-state";
+  if (a.method.size() > suffix.size() &&
+      a.method.compare(a.method.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    const auto* base = PaperMethod(a.method.substr(0, a.method.size() - suffix.size()));
+    if (base) return std::string(base->label) + ", the paper's teaching state";
+  }
+  return a.method;
 }
 
 std::string StudentLabel(const std::string& spec) {
@@ -294,12 +302,15 @@ void AdviceDistributionSection(const StoreData& d, ReportWriter& w) {
     for (const auto& p : panels)
       if (p.name != "low" && p.name != "high") PanelBlock(d, p, fig, w);
   }
-  w.md << "Budget use over episodes: `figures/budget_use.png`.\n\n";
-  w.AddCaption("figures/budget_use.png",
-               fmt::format("Advice used so far (pieces of advice, of the budget) against the "
-                           "student's training episode (log scale), mean over {} trials, one "
-                           "line per panel and method.",
-                           d.trials()));
+  w.md << "Budget use over episodes: `figures/budget_use.png`"
+       << (extra ? " (the paper's panels) and `figures/budget_use_other.png` (the others)" : "")
+       << ".\n\n";
+  const std::string caption = fmt::format(
+      "Advice used so far (pieces of advice, of the budget) against the student's training "
+      "episode (log scale), mean over {} trials, one line per panel and method",
+      d.trials());
+  w.AddCaption("figures/budget_use.png", caption + (extra ? ", the paper's panels." : "."));
+  if (extra) w.AddCaption("figures/budget_use_other.png", caption + ", the other panels.");
 }
 
 }  // namespace ltt::report
