@@ -1,6 +1,7 @@
 #include "ltt/core/text_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <functional>
@@ -57,6 +58,73 @@ TEST(TextFileTest, CheckWritableProbesAndCleansUp) {
   EXPECT_EQ(ErrorOf([&] { CheckWritable(missing, "policy file"); }),
             missing + ": cannot write policy file here (is the folder there and writable?)");
   EXPECT_FALSE(std::filesystem::exists(dir.File("no")));
+}
+
+// The atomic writer replaces only a regular file or writes a new name: a FIFO, a device or a
+// symbolic link is refused with one error naming the path and what it is, and left as it was.
+TEST(TextFileTest, OnlyARegularFileIsReplaced) {
+  const testing::TempDir dir;
+  const std::string fifo = dir.File("out.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(ErrorOf([&] { WriteTextFileAtomically(fifo, "x", "policy file"); }),
+            fifo +
+                ": cannot write policy file: it is a FIFO (only a regular file or a new name "
+                "is written)");
+  EXPECT_EQ(ErrorOf([&] { CheckWritable(fifo, "policy file"); }),
+            fifo +
+                ": cannot write policy file: it is a FIFO (only a regular file or a new name "
+                "is written)");
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  const std::string target = dir.File("target.txt"), link = dir.File("link.txt");
+  WriteTextFileAtomically(target, "kept\n", "test file");
+  std::filesystem::create_symlink(target, link);
+  EXPECT_EQ(ErrorOf([&] { WriteTextFileAtomically(link, "x", "test file"); }),
+            link +
+                ": cannot write test file: it is a symbolic link (only a regular file or a new "
+                "name is written)");
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(ReadTextFile(target, "test file"), "kept\n");
+  EXPECT_EQ(ErrorOf([&] { WriteTextFileAtomically("/dev/null", "x", "test file"); }),
+            "/dev/null: cannot write test file: it is a character device (only a regular file or "
+            "a new name is written)");
+  WriteTextFileAtomically(target, "new\n", "test file");  // a regular file is replaced
+  EXPECT_EQ(ReadTextFile(target, "test file"), "new\n");
+}
+
+// Files that happen to have the names of the writer's temporaries are never touched: the
+// temporaries and probes have unique names, created exclusively.
+TEST(TextFileTest, FilesNamedLikeTemporariesAreKept) {
+  const testing::TempDir dir;
+  const std::string path = dir.File("out.policy");
+  WriteTextFileAtomically(path + ".tmp", "notes\n", "test file");
+  WriteTextFileAtomically(path + ".probe", "notes\n", "test file");
+  CheckWritable(path, "policy file");
+  WriteTextFileAtomically(path, "policy\n", "policy file");
+  EXPECT_EQ(ReadTextFile(path + ".tmp", "test file"), "notes\n");
+  EXPECT_EQ(ReadTextFile(path + ".probe", "test file"), "notes\n");
+  EXPECT_EQ(ReadTextFile(path, "policy file"), "policy\n");
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    (void)entry;
+    ++files;
+  }
+  EXPECT_EQ(files, 3);
+}
+
+// An unfinished AtomicFile leaves the old file and no temporary.
+TEST(TextFileTest, AnUnfinishedAtomicFileLeavesTheOldFile) {
+  const testing::TempDir dir;
+  const std::string path = dir.File("a.csv");
+  WriteTextFileAtomically(path, "old\n", "test file");
+  std::string temporary;
+  {
+    AtomicFile file(path, "test file");
+    file.Write("half a ro");
+    temporary = file.temporary();
+    EXPECT_TRUE(std::filesystem::exists(temporary));
+  }
+  EXPECT_FALSE(std::filesystem::exists(temporary));
+  EXPECT_EQ(ReadTextFile(path, "test file"), "old\n");
 }
 
 }  // namespace

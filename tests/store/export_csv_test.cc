@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "ltt/store/csv_writer.h"
 #include "store_test_util.h"
 
 namespace ltt {
@@ -103,6 +104,46 @@ TEST(ExportCsvTest, AnUnwritableTargetIsAClearError) {
   testing::WriteBytes(tmp.File("file"), "x");
   EXPECT_TRUE(testing::ThrowsErrorWith([&] { ExportCsv(store, tmp.File("file")); },
                                        {tmp.File("file"), "cannot create directory"}));
+}
+
+// Each CSV is written atomically: a writer that stops part-way (an error, a kill) leaves the
+// file as it was and no temporary beside it.
+TEST(ExportCsvTest, AnUnfinishedCsvLeavesThePreviousFile) {
+  TempDir tmp;
+  const std::string path = tmp.File("curves.csv");
+  testing::WriteBytes(path, "a,b\n1,2\n");
+  {
+    store_detail::CsvWriter csv(path);
+    csv.Field("a");
+    csv.Field("half a row");
+    EXPECT_EQ(testing::ReadBytes(path), "a,b\n1,2\n");  // nothing written in place
+  }                                                     // destroyed without Close()
+  EXPECT_EQ(testing::ReadBytes(path), "a,b\n1,2\n");
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(tmp.path())) {
+    (void)entry;
+    ++files;
+  }
+  EXPECT_EQ(files, 1u);
+  store_detail::CsvWriter csv(path);
+  csv.Field("x");
+  csv.EndRow();
+  csv.Close();
+  EXPECT_EQ(testing::ReadBytes(path), "x\n");
+}
+
+// Only a regular file or a new name is written: a FIFO or a symbolic link is refused, named.
+TEST(ExportCsvTest, OnlyARegularFileIsReplaced) {
+  TempDir tmp;
+  const ResultStore store = ResultStore::Open(tmp.File("run.db"), SampleManifest());
+  const std::string dir = tmp.File("csv");
+  std::filesystem::create_directories(dir);
+  testing::WriteBytes(tmp.File("target"), "keep");
+  std::filesystem::create_symlink(tmp.File("target"), dir + "/episodes.csv");
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { ExportCsv(store, dir); },
+                                       {dir + "/episodes.csv", "it is a symbolic link"}));
+  EXPECT_EQ(testing::ReadBytes(tmp.File("target")), "keep");
+  EXPECT_TRUE(std::filesystem::is_symlink(dir + "/episodes.csv"));
 }
 
 }  // namespace

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "ltt/store/result_store.h"
 #include "store_test_util.h"
@@ -154,14 +157,47 @@ TEST(MergeTest, BadInputsAreRefusedAndNothingIsWritten) {
   EXPECT_TRUE(NoOutput(out));
 }
 
-TEST(MergeTest, ALeftoverTemporaryFromACrashedMergeIsReplaced) {
+// Files beside the output that the merge did not create are never touched, whatever their
+// names: the merge writes through a temporary of its own (a unique name) and removes only it.
+TEST(MergeTest, FilesBesideTheOutputAreNeverTouched) {
   TempDir tmp;
   WriteShards(tmp, 2);
   const std::string out = tmp.File("merged.db");
-  testing::WriteBytes(out + ".tmp", "half a merge");
+  for (const char* suffix : {".tmp", ".tmp-wal", ".tmp-shm", ".tmp-journal"})
+    testing::WriteBytes(out + suffix, std::string("notes ") + suffix);
   MergeStores(out, {tmp.File("shard0.db"), tmp.File("shard1.db")});
+  for (const char* suffix : {".tmp", ".tmp-wal", ".tmp-shm", ".tmp-journal"})
+    EXPECT_EQ(testing::ReadBytes(out + suffix), std::string("notes ") + suffix) << suffix;
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(tmp.path()))
+    if (entry.path().filename().string().rfind("shard", 0) != 0)
+      names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"merged.db", "merged.db.tmp", "merged.db.tmp-journal",
+                                             "merged.db.tmp-shm", "merged.db.tmp-wal"}));
   EXPECT_EQ(ResultStore::OpenReadOnly(out).Load().size(), AllTrials().size());
-  EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
+}
+
+// An input is never the output, also when reached by another path (compared by device and
+// inode): a hard link and a path with a "./" in it.
+TEST(MergeTest, TheOutputMayNotBeAnInput) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  const std::string shard0 = tmp.File("shard0.db"), shard1 = tmp.File("shard1.db");
+  const std::string before = testing::ReadBytes(shard0);
+  std::filesystem::create_hard_link(shard0, tmp.File("alias.db"));
+  EXPECT_TRUE(ThrowsErrorWith(
+      [&] {
+        MergeStores(tmp.File("alias.db"), {shard0, shard1});
+      },
+      {tmp.File("alias.db"), "the output is the input " + shard0}));
+  const std::string dotted = (tmp.path() / "." / "shard1.db").string();
+  EXPECT_TRUE(ThrowsErrorWith(
+      [&] {
+        MergeStores(dotted, {shard0, shard1});
+      },
+      {"the output is the input " + shard1}));
+  EXPECT_EQ(testing::ReadBytes(shard0), before);
 }
 
 }  // namespace

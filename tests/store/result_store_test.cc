@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <thread>
 
@@ -221,6 +222,25 @@ TEST(ResultStoreTest, ReadOnlyStoreReadsButNeverWrites) {
   EXPECT_TRUE(ThrowsErrorWith([&] { store.PutArtifact("a", "b"); }, {"read-only"}));
   EXPECT_EQ(store.Load().size(), 1u);
   EXPECT_EQ(testing::ReadBytes(path), before);
+}
+
+// A store path is a path, never an SQLite URI: "file:res.db" is the file of that name in the
+// working folder, not res.db.
+TEST(ResultStoreTest, AFileColonNameIsAPathNotAUri) {
+  TempDir tmp;
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(tmp.path());
+  {
+    ResultStore store = ResultStore::Open("file:res.db", SampleManifest());
+    store.Put(SampleTrial("arm", 0));
+  }
+  const bool as_named = std::filesystem::exists(tmp.File("file:res.db"));
+  const bool as_uri = std::filesystem::exists(tmp.File("res.db"));
+  const bool reads_back = as_named && ResultStore::OpenReadOnly("file:res.db").Has("arm", 0);
+  std::filesystem::current_path(cwd);
+  EXPECT_TRUE(as_named);
+  EXPECT_FALSE(as_uri);
+  EXPECT_TRUE(reads_back);
 }
 
 TEST(ResultStoreTest, AMovedStoreKeepsWorking) {

@@ -1,11 +1,17 @@
 #include "ltt/core/text_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
+#include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "ltt/core/error.h"
@@ -47,38 +53,138 @@ std::string ReadTextFile(const std::string& path, const std::string& what) {
   return buffer.str();
 }
 
-void CheckWritable(const std::string& path, const std::string& what) {
-  const std::string probe = path + ".probe";
-  bool ok = false;
-  {
-    std::ofstream out(probe, std::ios::binary | std::ios::trunc);
-    ok = static_cast<bool>(out);
+namespace {
+
+// What a path that is not a regular file is, for errors; "" for a regular file or no file.
+std::string KindOf(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return "";
+  switch (st.st_mode & S_IFMT) {
+    case S_IFREG:
+      return "";
+    case S_IFDIR:
+      return "a directory";
+    case S_IFLNK:
+      return "a symbolic link";
+    case S_IFIFO:
+      return "a FIFO";
+    case S_IFCHR:
+      return "a character device";
+    case S_IFBLK:
+      return "a block device";
+    case S_IFSOCK:
+      return "a socket";
+    default:
+      return "not a regular file";
   }
-  std::error_code ec;
-  if (ok) std::filesystem::remove(probe, ec);
-  if (!ok)
+}
+
+bool Exists(const std::string& path) {
+  struct stat st {};
+  return ::lstat(path.c_str(), &st) == 0 || errno != ENOENT;
+}
+
+}  // namespace
+
+void CheckReplaceable(const std::string& path, const std::string& what) {
+  const std::string kind = KindOf(path);
+  if (!kind.empty())
+    throw Error(path + ": cannot write " + what + ": it is " + kind +
+                " (only a regular file or a new name is written)");
+}
+
+std::string CreateUniqueBeside(const std::string& path, const std::string& what,
+                               const std::vector<std::string>& also_free) {
+  static constexpr char kLetters[] =
+      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  std::random_device device;
+  std::mt19937_64 rng((std::uint64_t{device()} << 32) ^ device() ^
+                      static_cast<std::uint64_t>(::getpid()));
+  std::uniform_int_distribution<std::size_t> pick(0, sizeof kLetters - 2);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string name = path + ".tmp-";
+    for (int i = 0; i < 8; ++i) name += kLetters[pick(rng)];
+    bool taken = false;
+    for (const std::string& suffix : also_free) taken = taken || Exists(name + suffix);
+    if (taken) continue;
+    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      return name;
+    }
+    if (errno != EEXIST) break;
+  }
+  throw Error(path + ": cannot write " + what + " (is the folder there and writable?)");
+}
+
+void CheckWritable(const std::string& path, const std::string& what) {
+  CheckReplaceable(path, what);
+  std::string probe;
+  try {
+    probe = CreateUniqueBeside(path, what);
+  } catch (const Error&) {
     throw Error(path + ": cannot write " + what + " here (is the folder there and writable?)");
+  }
+  ::unlink(probe.c_str());
+}
+
+AtomicFile::AtomicFile(std::string path, std::string what)
+    : path_(std::move(path)), what_(std::move(what)) {
+  CheckReplaceable(path_, what_);
+  tmp_ = CreateUniqueBeside(path_, what_);
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd_ < 0) Fail("cannot write " + what_ + ": cannot open " + tmp_, errno);
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !tmp_.empty()) ::unlink(tmp_.c_str());
+}
+
+void AtomicFile::Fail(const std::string& what_failed, int error) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (!tmp_.empty()) ::unlink(tmp_.c_str());
+  tmp_.clear();
+  throw Error(path_ + ": " + what_failed + ": " + std::strerror(error));
+}
+
+void AtomicFile::Write(std::string_view bytes) {
+  if (fd_ < 0) throw Error(path_ + ": the " + what_ + " was already closed");
+  buffer_.append(bytes);
+  if (buffer_.size() >= 1 << 16) Flush();
+}
+
+void AtomicFile::Flush() {
+  std::size_t done = 0;
+  while (done < buffer_.size()) {
+    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) Fail("writing the " + what_ + " failed", n < 0 ? errno : EIO);
+    done += static_cast<std::size_t>(n);
+  }
+  buffer_.clear();
+}
+
+void AtomicFile::Commit() {
+  if (fd_ < 0) throw Error(path_ + ": the " + what_ + " was already closed");
+  Flush();
+  if (::fsync(fd_) != 0 && errno != EINVAL) Fail("writing the " + what_ + " failed", errno);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) Fail("writing the " + what_ + " failed", errno);
+  // checked again: something may have appeared at the path while the file was written
+  CheckReplaceable(path_, what_);
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0)
+    Fail("cannot write " + what_ + ": renaming " + tmp_ + " failed", errno);
+  committed_ = true;
 }
 
 void WriteTextFileAtomically(const std::string& path, const std::string& text,
                              const std::string& what) {
-  const std::string tmp = path + ".tmp";
-  std::error_code ec;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot write " + what + " (is the folder there and writable?)");
-    out << text;
-    if (!out.flush()) {
-      std::filesystem::remove(tmp, ec);
-      throw Error(path + ": writing the " + what + " failed");
-    }
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    const std::string message = ec.message();
-    std::filesystem::remove(tmp, ec);
-    throw Error(path + ": cannot write " + what + ": " + message);
-  }
+  AtomicFile file(path, what);
+  file.Write(text);
+  file.Commit();
 }
 
 }  // namespace ltt

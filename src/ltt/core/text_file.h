@@ -1,9 +1,11 @@
 // The pieces every line-based file format of ltt shares (policy and teacher files): error
 // locations, trimming, strict finite numbers, exact number printing, whole-file reads and
-// writes that never leave a partial file behind.
+// writes that never leave a partial file behind and never replace anything but a regular file.
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace ltt {
 
@@ -24,13 +26,53 @@ std::string ExactNumber(double v);
 // The file's bytes; ltt::Error "path: cannot open <what>" when it cannot be read.
 std::string ReadTextFile(const std::string& path, const std::string& what);
 
+// Refuses a path that exists and is not a regular file: throws ltt::Error "path: cannot write
+// <what>: it is a FIFO (only a regular file or a new name is written)" for a directory, FIFO,
+// device, socket or symbolic link. A symbolic link is refused, not followed (even to a regular
+// file), so an output never lands somewhere other than the path given.
+void CheckReplaceable(const std::string& path, const std::string& what);
+
+// Creates a new, empty file beside `path` whose name (path + ".tmp-" + random letters) did not
+// exist before, nor did that name followed by any of `also_free` (e.g. "-wal" for a store), and
+// returns its name. Never touches an existing file. Throws ltt::Error "path: cannot write
+// <what> (is the folder there and writable?)" when it cannot.
+std::string CreateUniqueBeside(const std::string& path, const std::string& what,
+                               const std::vector<std::string>& also_free = {});
+
 // Fails early, before hours of work whose result could not be saved: throws ltt::Error
 // "path: cannot write <what> here (is the folder there and writable?)" unless a file can be
-// created beside `path` (the probe is removed again).
+// created beside `path` (a uniquely named probe, removed again), and refuses what
+// CheckReplaceable refuses.
 void CheckWritable(const std::string& path, const std::string& what);
 
-// Writes through path + ".tmp" and a rename, so a failed write leaves no partial file.
-// `what` names the file in errors, e.g. "policy file".
+// A file written through a uniquely named temporary beside it (CreateUniqueBeside) and renamed
+// over `path` by Commit(), so a reader sees the old file or the whole new one, never a part.
+// Every write is checked: a full disk or a file-size limit throws ltt::Error "path: writing
+// the <what> failed: <reason>". Destroyed without Commit() (an error, an exception) it removes
+// its temporary and leaves `path` as it was. `path` must be a regular file or a new name
+// (CheckReplaceable).
+class AtomicFile {
+ public:
+  AtomicFile(std::string path, std::string what);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void Write(std::string_view bytes);
+  // Writes out, syncs, closes and renames over `path`.
+  void Commit();
+  const std::string& temporary() const { return tmp_; }
+
+ private:
+  void Flush();
+  [[noreturn]] void Fail(const std::string& what_failed, int error);
+
+  std::string path_, what_, tmp_, buffer_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
+// The whole of `text` as one AtomicFile. `what` names the file in errors, e.g. "policy file".
 void WriteTextFileAtomically(const std::string& path, const std::string& text,
                              const std::string& what);
 

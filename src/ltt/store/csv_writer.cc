@@ -17,34 +17,29 @@ std::string FormatDouble(double value) {
   return std::string(buffer.data(), result.ptr);
 }
 
-CsvWriter::CsvWriter(std::string path)
-    : path_(std::move(path)), file_(path_, std::ios::binary | std::ios::trunc) {
-  if (!file_) throw Error(path_ + ": cannot create file");
-}
+CsvWriter::CsvWriter(const std::string& path) : file_(path, "CSV file") {}
 
 void CsvWriter::Field(std::string_view text) {
-  if (row_started_) file_ << ',';
+  if (row_started_) file_.Write(",");
   row_started_ = true;
   if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
-    file_ << text;
+    file_.Write(text);
     return;
   }
-  file_ << '"';
+  std::string quoted = "\"";
   for (char c : text) {
-    if (c == '"') file_ << '"';
-    file_ << c;
+    if (c == '"') quoted += '"';
+    quoted += c;
   }
-  file_ << '"';
+  quoted += '"';
+  file_.Write(quoted);
 }
 
 void CsvWriter::EndRow() {
-  file_ << '\n';
+  file_.Write("\n");
   row_started_ = false;
 }
 
-void CsvWriter::Close() {
-  file_.close();
-  if (!file_) throw Error(path_ + ": cannot write file");
-}
+void CsvWriter::Close() { file_.Commit(); }
 
 }  // namespace ltt::store_detail

@@ -1,9 +1,11 @@
-// Writing one CSV file: fields are quoted only when they must be, lines end in \n.
+// Writing one CSV file: fields are quoted only when they must be, lines end in \n. The file is
+// written atomically (ltt::AtomicFile): until Close() the path keeps what it held before.
 #pragma once
 
-#include <fstream>
 #include <string>
 #include <string_view>
+
+#include "ltt/core/text_file.h"
 
 namespace ltt::store_detail {
 
@@ -13,17 +15,18 @@ std::string FormatDouble(double value);
 
 class CsvWriter {
  public:
-  explicit CsvWriter(std::string path);  // throws ltt::Error if the file cannot be created
+  // Throws ltt::Error if the file cannot be created or `path` is not a regular file or new name.
+  explicit CsvWriter(const std::string& path);
 
   void Field(std::string_view text);
   void Field(double value) { Field(FormatDouble(value)); }
   void EndRow();
-  // Flushes and closes; throws ltt::Error naming the file if anything failed to write.
+  // Writes out and renames into place; throws ltt::Error naming the file if anything failed.
+  // Without Close() (an exception) the temporary is removed and the path left as it was.
   void Close();
 
  private:
-  std::string path_;
-  std::ofstream file_;
+  AtomicFile file_;
   bool row_started_ = false;
 };
 

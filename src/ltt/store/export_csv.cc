@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "ltt/core/error.h"
 #include "ltt/store/csv_writer.h"
@@ -103,14 +105,17 @@ void ExportCsv(const ResultStore& store, const std::string& dir) {
   const std::string curves = (base / "curves.csv").string(),
                     episodes = (base / "episodes.csv").string(),
                     trials_csv = (base / "trials.csv").string();
+  // each file is written atomically (CsvWriter): a stop part-way leaves no file cut mid-row
+  std::vector<std::string> written;
   try {
     WriteCurves(trials, curves);
+    written.push_back(curves);
     WriteEpisodes(trials, episodes);
+    written.push_back(episodes);
     WriteTrials(trials, trials_csv);
   } catch (const Error&) {
-    // no partial export: remove the files this call wrote and the folder it made
-    for (const std::string& f : {curves, episodes, trials_csv})
-      if (fs::is_regular_file(f, ec)) fs::remove(f, ec);
+    // no partial export: remove the files this call wrote (only those) and the folder it made
+    for (const std::string& f : written) fs::remove(f, ec);
     if (!existed) fs::remove(dir, ec);
     throw;
   }

@@ -1,10 +1,20 @@
 #include "ltt/store/merge.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <utility>
+#include <vector>
 
 #include "ltt/core/error.h"
+#include "ltt/core/text_file.h"
 #include "ltt/store/result_store.h"
 
 namespace ltt {
@@ -18,10 +28,19 @@ struct Sourced {
   std::string source;  // the input it came from, for conflict messages
 };
 
-// A crashed earlier merge may have left its temporary store; it holds nothing worth keeping.
+const std::vector<std::string> kStoreSuffixes = {"-wal", "-shm", "-journal"};
+
+// The temporary store this merge created (a unique name: nothing else is ever removed).
 void RemoveStoreFiles(const std::string& path) {
-  std::error_code ec;
-  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(path + suffix, ec);
+  ::unlink(path.c_str());
+  for (const std::string& suffix : kStoreSuffixes) ::unlink((path + suffix).c_str());
+}
+
+// Device and inode of an existing file, so one file reached by two paths is recognised.
+std::optional<std::pair<dev_t, ino_t>> FileId(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  return std::make_pair(st.st_dev, st.st_ino);
 }
 
 }  // namespace
@@ -29,7 +48,12 @@ void RemoveStoreFiles(const std::string& path) {
 void MergeStores(const std::string& out, const std::vector<std::string>& inputs) {
   if (inputs.empty()) throw Error(out + ": cannot merge: no input stores");
   std::error_code ec;
-  if (fs::exists(out, ec)) throw Error(out + ": cannot merge: the output already exists");
+  if (const auto out_id = FileId(out))
+    for (const std::string& input : inputs)
+      if (FileId(input) == out_id)
+        throw Error(out + ": cannot merge: the output is the input " + input);
+  if (fs::exists(fs::symlink_status(out, ec)))
+    throw Error(out + ": cannot merge: the output already exists");
 
   std::map<std::pair<std::string, int>, Sourced<TrialRecord>> trials;
   std::map<std::string, Sourced<std::string>> artifacts;
@@ -62,8 +86,14 @@ void MergeStores(const std::string& out, const std::vector<std::string>& inputs)
   manifest.shard_index = 0;
   manifest.shard_count = 1;
 
-  const std::string tmp = out + ".tmp";
-  RemoveStoreFiles(tmp);
+  // a unique temporary beside the output, whose -wal, -shm and -journal names are free too
+  fs::path dir = fs::path(out).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec))
+    throw Error(out + ": cannot merge: " +
+                (fs::exists(dir, ec) ? "'" + dir.string() + "' is not a directory"
+                                     : "directory '" + dir.string() + "' does not exist"));
+  const std::string tmp = CreateUniqueBeside(out, "merged store", kStoreSuffixes);
   try {
     {
       ResultStore merged = ResultStore::Open(tmp, manifest);
@@ -73,8 +103,16 @@ void MergeStores(const std::string& out, const std::vector<std::string>& inputs)
     // renaming only the main file would silently drop whatever is still in a -wal file
     if (fs::exists(tmp + "-wal", ec))
       throw Error(tmp + ": cannot merge: the write-ahead log was not folded into the store");
-    if (fs::exists(out, ec)) throw Error(out + ": cannot merge: the output appeared meanwhile");
-    fs::rename(tmp, out);
+    // never over a file that appeared meanwhile (where the file system can promise that)
+    int rc = ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, out.c_str(), RENAME_NOREPLACE);
+    if (rc != 0 && errno == EINVAL) {
+      if (fs::exists(fs::symlink_status(out, ec)))
+        throw Error(out + ": cannot merge: the output appeared meanwhile");
+      rc = ::rename(tmp.c_str(), out.c_str());
+    }
+    if (rc != 0 && errno == EEXIST)
+      throw Error(out + ": cannot merge: the output appeared meanwhile");
+    if (rc != 0) throw Error(out + ": cannot merge: " + std::strerror(errno));
   } catch (const fs::filesystem_error& e) {
     RemoveStoreFiles(tmp);
     throw Error(out + ": cannot merge: " + e.what());

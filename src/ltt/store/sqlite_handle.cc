@@ -31,8 +31,11 @@ void Statement::Finalizer::operator()(sqlite3_stmt* stmt) const { sqlite3_finali
 Database Database::Open(const std::string& path, Mode mode) {
   const int flags =
       mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  // a path, never a URI: SQLite reads a name starting with "file:" as one when URIs are on
+  const bool uri_like = path.size() >= 5 && sqlite3_strnicmp(path.c_str(), "file:", 5) == 0;
+  const std::string name = uri_like ? "./" + path : path;
   sqlite3* raw = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+  const int rc = sqlite3_open_v2(name.c_str(), &raw, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   Database db(path, raw);  // owns the handle even when opening failed
   if (rc != SQLITE_OK) db.Fail("cannot open store");
   sqlite3_extended_result_codes(raw, 1);
