@@ -1,4 +1,8 @@
 // ltt: learning to teach. One executable, one subcommand per job.
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "commands.h"
@@ -11,7 +15,29 @@ int& ExitCode() {
 }
 }  // namespace ltt::cli
 
+namespace {
+
+// Output cut short (a full disk, /dev/full, a file-size limit) is an error, not a success:
+// stdout is flushed and checked once, after the command ran.
+bool StdoutFailed(std::string& reason) {
+  errno = 0;
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  reason = errno != 0 ? std::strerror(errno) : "write error";
+  return failed;
+}
+
+int StdoutError(const std::string& reason) {
+  std::cerr << "ltt: error: cannot write the output to stdout: " << reason << "\n";
+  return 2;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // past a file-size limit (ulimit -f) a write fails with EFBIG, reported like any other write
+  // error, instead of the signal killing ltt mid-file
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"ltt - reinforcement-learning teachers advising students under a budget"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "ltt 0.1.0");
@@ -33,13 +59,18 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // --help and --version print to stdout too
+    if (std::string reason; code == 0 && StdoutFailed(reason)) return StdoutError(reason);
+    return code;
   } catch (const ltt::Error& e) {
     std::cerr << "ltt: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
+    // fmt::print throws when stdout cannot take its text
+    if (std::string reason; StdoutFailed(reason)) return StdoutError(reason);
     std::cerr << "ltt: internal error: " << e.what() << "\n";
     return 3;
   }
+  if (std::string reason; StdoutFailed(reason)) return StdoutError(reason);
   return ltt::cli::ExitCode();
 }

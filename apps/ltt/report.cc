@@ -26,6 +26,8 @@ struct ReportCliOptions {
 
 void PrintResult(const ReportResult& r) {
   fmt::print("report written to {}\n{}\n", r.report_path, ClaimsLine(r));
+  if (r.figures_unavailable)  // loudly: the report lacks its figures
+    fmt::print(stderr, "ltt: warning: {}; report.md has the tables only\n", r.figures_note);
   if (r.figures_skipped)
     fmt::print("{}\n", r.figures_note);
   else

@@ -5,9 +5,18 @@
 
 #include <fmt/core.h>
 #include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <csignal>
+#include <filesystem>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "ltt/core/error.h"
 #include "ltt/report/report_common.h"
 #include "ltt/store/result_store.h"
 #include "temp_dir.h"
@@ -268,6 +277,120 @@ TEST(ReportTest, PaperSizesFromTheStoredConfig) {
                                              "acting policy t: evaluation games 3 (paper: 500)",
                                              "teacher z: training sessions 2 (paper: 500)"};
   EXPECT_EQ(tiny, expected);
+}
+
+std::string ReportError(const ReportOptions& o) {
+  try {
+    WriteReport(o);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// Every file of the report is checked as it is written: past a file-size limit the report is
+// an error (and nothing is left cut part-way), not a success with truncated files. Run in a
+// child process, which alone gets the limit; the store is switched out of WAL mode so that
+// reading it needs no 32 KiB -shm file.
+TEST(ReportTest, AFileSizeLimitIsAnErrorNotATruncatedReport) {
+  const TempDir dir;
+  const std::string path = WriteStore(dir, "s.db", 30, LowPanel());
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "PRAGMA journal_mode = DELETE", nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  ReportOptions o;
+  o.stores = {path};
+  o.out_dir = dir.File("report");
+  o.figures = false;
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);  // as ltt's main does
+    const rlimit limit{1024, 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    const std::string error = ReportError(o);
+    const bool named = error.find("File too large") != std::string::npos;
+    ::_exit(error == "no error" ? 10 : named ? 0 : 11);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: the report claimed success; 11: another error";
+  EXPECT_FALSE(std::filesystem::exists(dir.File("report/report.md")));
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir.File("report")))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+// The figure script is run without a shell: the report folder and python path reach it as
+// single arguments whatever they hold (spaces, ;, #), and nothing in them is run.
+TEST(ReportTest, TheFigureScriptGetsItsArgumentsWithoutAShell) {
+  const TempDir dir;
+  const std::string store = WriteStore(dir, "s.db", 3, LowPanel());
+  const std::string fake = dir.File("fake python");
+  testing::WriteBytes(fake,
+                      "#!/bin/sh\nprintf '%s\\n' \"$#\" \"$1\" \"$2\" > \"$2/args\"\n"
+                      "echo \"$2/figures/one.png\"\n");
+  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+  ReportOptions o;
+  o.stores = {store};
+  o.out_dir = dir.File("my report;touch pwned;#");
+  o.python = fake;
+  const ReportResult r = WriteReport(o);
+  EXPECT_EQ(ReadBytes(o.out_dir + "/args"),
+            "2\n" + o.out_dir + "/plot_report.py\n" + o.out_dir + "\n");
+  EXPECT_FALSE(std::filesystem::exists("pwned"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("pwned")));
+  EXPECT_FALSE(r.figures_skipped);
+  EXPECT_EQ(r.figures, std::vector<std::string>{o.out_dir + "/figures/one.png"});
+}
+
+// A figure script that fails (not for want of python3 or matplotlib) makes the report an
+// error, after report.md is written with the tables; python3 without matplotlib, or no
+// python3, keeps the documented tables-only report.
+TEST(ReportTest, AFailingFigureScriptIsAnError) {
+  const TempDir dir;
+  const std::string store = WriteStore(dir, "s.db", 3, LowPanel());
+  ReportOptions o;
+  o.stores = {store};
+  o.out_dir = dir.File("report");
+  o.python = "/bin/false";
+  const std::string error = ReportError(o);
+  EXPECT_NE(error.find("the figure script failed: /bin/false exited with status 1"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(ReadBytes(o.out_dir + "/report.md").find("the figure script failed"),
+            std::string::npos);
+  const std::string no_matplotlib = dir.File("no-matplotlib");
+  testing::WriteBytes(no_matplotlib, "#!/bin/sh\necho 'matplotlib is not available' >&2\nexit 1\n");
+  std::filesystem::permissions(no_matplotlib, std::filesystem::perms::owner_all);
+  for (const std::string& python : {no_matplotlib, dir.File("no-such-python")}) {
+    o.python = python;
+    const ReportResult r = WriteReport(o);
+    EXPECT_TRUE(r.figures_skipped && r.figures_unavailable) << python;
+    EXPECT_NE(ReadBytes(r.report_path).find("figures were skipped"), std::string::npos);
+  }
+}
+
+// One store per experiment: the same store twice (also by another path) or two stores of one
+// experiment would repeat its sections and count its claims twice.
+TEST(ReportTest, AnExperimentGivenTwiceIsRefused) {
+  const TempDir dir;
+  const std::string a = WriteStore(dir, "a.db", 3, LowPanel());
+  const std::string b = WriteStore(dir, "b.db", 3, LowPanel());
+  ReportOptions o;
+  o.out_dir = dir.File("report");
+  o.figures = false;
+  o.stores = {a, (dir.path() / "." / "a.db").string()};
+  EXPECT_EQ(ReportError(o), o.stores[1] + ": the same store as " + a + " (give each store once)");
+  o.stores = {a, b};
+  EXPECT_EQ(ReportError(o), b + ": a second store of experiment 'advice-distribution' (" + a +
+                                " is one already); give one store per experiment (ltt merge "
+                                "joins shards)");
+  EXPECT_FALSE(std::filesystem::exists(o.out_dir));
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ void ActingPolicies(const StoreData& d, ReportWriter& w) {
 }
 
 struct Figures {
-  std::ofstream curves, budget, meta;
+  std::ostream &curves, &budget, &meta;
 };
 
 void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWriter& w) {

@@ -40,7 +40,7 @@ void AdviceQualitySection(const StoreData& d, ReportWriter& w) {
   w.md << "\n|---|";
   for (std::size_t i = 0; i < kTeachers.size(); ++i) w.md << "---|";
   w.md << "\n";
-  auto csv = w.Csv("advice_quality.csv", "student,teacher,improvement,ci_low,ci_high,n");
+  auto& csv = w.Csv("advice_quality.csv", "student,teacher,improvement,ci_low,ci_high,n");
   std::map<std::string, MeanCi> cell;
   for (const auto& s : kStudents) {
     w.md << "| " << s << " |";

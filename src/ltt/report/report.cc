@@ -2,14 +2,24 @@
 // figure script and writes the claims summary.
 #include "ltt/report/report.h"
 
+#include <fcntl.h>
 #include <fmt/core.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
-#include <cstdlib>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "ltt/core/error.h"
+#include "ltt/core/text_file.h"
 #include "ltt/report/paper_numbers.h"
 #include "ltt/report/report_common.h"
 #include "ltt/report/sections.h"
@@ -92,6 +102,85 @@ void Summary(report::ReportWriter& w, ReportResult& result) {
   w.md << "\n" << ClaimsLine(result) << "\n";
 }
 
+// Each experiment once: the same store given twice (also by another path: device and inode)
+// or two stores of one experiment would repeat its section and count its claims twice.
+void CheckEachExperimentOnce(const std::vector<StoreData>& stores) {
+  for (std::size_t i = 0; i < stores.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      struct stat a {
+      }, b{};
+      if (::stat(stores[i].path.c_str(), &a) == 0 && ::stat(stores[j].path.c_str(), &b) == 0 &&
+          a.st_dev == b.st_dev && a.st_ino == b.st_ino)
+        throw Error(stores[i].path + ": the same store as " + stores[j].path +
+                    " (give each store once)");
+      if (stores[i].name == stores[j].name)
+        throw Error(stores[i].path + ": a second store of experiment '" + stores[i].name + "' (" +
+                    stores[j].path +
+                    " is one already); give one store per experiment (ltt merge joins shards)");
+    }
+}
+
+// How running the figure script went.
+struct FigureRun {
+  enum class Outcome { kDone, kUnavailable, kFailed } outcome = Outcome::kDone;
+  std::string detail;  // for kUnavailable and kFailed
+};
+
+// Runs `python script out_dir` with an argument vector (no shell: any character in a path is
+// just a character), stdout and stderr into `log`, and waits for it.
+FigureRun RunFigureScript(const std::string& python, const std::string& script,
+                          const std::string& out_dir, const std::string& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<std::string> args = {python, script, out_dir};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = ::posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  FigureRun run;
+  if (rc == ENOENT || rc == EACCES || rc == ENOEXEC) {
+    run.outcome = FigureRun::Outcome::kUnavailable;
+    run.detail = python + " cannot be run (" + std::strerror(rc) + ")";
+    return run;
+  }
+  if (rc != 0) {
+    run.outcome = FigureRun::Outcome::kFailed;
+    run.detail = "cannot start " + python + ": " + std::strerror(rc);
+    return run;
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) {
+      run.outcome = FigureRun::Outcome::kFailed;
+      run.detail = std::string("cannot wait for the figure script: ") + std::strerror(errno);
+      return run;
+    }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return run;
+  // the script's own message and exit code when matplotlib is missing (scripts/plot_report.py)
+  const std::string text = [&] {
+    std::ifstream in(log);
+    std::ostringstream all;
+    all << in.rdbuf();
+    return all.str();
+  }();
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 1 &&
+      text.find("matplotlib is not available") != std::string::npos) {
+    run.outcome = FigureRun::Outcome::kUnavailable;
+    run.detail = python + " has no matplotlib";
+    return run;
+  }
+  run.outcome = FigureRun::Outcome::kFailed;
+  run.detail = WIFEXITED(status)
+                   ? python + " exited with status " + std::to_string(WEXITSTATUS(status))
+                   : python + " was killed by signal " + std::to_string(WTERMSIG(status));
+  return run;
+}
+
 }  // namespace
 
 std::string ClaimsLine(const ReportResult& r) {
@@ -119,6 +208,7 @@ ReportResult WriteReport(const ReportOptions& o) {
     if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such results store");
     stores.push_back(report::LoadStore(path));
   }
+  CheckEachExperimentOnce(stores);
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) throw Error(o.out_dir + ": cannot create the report folder: " + ec.message());
   report::ReportWriter w(o.out_dir);
@@ -148,23 +238,26 @@ ReportResult WriteReport(const ReportOptions& o) {
     if (!found) w.md << "## " << name << "\n\nNo store for this experiment was given.\n\n";
   }
   ReportResult result;
+  w.WriteData();  // the figures' data, before the script reads it
   // figures: the embedded script, run with Debian's python3
   const std::string script = o.out_dir + "/plot_report.py";
-  {
-    std::ofstream f(script);
-    f << kPlotScript;
-  }
+  WriteTextFileAtomically(script, kPlotScript, "figure script");
+  std::string figures_failed;
   if (o.figures) {
-    const std::string command =
-        o.python + " " + script + " " + o.out_dir + " > " + o.out_dir + "/figures.log 2>&1";
-    const int rc = std::system(command.c_str());
-    std::ifstream log(o.out_dir + "/figures.log");
+    const std::string log_path = o.out_dir + "/figures.log";
+    const FigureRun run = RunFigureScript(o.python, script, o.out_dir, log_path);
+    std::ifstream log(log_path);
     for (std::string line; std::getline(log, line);)
       if (line.size() > 4 && line.substr(line.size() - 4) == ".png") result.figures.push_back(line);
-    if (rc != 0) {
+    if (run.outcome == FigureRun::Outcome::kUnavailable) {
       result.figures_skipped = true;
-      result.figures_note = "figures were skipped: " + o.python +
-                            " with matplotlib is not available (see figures.log)";
+      result.figures_unavailable = true;
+      result.figures_note = "figures were skipped: " + run.detail +
+                            "; python3 with matplotlib is needed for them (see figures.log)";
+    } else if (run.outcome == FigureRun::Outcome::kFailed) {
+      result.figures_skipped = true;
+      figures_failed = run.detail;
+      result.figures_note = "the figure script failed: " + run.detail + " (see figures.log)";
     }
   } else {
     result.figures_skipped = true;
@@ -182,9 +275,10 @@ ReportResult WriteReport(const ReportOptions& o) {
   }
   Summary(w, result);
   result.report_path = o.out_dir + "/report.md";
-  std::ofstream f(result.report_path);
-  if (!f) throw Error(result.report_path + ": cannot write");
-  f << w.md.str();
+  WriteTextFileAtomically(result.report_path, w.md.str(), "report");
+  if (!figures_failed.empty())
+    throw Error(o.out_dir + "/figures.log: the figure script failed: " + figures_failed + "; " +
+                result.report_path + " has the tables only");
   return result;
 }
 

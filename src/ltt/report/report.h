@@ -2,7 +2,9 @@
 // (every table next to the paper's numbers, significance marks, and the paper's claims
 // marked held / not held / underpowered, or "not tested at this scale" when a store was not
 // made at the paper's sizes), the figures' data as CSV, and the figures themselves by running
-// the embedded matplotlib script with Debian's python3 (skipped, and said so, without it).
+// the embedded matplotlib script with Debian's python3 (skipped, and said so, without python3
+// or matplotlib; a script that fails otherwise is an error, after report.md is written). Two
+// stores of one experiment, or one store given twice, are refused.
 #pragma once
 
 #include <string>
@@ -22,6 +24,7 @@ struct ReportResult {
   std::string report_path;
   std::vector<std::string> figures;  // written
   bool figures_skipped = false;
+  bool figures_unavailable = false;  // python3 or its matplotlib is missing: tables only
   std::string figures_note;
   int claims_held = 0, claims_total = 0;
   int claims_underpowered = 0;        // "no difference" claims the test could not have refuted

@@ -8,6 +8,7 @@
 
 #include "ltt/core/error.h"
 #include "ltt/core/summary.h"
+#include "ltt/core/text_file.h"
 #include "ltt/run/experiment_config.h"
 #include "ltt/stats/descriptives.h"
 #include "ltt/stats/power.h"
@@ -303,11 +304,16 @@ ReportWriter::ReportWriter(std::string out) : out_(std::move(out)) {
   std::filesystem::create_directories(out_ + "/data");
 }
 
-std::ofstream ReportWriter::Csv(const std::string& name, const std::string& header) {
-  std::ofstream f(out_ + "/data/" + name);
-  if (!f) throw Error(out_ + "/data/" + name + ": cannot write");
-  f << header << "\n";
-  return f;
+std::ostream& ReportWriter::Csv(const std::string& name, const std::string& header) {
+  auto [it, inserted] = data_.try_emplace(name);
+  if (!inserted) throw Error(out_ + "/data/" + name + ": written twice by the report");
+  it->second << header << "\n";
+  return it->second;
+}
+
+void ReportWriter::WriteData() const {
+  for (const auto& [name, text] : data_)
+    WriteTextFileAtomically(out_ + "/data/" + name, text.str(), "report data file");
 }
 
 void ReportWriter::AddClaim(const std::string& section, Claim c, bool paper_sizes) {

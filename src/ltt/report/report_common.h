@@ -132,7 +132,11 @@ class ReportWriter {
   };
   std::vector<Caption> captions;
 
-  std::ofstream Csv(const std::string& name, const std::string& header);
+  // The figure data file data/NAME, started with its header line: kept in memory until
+  // WriteData() writes every one atomically (so a report never has a CSV cut part-way).
+  std::ostream& Csv(const std::string& name, const std::string& header);
+  // Writes every data/*.csv (ltt::WriteTextFileAtomically); throws ltt::Error on any failure.
+  void WriteData() const;
   // Writes the claim as a list item and keeps it for the summary; a claim of a store not made
   // at the paper's sizes is "not tested at this scale" whatever the numbers say.
   void AddClaim(const std::string& section, Claim c, bool paper_sizes);
@@ -145,6 +149,7 @@ class ReportWriter {
 
  private:
   std::string out_;
+  std::map<std::string, std::ostringstream> data_;  // nodes stay put: Csv() hands out references
 };
 
 }  // namespace ltt::report

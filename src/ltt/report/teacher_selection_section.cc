@@ -40,7 +40,7 @@ void TeacherSelectionSection(const StoreData& d, ReportWriter& w) {
   w.md << "| pair | r (ours) | p (one-tailed; two-tailed for no correlation) | r (paper) | paper "
           "says |\n|---|---|---|---|---|\n";
   const std::vector<std::string> names = {"mean", "variance", "cv", "td", "student"};
-  auto csv = w.Csv("correlation.csv", "name,mean,variance,cv,td,student");
+  auto& csv = w.Csv("correlation.csv", "name,mean,variance,cv,td,student");
   for (const auto& a : names) {
     csv << a;
     for (const auto& b : names) {
