@@ -6,7 +6,7 @@
 #     value involved (a fragment is grepped), or, for CLI11's usage errors (bad flag values
 #     CLI11 checks itself), its short message: the flag on the first line, then
 #     "Run with --help for more information.";
-#   - no output file (nor its .tmp or .probe) is left behind;
+#   - no output file (nor its .tmp, .probe or unique .tmp-XXXXXXXX temporary) is left behind;
 #   - a store given to the failing command is byte-identical afterwards.
 # Maze files have no CLI flag: their errors are covered by tests/game/maze_text_test.cc.
 set -uo pipefail
@@ -19,16 +19,19 @@ cd "$work" || exit 1
 count=0
 failures=0
 
-# bad DESCRIPTION KIND FRAGMENT [--absent PATH]... [--same FILE]... -- ARGS...
+# bad DESCRIPTION KIND FRAGMENT [--absent PATH]... [--same FILE]... [--stdout FILE] -- ARGS...
 #   KIND: error (ltt's one-line error) or usage (CLI11's usage message)
+#   --stdout: where ltt's stdout goes (e.g. /dev/full) instead of a file checked to be empty
 bad() {
   local what="$1" kind="$2" fragment="$3"
   shift 3
-  local absent=() same=() sums=() problems=()
+  local absent=() same=() sums=() problems=() stdout="$work/.stdout"
+  : >"$work/.stdout"
   while [ "$1" != "--" ]; do
     case "$1" in
       --absent) absent+=("$2") ;;
       --same) same+=("$2") ;;
+      --stdout) stdout="$2" ;;
       *) echo "bad: unknown option $1"; exit 2 ;;
     esac
     shift 2
@@ -37,7 +40,7 @@ bad() {
   local f
   for f in "${same[@]}"; do sums+=("$(sha256sum <"$f")"); done
   count=$((count + 1))
-  "$ltt" "$@" >"$work/.stdout" 2>"$work/.stderr" </dev/null
+  "$ltt" "$@" >"$stdout" 2>"$work/.stderr" </dev/null
   local rc=$?
   local lines
   lines=$(awk 'END { print NR }' "$work/.stderr")
@@ -58,7 +61,7 @@ bad() {
   grep -qF -- "$fragment" <<<"$first" || problems+=("first stderr line lacks '$fragment'")
   for f in "${absent[@]}"; do
     local p
-    for p in "$f" "$f.tmp" "$f.probe"; do
+    for p in "$f" "$f.tmp" "$f.probe" "$f".tmp-*; do
       [ -e "$p" ] && problems+=("left $p behind")
     done
   done
@@ -123,6 +126,15 @@ cp s.db s-copy.db
 head -c 8192 s.db >truncated.db
 : >regular-file
 mkdir -p csv-blocked/episodes.csv  # a folder where export must write a file
+# outputs that are not regular files: the atomic writer must not rename over them
+mkfifo out.fifo
+echo "notes" >link-target
+ln -s link-target out.link
+mkdir -p report-link csv-link
+ln -s ../link-target report-link/report.md
+ln -s ../link-target csv-link/trials.csv
+echo "notes" >k.db.tmp  # an unrelated file named like merge's old temporary
+ln s.db s-hardlink.db
 
 toml() { cat >"$1"; }
 toml trials-string.toml <<'EOF'
@@ -247,6 +259,46 @@ trials = 2
 [[arm]]
 name = "a"
 EOF
+toml empty-experiment-name.toml <<'EOF'
+[experiment]
+name = ""
+[[arm]]
+name = "a"
+EOF
+toml empty-arm-name.toml <<'EOF'
+[experiment]
+name = "bad"
+[[arm]]
+name = ""
+EOF
+sed 's|^name = ""$|name = "../a"|' empty-arm-name.toml >dotdot-arm-name.toml
+sed 's|^name = ""$|name = "/a"|' empty-arm-name.toml >absolute-arm-name.toml
+sed 's|^name = ""$|name = "low//early"|' empty-arm-name.toml >empty-part-arm-name.toml
+sed 's|^name = ""$|name = "low/"|' empty-arm-name.toml >trailing-slash-arm-name.toml
+printf '[experiment]\nname = "bad"\n[[arm]]\nname = "a\\tb"\n' >control-arm-name.toml
+sed 's|^name = "bad-inputs"$|name = "runs/../x"|' exp.toml >dotdot-experiment-name.toml
+toml empty-acting-name.toml <<'EOF'
+[experiment]
+name = "bad"
+[[acting]]
+name = ""
+episodes = 2
+[[arm]]
+name = "a"
+teacher = "early"
+acting = ""
+EOF
+toml empty-teacher-name.toml <<'EOF'
+[experiment]
+name = "bad"
+[[acting]]
+name = "q"
+episodes = 2
+[[teacher]]
+name = ""
+acting = "q"
+EOF
+sed 's|^name = ""$|name = "t/../u"|' empty-teacher-name.toml >dotdot-teacher-name.toml
 
 # --- command-line flags (CLI11 checks these itself) -------------------------------------------
 bad "zero games" usage "--games" -- simulate --games 0
@@ -380,6 +432,28 @@ bad "unknown section" error "results" --absent e.db -- run unknown-section.toml 
 bad "nothing to run" error "nothing to run" --absent e.db -- run nothing.toml --store e.db
 bad "unknown rules" error "chess" --absent e.db -- run rules-chess.toml --store e.db
 bad "experiment without a name" error "experiment.name" --absent e.db -- run no-name.toml --store e.db
+bad "empty experiment name" error "empty-experiment-name.toml:2: experiment.name: '': a name may not be empty" \
+  --absent e.db -- run empty-experiment-name.toml --store e.db
+bad "experiment name with .." error "experiment.name: 'runs/../x'" --absent e.db -- \
+  run dotdot-experiment-name.toml --store e.db
+bad "empty arm name" error "empty-arm-name.toml:4: arm[0].name: '': a name may not be empty" \
+  --absent e.db -- run empty-arm-name.toml --store e.db
+bad "arm name with .." error "arm[0].name: '../a': a name may not have a part '..'" --absent e.db -- \
+  run dotdot-arm-name.toml --store e.db
+bad "arm name with a leading /" error "arm[0].name: '/a': a name may not start with '/'" \
+  --absent e.db -- run absolute-arm-name.toml --store e.db
+bad "arm name with an empty part" error "arm[0].name: 'low//early': a name may not have an empty part" \
+  --absent e.db -- run empty-part-arm-name.toml --store e.db
+bad "arm name with a trailing /" error "arm[0].name: 'low/': a name may not have an empty part" \
+  --absent e.db -- run trailing-slash-arm-name.toml --store e.db
+bad "arm name with a control character" error "arm[0].name: a name may not hold control characters" \
+  --absent e.db -- run control-arm-name.toml --store e.db
+bad "empty acting name" error "acting[0].name: '': a name may not be empty" --absent e.db -- \
+  run empty-acting-name.toml --store e.db
+bad "empty teacher name" error "teacher[0].name: '': a name may not be empty" --absent e.db -- \
+  run empty-teacher-name.toml --store e.db
+bad "teacher name with .." error "teacher[0].name: 't/../u'" --absent e.db -- \
+  run dotdot-teacher-name.toml --store e.db
 bad "unknown acting selection" error "acting[0].select: 'top': expected one of best, each" \
   --absent e.db -- run select-top.toml --store e.db
 bad "best instance per trial" error "arm[0].acting_per_trial: true: [[acting]] 'q' has select" \
@@ -420,6 +494,22 @@ bad "merge of stores of two configs" error "different config" --absent m.db --sa
   merge m.db s.db other.db
 bad "merge under a regular file" error "'regular-file' is not a directory" --absent regular-file/m.db \
   --same s.db -- merge regular-file/m.db s.db
+bad "merge keeps an unrelated k.db.tmp" error "exp.toml: not an ltt result store" --same k.db.tmp \
+  --same s.db -- merge k.db s.db exp.toml
+bad "merge onto an input by another path" error "the output is the input s.db" --same s.db -- \
+  merge s-hardlink.db s.db s-copy.db
+bad "report of one store twice" error "./s.db: the same store as s.db" --absent report-out \
+  --same s.db -- report s.db ./s.db --out report-out --no-figures
+bad "report of two stores of one experiment" error "a second store of experiment 'bad-inputs'" \
+  --absent report-out --same s.db --same s-copy.db -- report s.db s-copy.db --out report-out --no-figures
+bad "report over a symbolic link" error "report-link/report.md: cannot write report: it is a symbolic link" \
+  --same link-target --same s.db -- report s.db --out report-link --no-figures
+bad "report with a failing figure script" error "the figure script failed: /bin/false exited with status 1" \
+  --absent pwned --same s.db -- report s.db --out 'r;touch pwned;#' --python /bin/false
+bad "stats to a full stdout" error "cannot write the output to stdout" --stdout /dev/full --same s.db -- \
+  stats s.db --json
+bad "export over a symbolic link" error "csv-link/trials.csv: cannot write CSV file: it is a symbolic link" \
+  --same link-target --same s.db -- export s.db --csv csv-link
 
 # --- output paths -------------------------------------------------------------------------------
 bad "policy under a regular file" error "regular-file/x.policy" --absent regular-file/x.policy -- \
@@ -432,6 +522,26 @@ bad "teacher under a regular file" error "regular-file/x.teacher" --absent regul
   train-teacher --acting-policy "$P" --sessions 1 --out regular-file/x.teacher
 bad "teach curve under a regular file" error "regular-file/curve.csv" --absent regular-file/curve.csv -- \
   teach --episodes 1 --curve regular-file/curve.csv
+bad "policy over a FIFO" error "out.fifo: cannot write policy file: it is a FIFO" -- \
+  train --episodes 1 --out out.fifo
+bad "policy over a symbolic link" error "out.link: cannot write policy file: it is a symbolic link" \
+  --same link-target -- train --episodes 1 --out out.link
+bad "curve over a FIFO" error "out.fifo: cannot write curve file: it is a FIFO" --absent x.policy -- \
+  train --episodes 1 --out x.policy --curve out.fifo
+bad "teacher over a FIFO" error "out.fifo: cannot write teacher file: it is a FIFO" -- \
+  train-teacher --acting-policy "$P" --sessions 1 --out out.fifo
+bad "teacher over a symbolic link" error "out.link: cannot write teacher file: it is a symbolic link" \
+  --same link-target -- train-teacher --acting-policy "$P" --sessions 1 --out out.link
+bad "teach curve over a symbolic link" error "out.link: cannot write curve file: it is a symbolic link" \
+  --same link-target -- teach --episodes 1 --curve out.link
+bad "help to a full stdout" error "cannot write the output to stdout" --stdout /dev/full -- --help
+
+# outputs that were refused are still what they were
+[ -p out.fifo ] || { failures=$((failures + 1)); echo "FAIL  out.fifo is no longer a FIFO"; }
+for l in out.link report-link/report.md csv-link/trials.csv; do
+  [ -L "$l" ] || { failures=$((failures + 1)); echo "FAIL  $l is no longer a symbolic link"; }
+done
+[ "$(cat k.db.tmp)" = notes ] || { failures=$((failures + 1)); echo "FAIL  merge changed k.db.tmp"; }
 
 if [ "$failures" -gt 0 ]; then
   echo "$failures of $count bad inputs handled badly"

@@ -60,8 +60,9 @@ TEST(TextFileTest, CheckWritableProbesAndCleansUp) {
   EXPECT_FALSE(std::filesystem::exists(dir.File("no")));
 }
 
-// The atomic writer replaces only a regular file or writes a new name: a FIFO, a device or a
-// symbolic link is refused with one error naming the path and what it is, and left as it was.
+// The atomic writer replaces only a regular file or writes a new name: a FIFO or a symbolic
+// link (or a device: not tried here, where an old writer would rename over /dev/null) is refused
+// with one error naming the path and what it is, and left as it was.
 TEST(TextFileTest, OnlyARegularFileIsReplaced) {
   const testing::TempDir dir;
   const std::string fifo = dir.File("out.fifo");
@@ -84,9 +85,6 @@ TEST(TextFileTest, OnlyARegularFileIsReplaced) {
                 "name is written)");
   EXPECT_TRUE(std::filesystem::is_symlink(link));
   EXPECT_EQ(ReadTextFile(target, "test file"), "kept\n");
-  EXPECT_EQ(ErrorOf([&] { WriteTextFileAtomically("/dev/null", "x", "test file"); }),
-            "/dev/null: cannot write test file: it is a character device (only a regular file or "
-            "a new name is written)");
   WriteTextFileAtomically(target, "new\n", "test file");  // a regular file is replaced
   EXPECT_EQ(ReadTextFile(target, "test file"), "new\n");
 }

@@ -118,6 +118,36 @@ TEST_F(ConfigErrorTest, ArmNamesMayNotLookLikePrerequisiteJobs) {
             "teacher/");
 }
 
+// Names become parts of store keys, job names and report paths: empty or path-like names are
+// refused in every kind, names with '/' separators ("low/early") are kept.
+TEST_F(ConfigErrorTest, EmptyAndPathLikeNamesAreRefused) {
+  const std::string arm = "[experiment]\nname = \"x\"\n[[arm]]\nname = ";
+  EXPECT_EQ(ErrorFor(arm + "\"\"\n"), "FILE:4: arm[0].name: '': a name may not be empty");
+  EXPECT_EQ(ErrorFor(arm + "\"../a\"\n"),
+            "FILE:4: arm[0].name: '../a': a name may not have a part '..'");
+  EXPECT_EQ(ErrorFor(arm + "\"low/./a\"\n"),
+            "FILE:4: arm[0].name: 'low/./a': a name may not have a part '.'");
+  EXPECT_EQ(ErrorFor(arm + "\"/a\"\n"), "FILE:4: arm[0].name: '/a': a name may not start with '/'");
+  EXPECT_EQ(ErrorFor(arm + "\"a//b\"\n"),
+            "FILE:4: arm[0].name: 'a//b': a name may not have an empty part");
+  EXPECT_EQ(ErrorFor(arm + "\"a/\"\n"),
+            "FILE:4: arm[0].name: 'a/': a name may not have an empty part");
+  EXPECT_EQ(ErrorFor(arm + "\"a\\nb\"\n"),
+            "FILE:4: arm[0].name: a name may not hold control characters");
+  EXPECT_EQ(ErrorFor("[experiment]\nname = \"\"\n[[arm]]\nname = \"a\"\n"),
+            "FILE:2: experiment.name: '': a name may not be empty");
+  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"\"\n"),
+            "FILE:4: acting[0].name: '': a name may not be empty");
+  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"q\"\n[[teacher]]\nname = "
+                     "\"t/..\"\nacting = \"q\"\n"),
+            "FILE:6: teacher[0].name: 't/..': a name may not have a part '..'");
+  // separators are fine, and so are dots inside a part
+  EXPECT_EQ(ErrorFor(arm + "\"low/early/q-gamma-0.9\"\n"), "(no ltt::Error thrown)");
+  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"q\"\nepisodes = 2\n"
+                     "[[teacher]]\nname = \"off/known\"\nacting = \"q\"\n"),
+            "(no ltt::Error thrown)");
+}
+
 TEST_F(ConfigErrorTest, SelectIsEachOrBestAndBestIsOnePolicyForEveryTrial) {
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"q\"\nselect = \"top\"\n"),
             "FILE:5: acting[0].select: 'top': expected one of best, each");

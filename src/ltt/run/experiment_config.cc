@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -44,6 +45,31 @@ class Reader {
       Fail(n, key, "'" + *v + "': expected one of " + list);
     }
     out = *v;
+  }
+  // A name of the experiment, an arm, an acting policy or a teacher: it becomes part of store
+  // keys, job names and report paths, so it may hold '/' separators ("low/early") but may not
+  // be empty, start with '/', have an empty part ("a//b", "a/"), a part "." or "..", or hold
+  // control characters.
+  void Name(const char* key, std::string& out) {
+    String(key, out);
+    const toml::node* n = table_.get(key);
+    if (!n) return;
+    const std::string quoted = "'" + out + "': ";
+    if (out.empty()) Fail(n, key, quoted + "a name may not be empty");
+    for (const char c : out)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        Fail(n, key, "a name may not hold control characters");
+    if (out.front() == '/') Fail(n, key, quoted + "a name may not start with '/'");
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t end = std::min(out.find('/', start), out.size());
+      const std::string part = out.substr(start, end - start);
+      if (part.empty()) Fail(n, key, quoted + "a name may not have an empty part");
+      if (part == "." || part == "..")
+        Fail(n, key, quoted + "a name may not have a part '" + part + "'");
+      if (end == out.size()) break;
+      start = end + 1;
+    }
   }
   void Int(const char* key, int& out, long lo, long hi) {
     seen_.insert(key);
@@ -241,7 +267,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
   {
     Reader r(path, *exp, "experiment.");
     r.Required("name");
-    r.String("name", c.name);
+    r.Name("name", c.name);
     r.Seed("seed", c.seed);
     r.Int("trials", c.trials, 1, 100000);
     r.String("rules", c.rules, {"paper", "human-study"});
@@ -277,7 +303,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     ActingBlock a;
     Reader r(path, t, prefix);
     r.Required("name");
-    r.String("name", a.name);
+    r.Name("name", a.name);
     unique(r, t, "acting", a.name);
     r.String("file", a.file);
     r.String("learner", a.learner, {"sarsa", "q", "r"});
@@ -310,7 +336,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     Reader r(path, t, prefix);
     r.Required("name");
     r.Required("acting");
-    r.String("name", b.name);
+    r.Name("name", b.name);
     unique(r, t, "teacher", b.name);
     r.String("kind", b.kind, {"qteach-off", "qteach-on", "zimmer"});
     r.String("intention", b.intention, {"known", "unknown"});
@@ -345,7 +371,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     ArmBlock a;
     Reader r(path, t, prefix);
     r.Required("name");
-    r.String("name", a.name);
+    r.Name("name", a.name);
     unique(r, t, "arm", a.name);
     // the store keys prerequisite jobs as acting/NAME, select/NAME and teacher/NAME: an arm
     // must not collide
