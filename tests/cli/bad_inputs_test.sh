@@ -494,8 +494,6 @@ bad "merge of stores of two configs" error "different config" --absent m.db --sa
   merge m.db s.db other.db
 bad "merge under a regular file" error "'regular-file' is not a directory" --absent regular-file/m.db \
   --same s.db -- merge regular-file/m.db s.db
-bad "merge keeps an unrelated k.db.tmp" error "exp.toml: not an ltt result store" --same k.db.tmp \
-  --same s.db -- merge k.db s.db exp.toml
 bad "merge onto an input by another path" error "the output is the input s.db" --same s.db -- \
   merge s-hardlink.db s.db s-copy.db
 bad "report of one store twice" error "./s.db: the same store as s.db" --absent report-out \
@@ -541,7 +539,10 @@ bad "help to a full stdout" error "cannot write the output to stdout" --stdout /
 for l in out.link report-link/report.md csv-link/trials.csv; do
   [ -L "$l" ] || { failures=$((failures + 1)); echo "FAIL  $l is no longer a symbolic link"; }
 done
-[ "$(cat k.db.tmp)" = notes ] || { failures=$((failures + 1)); echo "FAIL  merge changed k.db.tmp"; }
+# and a merge that succeeds leaves a file named like its old temporary alone
+"$ltt" merge k.db s.db >/dev/null || { failures=$((failures + 1)); echo "FAIL  merge k.db s.db failed"; }
+[ "$(cat k.db.tmp 2>/dev/null)" = notes ] ||
+  { failures=$((failures + 1)); echo "FAIL  merge removed or changed k.db.tmp"; }
 
 if [ "$failures" -gt 0 ]; then
   echo "$failures of $count bad inputs handled badly"
