@@ -200,5 +200,24 @@ TEST(MergeTest, TheOutputMayNotBeAnInput) {
   EXPECT_EQ(testing::ReadBytes(shard0), before);
 }
 
+// A -wal or -journal beside the output would be read by SQLite as part of the new store: the
+// merge refuses, and leaves the file alone.
+TEST(MergeTest, ALeftoverLogBesideTheOutputIsRefusedAndKept) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  const std::string out = tmp.File("merged.db");
+  for (const char* suffix : {"-wal", "-journal"}) {
+    testing::WriteBytes(out + suffix, "someone's log");
+    EXPECT_TRUE(ThrowsErrorWith(
+        [&] {
+          MergeStores(out, {tmp.File("shard0.db"), tmp.File("shard1.db")});
+        },
+        {out + suffix, "would be read as part of the merged store"}));
+    EXPECT_EQ(testing::ReadBytes(out + suffix), "someone's log");
+    EXPECT_FALSE(std::filesystem::exists(out));
+    std::filesystem::remove(out + suffix);
+  }
+}
+
 }  // namespace
 }  // namespace ltt

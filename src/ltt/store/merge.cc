@@ -54,6 +54,11 @@ void MergeStores(const std::string& out, const std::vector<std::string>& inputs)
         throw Error(out + ": cannot merge: the output is the input " + input);
   if (fs::exists(fs::symlink_status(out, ec)))
     throw Error(out + ": cannot merge: the output already exists");
+  // SQLite would read a leftover -wal or -journal beside the output as part of the new store
+  for (const char* suffix : {"-wal", "-journal"})
+    if (fs::exists(fs::symlink_status(out + suffix, ec)))
+      throw Error(out + suffix + ": cannot merge: this file beside the output would be read as " +
+                  "part of the merged store; move it away or merge to another name");
 
   std::map<std::pair<std::string, int>, Sourced<TrialRecord>> trials;
   std::map<std::string, Sourced<std::string>> artifacts;
