@@ -245,6 +245,7 @@ ReportResult WriteReport(const ReportOptions& o) {
   std::string figures_failed;
   if (o.figures) {
     const std::string log_path = o.out_dir + "/figures.log";
+    CheckReplaceable(log_path, "figure log");  // the script's output goes there, not through a FIFO
     const FigureRun run = RunFigureScript(o.python, script, o.out_dir, log_path);
     std::ifstream log(log_path);
     for (std::string line; std::getline(log, line);)
