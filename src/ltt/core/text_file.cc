@@ -84,17 +84,9 @@ bool Exists(const std::string& path) {
   return ::lstat(path.c_str(), &st) == 0 || errno != ENOENT;
 }
 
-}  // namespace
-
-void CheckReplaceable(const std::string& path, const std::string& what) {
-  const std::string kind = KindOf(path);
-  if (!kind.empty())
-    throw Error(path + ": cannot write " + what + ": it is " + kind +
-                " (only a regular file or a new name is written)");
-}
-
-std::string CreateUniqueBeside(const std::string& path, const std::string& what,
-                               const std::vector<std::string>& also_free) {
+// CreateUniqueBeside, keeping the new file open for writing: its descriptor in `fd`.
+std::string CreateUniqueOpen(const std::string& path, const std::string& what,
+                             const std::vector<std::string>& also_free, int& fd) {
   static constexpr char kLetters[] =
       "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
   std::random_device device;
@@ -107,14 +99,28 @@ std::string CreateUniqueBeside(const std::string& path, const std::string& what,
     bool taken = false;
     for (const std::string& suffix : also_free) taken = taken || Exists(name + suffix);
     if (taken) continue;
-    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd >= 0) {
-      ::close(fd);
-      return name;
-    }
+    fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) return name;
     if (errno != EEXIST) break;
   }
   throw Error(path + ": cannot write " + what + " (is the folder there and writable?)");
+}
+
+}  // namespace
+
+void CheckReplaceable(const std::string& path, const std::string& what) {
+  const std::string kind = KindOf(path);
+  if (!kind.empty())
+    throw Error(path + ": cannot write " + what + ": it is " + kind +
+                " (only a regular file or a new name is written)");
+}
+
+std::string CreateUniqueBeside(const std::string& path, const std::string& what,
+                               const std::vector<std::string>& also_free) {
+  int fd = -1;
+  std::string name = CreateUniqueOpen(path, what, also_free, fd);
+  ::close(fd);
+  return name;
 }
 
 void CheckWritable(const std::string& path, const std::string& what) {
@@ -131,9 +137,7 @@ void CheckWritable(const std::string& path, const std::string& what) {
 AtomicFile::AtomicFile(std::string path, std::string what)
     : path_(std::move(path)), what_(std::move(what)) {
   CheckReplaceable(path_, what_);
-  tmp_ = CreateUniqueBeside(path_, what_);
-  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-  if (fd_ < 0) Fail("cannot write " + what_ + ": cannot open " + tmp_, errno);
+  tmp_ = CreateUniqueOpen(path_, what_, {}, fd_);
 }
 
 AtomicFile::~AtomicFile() {
