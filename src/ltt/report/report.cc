@@ -107,8 +107,8 @@ void Summary(report::ReportWriter& w, ReportResult& result) {
 void CheckEachExperimentOnce(const std::vector<StoreData>& stores) {
   for (std::size_t i = 0; i < stores.size(); ++i)
     for (std::size_t j = 0; j < i; ++j) {
-      struct stat a {
-      }, b{};
+      struct stat a = {};
+      struct stat b = {};
       if (::stat(stores[i].path.c_str(), &a) == 0 && ::stat(stores[j].path.c_str(), &b) == 0 &&
           a.st_dev == b.st_dev && a.st_ino == b.st_ino)
         throw Error(stores[i].path + ": the same store as " + stores[j].path +
