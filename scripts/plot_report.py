@@ -134,7 +134,7 @@ def main(out):
             for j in range(len(names)):
                 ax.text(j, i, "%.2f" % values[i][j], ha="center", va="center", fontsize=8)
         fig.colorbar(im, label="Spearman r")
-        ax.set_title("What predicts a good teacher: Spearman correlations")
+        ax.set_title("What predicts a good teacher:\nSpearman correlations")
         save(fig, "correlation.png")
 
     budget = os.path.join(data, "budget_use.csv")
