@@ -5,8 +5,8 @@
 #include <string>
 
 #include "ltt/core/error.h"
-#include "ltt/pacman/student_spec.h"
-#include "ltt/teach/teacher_spec.h"
+#include "ltt/registry/student_spec.h"
+#include "ltt/registry/teacher_spec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

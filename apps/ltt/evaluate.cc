@@ -6,17 +6,18 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "domain_option.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
-#include "ltt/pacman/pacman_environment.h"
+#include "ltt/registry/trial.h"
 #include "seed_option.h"
 
 namespace ltt::cli {
 namespace {
 
 struct EvaluateOptions {
-  std::string policy;
+  std::string policy, domain;
   int episodes = 500;
   std::uint64_t seed = 1;
   bool json = false;
@@ -24,15 +25,21 @@ struct EvaluateOptions {
 
 void RunEvaluate(const EvaluateOptions& o) {
   const Policy policy = ReadPolicy(o.policy);
-  auto game = std::make_shared<const Game>(Maze::A());
-  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {policy.features});
+  // the policy says its domain; --domain may add the domain's parameters (a tiling seed)
+  const std::shared_ptr<const Domain> domain =
+      MakeDomain(o.domain.empty() ? policy.domain : o.domain);
+  if (domain->name() != policy.domain)
+    throw Error(o.policy + ": a policy for " + policy.domain + ", not for --domain " +
+                domain->name());
+  const std::unique_ptr<Environment> env_owner = domain->MakeEnvironment({policy.features});
+  Environment& env = *env_owner;
   // a plain reference file does not say its algorithm: its TD error is that of Q-learning
   const std::string algorithm = policy.algorithm == "unknown" ? "q" : policy.algorithm;
-  auto learner = MakeLearner(algorithm, env.ViewSize(0), policy.params);
-  policy.ApplyTo(*learner);
+  auto learner = LearnerFromPolicy(*domain, policy);
   const EvaluationStats s = Evaluate(env, *learner, 0, o.episodes, o.seed);
   if (o.json) {
     nlohmann::json j = {{"policy", o.policy},
+                        {"domain", domain->name()},
                         {"features", policy.features},
                         {"episodes", o.episodes},
                         {"seed", o.seed},
@@ -61,6 +68,8 @@ void AddEvaluate(CLI::App& app) {
   cmd->add_option("--policy", o->policy, "Policy file (ltt or plain reference format)")
       ->required()
       ->check(CLI::ExistingFile);
+  AddDomainOption(cmd, o->domain)
+      ->description("Domain NAME[:key=value,...] (default: the policy's; ltt list shows them)");
   // every game's score is kept for the median and SD: 8 bytes a game, 80 MB at most
   cmd->add_option("--episodes", o->episodes, "Games")
       ->check(CLI::Range(1, 10000000))

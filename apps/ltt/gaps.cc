@@ -18,8 +18,8 @@
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
-#include "ltt/pacman/pacman_teaching.h"
-#include "ltt/teach/teacher_spec.h"
+#include "ltt/registry/teacher_spec.h"
+#include "ltt/registry/trial.h"
 #include "seed_option.h"
 
 namespace ltt::cli {
@@ -83,7 +83,7 @@ void RunGaps(const GapsOptions& o) {
     policy.ApplyTo(*learner);
     mean_score = Evaluate(env, *learner, 0, o.episodes, o.seed, &gaps).mean;
   } else {
-    PacmanTrialConfig c;
+    TrialConfig c;
     c.student = student;
     c.teacher = o.teacher;
     c.acting = &policy;
@@ -92,7 +92,7 @@ void RunGaps(const GapsOptions& o) {
     c.setup.protocol.episodes = o.episodes;
     c.setup.protocol.eval_every = 0;  // the gaps come from the training decisions only
     c.setup.gaps = &gaps;
-    const TeachingTrialResult r = RunPacmanTrial(c, o.seed);
+    const TeachingTrialResult r = RunTrial(c, o.seed);
     if (r.diverged)
       throw Error(fmt::format("training diverged (NaN or infinite weight) in episode {} (seed {})",
                               r.diverged_episode, o.seed));

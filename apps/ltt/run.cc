@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "domain_option.h"
 #include "ltt/core/error.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/run/runner.h"
@@ -16,6 +17,7 @@ namespace {
 struct RunCliOptions {
   std::string experiment, scale, store, shard = "0/1";
   std::vector<std::string> overrides;
+  std::string domain;
   int jobs = 0;
   bool dry_run = false;
 };
@@ -28,7 +30,10 @@ const char* KindName(JobKind k) {
 }
 
 void RunRun(const RunCliOptions& o) {
-  const ExperimentConfig config = LoadExperiment(o.experiment, o.scale, o.overrides);
+  std::vector<std::string> overrides = o.overrides;
+  // --domain is the override experiment.domain, said the way the other commands say it
+  if (!o.domain.empty()) overrides.push_back("experiment.domain=\"" + o.domain + "\"");
+  const ExperimentConfig config = LoadExperiment(o.experiment, o.scale, overrides);
   // a bad given policy is the experiment's error: say so before a store holds failed trials
   for (const ActingBlock& a : config.acting) {
     if (a.file.empty()) continue;
@@ -84,6 +89,8 @@ void AddRun(CLI::App& app) {
   cmd->add_option("experiment", o->experiment, "Experiment file (TOML)")->required();
   cmd->add_option("overrides", o->overrides,
                   "key=value overrides, e.g. experiment.trials=5 protocol.episodes=200");
+  AddDomainOption(cmd, o->domain)
+      ->description("Run the experiment on this domain (the override experiment.domain=NAME)");
   cmd->add_option("--scale", o->scale, "Apply the experiment's [scale.NAME] overrides");
   cmd->add_option("--jobs,-j", o->jobs, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));

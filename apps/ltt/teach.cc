@@ -7,27 +7,48 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "domain_option.h"
 #include "ltt/core/error.h"
 #include "ltt/core/text_file.h"
-#include "ltt/pacman/pacman_teaching.h"
-#include "ltt/teach/teacher_spec.h"
+#include "ltt/registry/registry.h"
+#include "ltt/registry/teacher_spec.h"
+#include "ltt/registry/trial.h"
 #include "progress.h"
 #include "seed_option.h"
 
 namespace ltt::cli {
 namespace {
 
+// The domain of a teaching command: --domain when given (it must agree with the acting
+// policy's), else the acting policy's, else Pac-Man.
+std::shared_ptr<const Domain> TeachingDomain(const std::string& flag, const Policy* acting,
+                                             const std::string& acting_path) {
+  const std::string name = !flag.empty() ? flag : acting ? acting->domain : "pacman";
+  std::shared_ptr<const Domain> domain = MakeDomain(name);
+  if (acting && acting->domain != domain->name())
+    throw Error("--acting-policy " + acting_path + ": a policy for " + acting->domain +
+                ", not for --domain " + domain->name());
+  return domain;
+}
+
+// Without --student: the paper's low-asymptote student on Pac-Man, Sarsa on the domain's
+// default view elsewhere.
+std::string DefaultStudent(const Domain& domain, const std::string& given) {
+  if (!given.empty()) return given;
+  return domain.name() == "pacman" ? "sarsa:depth" : "sarsa:" + domain.default_view();
+}
+
 struct TeachOptions {
-  std::string student = "sarsa:depth", teacher = "none", acting_policy, intention = "unknown";
+  std::string domain;
+  std::string student, teacher = "none", acting_policy, intention = "unknown";
   std::string curve;
   int budget = 1000, episodes = 1000, eval_every = 10, eval_games = 30;
   std::uint64_t seed = 1;
   bool json = false, update_acting = false;
 };
 
-void RunTeach(const TeachOptions& o) {
-  PacmanTrialConfig c;
-  c.student = StudentSpec::Parse(o.student);
+void RunTeach(TeachOptions o) {
+  TrialConfig c;
   c.teacher = o.teacher;
   const TeacherSpec spec = ParseTeacherSpec(o.teacher);  // fail early on a bad name
   Policy acting;
@@ -37,6 +58,9 @@ void RunTeach(const TeachOptions& o) {
     acting = ReadPolicy(o.acting_policy);
     c.acting = &acting;
   }
+  c.domain = TeachingDomain(o.domain, c.acting, o.acting_policy);
+  o.student = DefaultStudent(*c.domain, o.student);
+  c.student = StudentSpec::Parse(o.student, c.domain.get());
   c.setup.budget = o.budget;
   c.setup.intention_known = o.intention == "known";
   c.setup.protocol.episodes = o.episodes;
@@ -46,7 +70,7 @@ void RunTeach(const TeachOptions& o) {
   if (!o.curve.empty()) CheckWritable(o.curve, "curve file");
   Progress progress("teach", o.episodes);
   const auto start = std::chrono::steady_clock::now();
-  const TeachingTrialResult r = RunPacmanTrial(c, o.seed, [&](int done) { progress.Update(done); });
+  const TeachingTrialResult r = RunTrial(c, o.seed, [&](int done) { progress.Update(done); });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (r.diverged)
@@ -83,8 +107,8 @@ void RunTeach(const TeachOptions& o) {
 }
 
 struct TrainTeacherOptions {
-  std::string teacher = "qteach-off", student = "sarsa:depth", acting_policy, intention = "unknown",
-              out;
+  std::string domain;
+  std::string teacher = "qteach-off", student, acting_policy, intention = "unknown", out;
   int sessions = 500, budget = 1000, horizon = 500, span = 1000;
   double epsilon = 0.5;
   LearnedTeacherConfig options;  // learner parameters and teaching-state options
@@ -92,12 +116,14 @@ struct TrainTeacherOptions {
   bool json = false;
 };
 
-void RunTrainTeacher(const TrainTeacherOptions& o) {
-  PacmanTeacherTraining c;
-  c.student = StudentSpec::Parse(o.student);
+void RunTrainTeacher(TrainTeacherOptions o) {
+  TeacherTrainingConfig c;
   c.kind = o.teacher;
   const Policy acting = ReadPolicy(o.acting_policy);
   c.acting = &acting;
+  c.domain = TeachingDomain(o.domain, c.acting, o.acting_policy);
+  o.student = DefaultStudent(*c.domain, o.student);
+  c.student = StudentSpec::Parse(o.student, c.domain.get());
   c.setup.sessions = o.sessions;
   c.setup.budget = o.budget;
   c.setup.horizon = o.horizon;
@@ -108,14 +134,14 @@ void RunTrainTeacher(const TrainTeacherOptions& o) {
   CheckWritable(o.out, "teacher file");
   Progress progress("train-teacher", o.sessions);
   const auto start = std::chrono::steady_clock::now();
-  TeacherFile file = TrainPacmanTeacher(c, o.seed, [&](int done) { progress.Update(done); });
+  TeacherFile file = TrainLearnedTeacher(c, o.seed, [&](int done) { progress.Update(done); });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   file.command = fmt::format(
-      "ltt train-teacher --teacher {} --intention {} --student {} --acting-policy {} "
+      "ltt train-teacher{} --teacher {} --intention {} --student {} --acting-policy {} "
       "--sessions {} --budget {} --horizon {} --span {} --seed {}",
-      o.teacher, o.intention, o.student, o.acting_policy, o.sessions, o.budget, o.horizon, o.span,
-      o.seed);
+      o.domain.empty() ? "" : " --domain " + o.domain, o.teacher, o.intention, o.student,
+      o.acting_policy, o.sessions, o.budget, o.horizon, o.span, o.seed);
   WriteTeacherFile(o.out, file);
   if (o.json) {
     std::cout << nlohmann::json({{"teacher", o.teacher},
@@ -142,11 +168,14 @@ void AddTeach(CLI::App& app) {
   auto o = std::make_shared<TeachOptions>();
   CLI::App* cmd =
       app.add_subcommand("teach", "Train one student with advice (the paper's protocol)");
-  cmd->add_option("--student", o->student, "ALGORITHM:FEATURES[:k=v,...], e.g. sarsa:depth")
-      ->capture_default_str();
-  cmd->add_option("--teacher", o->teacher,
-                  "none, early, every[:n=4], importance[:t=200], mistake[:t=100], "
-                  "predictive[:t=200], qteach-off|qteach-on|zimmer:policy=FILE")
+  AddDomainOption(cmd, o->domain)
+      ->description("Domain NAME[:key=value,...] (default: the acting policy's, else pacman)");
+  cmd->add_option("--student", o->student,
+                  "ALGORITHM:FEATURES[:k=v,...] (default: sarsa:depth on Pac-Man, else sarsa on "
+                  "the domain's default view)");
+  cmd->add_option(
+         "--teacher", o->teacher,
+         "NAME[:key=value,...]: " + NameList(TeacherNames()) + " (ltt list shows their parameters)")
       ->capture_default_str();
   cmd->add_option("--acting-policy", o->acting_policy, "The teacher's acting policy (policy file)")
       ->check(CLI::ExistingFile);
@@ -177,11 +206,16 @@ void AddTrainTeacher(CLI::App& app) {
   auto o = std::make_shared<TrainTeacherOptions>();
   CLI::App* cmd = app.add_subcommand("train-teacher",
                                      "Train a learned teacher (Q-Teaching or Zimmer) and save it");
-  cmd->add_option("--teacher", o->teacher, "qteach-off, qteach-on or zimmer")
-      ->check(CLI::IsMember({"qteach-off", "qteach-on", "zimmer"}))
+  std::vector<std::string> learned;
+  for (const TeacherEntry& t : TeacherEntries())
+    if (t.learned) learned.push_back(t.name);
+  AddDomainOption(cmd, o->domain)
+      ->description("Domain NAME[:key=value,...] (default: the acting policy's)");
+  cmd->add_option("--teacher", o->teacher, NameList(learned))
+      ->check(CLI::IsMember(learned))
       ->capture_default_str();
-  cmd->add_option("--student", o->student, "ALGORITHM:FEATURES of the students taught")
-      ->capture_default_str();
+  cmd->add_option("--student", o->student,
+                  "ALGORITHM:FEATURES of the students taught (default: sarsa:depth on Pac-Man)");
   cmd->add_option("--acting-policy", o->acting_policy, "The acting policy (policy file)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -1,5 +1,6 @@
-// ltt train: train a learner on Ms. Pac-Man and save its policy (optionally with the
-// paper's learning curve: 30 greedy test games before training and every 10 episodes).
+// ltt train: train a learner on a domain (Ms. Pac-Man unless --domain says otherwise) and
+// save its policy (optionally with the paper's learning curve: 30 greedy test games before
+// training and every 10 episodes).
 #include <fmt/core.h>
 
 #include <chrono>
@@ -7,13 +8,14 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "domain_option.h"
 #include "ltt/core/error.h"
 #include "ltt/core/summary.h"
 #include "ltt/core/text_file.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
-#include "ltt/pacman/pacman_environment.h"
+#include "ltt/registry/registry.h"
 #include "progress.h"
 #include "seed_option.h"
 
@@ -21,7 +23,7 @@ namespace ltt::cli {
 namespace {
 
 struct TrainOptions {
-  std::string learner = "sarsa", features = "custom", out, curve;
+  std::string domain = "pacman", learner = "sarsa", features, out, curve;
   std::optional<double> alpha, epsilon, gamma, lambda, beta;
   int episodes = 1000;
   std::uint64_t seed = 1;
@@ -29,8 +31,14 @@ struct TrainOptions {
   std::string command_line;
 };
 
-void RunTrain(const TrainOptions& o) {
-  LearnerParams params = LearnerParams::Defaults(o.learner);
+void RunTrain(TrainOptions o) {
+  const std::shared_ptr<const Domain> domain = MakeDomain(o.domain);
+  if (o.features.empty()) o.features = domain->default_view();
+  if (!domain->FindView(o.features))
+    throw Error("--features " + Shorten(o.features) + ": " + domain->name() +
+                " has no such view (ltt list shows its views)");
+  // Pac-Man's defaults are the reference code's; other domains have their own
+  LearnerParams params = domain->StudentParams(o.learner);
   if (o.alpha) params.alpha = *o.alpha;
   if (o.epsilon) params.epsilon = *o.epsilon;
   if (o.gamma) params.gamma = *o.gamma;
@@ -40,9 +48,10 @@ void RunTrain(const TrainOptions& o) {
   CheckWritable(o.out, "policy file");
   if (!o.curve.empty()) CheckWritable(o.curve, "curve file");
 
-  auto game = std::make_shared<const Game>(Maze::A());
-  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {o.features});
-  auto learner = MakeLearner(o.learner, env.ViewSize(0), params);
+  const std::unique_ptr<Environment> env_owner = domain->MakeEnvironment({o.features});
+  Environment& env = *env_owner;
+  auto learner =
+      MakeLearner(o.learner, env.ViewSize(0), params, domain->StudentValueForm(o.features));
   Student student(*learner, 0);
   const RunSeeds seeds{o.seed};
   Rng rng(seeds.Exploration());
@@ -60,6 +69,7 @@ void RunTrain(const TrainOptions& o) {
                 ")");
 
   Policy policy = Policy::FromLearner(*learner, o.features);
+  policy.domain = domain->name();
   policy.episodes = o.episodes;
   policy.seed = o.seed;
   policy.command = o.command_line;
@@ -76,7 +86,8 @@ void RunTrain(const TrainOptions& o) {
   const std::size_t tail = std::min<std::size_t>(100, scores.size());
   const Summary last = Summarize(std::span<const double>(scores).last(tail));
   if (o.json) {
-    nlohmann::json j = {{"learner", o.learner},
+    nlohmann::json j = {{"domain", domain->name()},
+                        {"learner", o.learner},
                         {"features", o.features},
                         {"episodes", o.episodes},
                         {"seed", o.seed},
@@ -108,18 +119,20 @@ void RunTrain(const TrainOptions& o) {
 
 void AddTrain(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
-  CLI::App* cmd = app.add_subcommand("train", "Train a learner on Ms. Pac-Man and save its policy");
+  CLI::App* cmd = app.add_subcommand(
+      "train", "Train a learner on a domain (default Ms. Pac-Man), save its policy");
+  AddDomainOption(cmd, o->domain);
   cmd->add_option("--learner", o->learner, "sarsa, q (Watkins Q(lambda)) or r (R-learning)")
-      ->check(CLI::IsMember({"sarsa", "q", "r"}))
+      ->check(CLI::IsMember(LearnerNames()))
       ->capture_default_str();
-  cmd->add_option("--features", o->features, "Feature set")
-      ->check(CLI::IsMember({"depth", "custom"}))
-      ->capture_default_str();
-  cmd->add_option("--alpha", o->alpha, "Step size (default 0.001)");
-  cmd->add_option("--epsilon", o->epsilon, "Exploration probability (default 0.05)");
-  cmd->add_option("--gamma", o->gamma, "Discount (default 0.999)");
-  cmd->add_option("--lambda", o->lambda, "Trace decay (default: sarsa 0.9, q 0.7, r 0)");
-  cmd->add_option("--beta", o->beta, "Average-reward step size for R-learning (default 0.0001)");
+  cmd->add_option("--features", o->features,
+                  "Feature view (default: the domain's; Pac-Man: custom or depth)");
+  cmd->add_option("--alpha", o->alpha, "Step size (default on Pac-Man 0.001)");
+  cmd->add_option("--epsilon", o->epsilon, "Exploration probability (default on Pac-Man 0.05)");
+  cmd->add_option("--gamma", o->gamma, "Discount (default on Pac-Man 0.999)");
+  cmd->add_option("--lambda", o->lambda, "Trace decay (default on Pac-Man: sarsa 0.9, q 0.7, r 0)");
+  cmd->add_option("--beta", o->beta,
+                  "Average-reward step size for R-learning (default on Pac-Man 0.0001)");
   cmd->add_option("--episodes", o->episodes, "Training episodes")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
@@ -130,9 +143,11 @@ void AddTrain(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o, &app] {
     // record how to regenerate the policy in the file itself
-    o->command_line = "ltt train --learner " + o->learner + " --features " + o->features +
-                      " --episodes " + std::to_string(o->episodes) + " --seed " +
-                      std::to_string(o->seed);
+    o->command_line =
+        "ltt train" + (o->domain != "pacman" ? " --domain " + o->domain : std::string()) +
+        " --learner " + o->learner +
+        (o->features.empty() ? std::string() : " --features " + o->features) + " --episodes " +
+        std::to_string(o->episodes) + " --seed " + std::to_string(o->seed);
     auto add = [&](const char* name, const std::optional<double>& v) {
       if (v) o->command_line += fmt::format(" --{} {}", name, *v);
     };

@@ -242,8 +242,8 @@ TEST_F(ConfigErrorTest, BadOverrides) {
   EXPECT_EQ(ErrorFor(base, "", {"experiment.trials=abc"}),
             "FILE:(override): experiment.trials: expected a whole number");
   EXPECT_EQ(ErrorFor(base, "", {"experiment.trails=3"}),
-            "FILE:(override): experiment.trails: unknown key (expected one of name, rules, seed, "
-            "trials)");
+            "FILE:(override): experiment.trails: unknown key (expected one of domain, name, rules, "
+            "seed, trials)");
   EXPECT_EQ(ErrorFor(base, "", {"nosuch.key=1"}),
             "override 'nosuch.key=1': 'nosuch.key': no section 'nosuch' in the experiment");
   EXPECT_EQ(ErrorFor(base, "", {"trials=3"}),

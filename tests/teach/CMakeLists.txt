@@ -1,13 +1,13 @@
 ltt_test(ltt_teach_test
   SOURCES heuristic_teachers_test.cc advised_student_test.cc learned_teacher_test.cc
           teacher_files_test.cc teaching_end_to_end_test.cc predictive_advising_test.cc
-  DEPS ltt_teach ltt_pacman)
+  DEPS ltt_teach ltt_pacman ltt_registry)
 target_compile_definitions(ltt_teach_test PRIVATE
   LTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # its own binary: it replaces the global operator new to count allocations
 ltt_test(ltt_teach_alloc_test
   SOURCES no_allocation_test.cc ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cc
-  DEPS ltt_teach ltt_pacman)
+  DEPS ltt_teach ltt_pacman ltt_registry)
 target_compile_definitions(ltt_teach_alloc_test PRIVATE
   LTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

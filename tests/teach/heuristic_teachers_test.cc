@@ -2,10 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
+#include "ltt/registry/teacher_spec.h"
 #include "ltt/teach/early_advising.h"
 #include "ltt/teach/every_n_steps.h"
 #include "ltt/teach/importance_advising.h"
-#include "ltt/teach/teacher_spec.h"
 
 namespace ltt {
 namespace {
@@ -104,14 +104,21 @@ TEST(HeuristicTeachersTest, SpecsParseAndRejectBadInput) {
     return std::string("no error");
   };
   EXPECT_EQ(error("socratic"),
-            "teacher 'socratic': unknown teacher 'socratic' (expected one of early, every, "
-            "importance, mistake, none, predictive, qteach-off, qteach-on, zimmer)");
+            "teacher 'socratic': unknown teacher 'socratic' (expected one of none, early, every, "
+            "importance, mistake, predictive, qteach-off, qteach-on or zimmer)");
+  EXPECT_EQ(error("importanse"),
+            "teacher 'importanse': unknown teacher 'importanse' (expected one of none, early, "
+            "every, importance, mistake, predictive, qteach-off, qteach-on or zimmer); did you "
+            "mean 'importance'?");
   EXPECT_EQ(
       error("importance:x=1"),
-      "teacher 'importance:x=1': unknown parameter 'x' (expected decay, decay_gamma, spacing, t)");
+      "teacher 'importance:x=1': unknown parameter 'x' (expected t, spacing, decay, decay_gamma); "
+      "did you mean 't'?");
   EXPECT_EQ(error("importance:t=abc"),
             "teacher 'importance:t=abc': t=abc: expected a number in 0..1e+12");
-  EXPECT_EQ(error("every:n=0"), "teacher 'every:n=0': n=0: expected a number in 1..1e+09");
+  EXPECT_EQ(error("every:n=0"), "teacher 'every:n=0': n=0: expected a whole number in 1..1e+09");
+  EXPECT_EQ(error("every:n=2.5"),
+            "teacher 'every:n=2.5': n=2.5: expected a whole number in 1..1e+09");
   EXPECT_EQ(error("importance:t"), "teacher 'importance:t': 't': expected key=value");
   EXPECT_NE(error("qteach-off").find("needs policy=FILE"), std::string::npos);
 }

@@ -12,9 +12,9 @@
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
+#include "ltt/registry/teacher_spec.h"
 #include "ltt/teach/advised_student.h"
 #include "ltt/teach/learned_teacher.h"
-#include "ltt/teach/teacher_spec.h"
 
 namespace ltt {
 namespace {

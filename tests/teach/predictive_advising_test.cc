@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "ltt/teach/teacher_spec.h"
+#include "ltt/registry/teacher_spec.h"
 
 namespace ltt {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
-#include "ltt/pacman/pacman_teaching.h"
+#include "ltt/registry/trial.h"
 
 namespace ltt {
 namespace {
@@ -14,8 +14,8 @@ const Policy& Acting() {
   return p;
 }
 
-PacmanTrialConfig Config(const std::string& teacher, int episodes) {
-  PacmanTrialConfig c;
+TrialConfig Config(const std::string& teacher, int episodes) {
+  TrialConfig c;
   c.student = StudentSpec::Parse("sarsa:depth");
   c.teacher = teacher;
   c.acting = &Acting();
@@ -28,15 +28,15 @@ TEST(TeachingEndToEndTest, ImportanceAdvisingRaisesEarlyScores) {
   double advised = 0, alone = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     // t = 100: with the shipped acting policy, gaps above 200 are rare in the first episodes
-    advised += RunPacmanTrial(Config("importance:t=100", 20), seed).mean_training_score;
-    alone += RunPacmanTrial(Config("none", 20), seed).mean_training_score;
+    advised += RunTrial(Config("importance:t=100", 20), seed).mean_training_score;
+    alone += RunTrial(Config("none", 20), seed).mean_training_score;
   }
   EXPECT_GT(advised, alone * 1.5) << "advised " << advised / 3 << " alone " << alone / 3;
 }
 
 TEST(TeachingEndToEndTest, SameSeedSameRun) {
-  const TeachingTrialResult a = RunPacmanTrial(Config("every:n=4", 15), 9);
-  const TeachingTrialResult b = RunPacmanTrial(Config("every:n=4", 15), 9);
+  const TeachingTrialResult a = RunTrial(Config("every:n=4", 15), 9);
+  const TeachingTrialResult b = RunTrial(Config("every:n=4", 15), 9);
   ASSERT_EQ(a.episodes.size(), b.episodes.size());
   for (std::size_t i = 0; i < a.episodes.size(); ++i) {
     EXPECT_EQ(a.episodes[i].score, b.episodes[i].score);
@@ -46,9 +46,9 @@ TEST(TeachingEndToEndTest, SameSeedSameRun) {
 }
 
 TEST(TeachingEndToEndTest, EarlyAdvisingSpendsTheBudgetFirst) {
-  PacmanTrialConfig c = Config("early", 10);
+  TrialConfig c = Config("early", 10);
   c.setup.budget = 300;
-  const TeachingTrialResult r = RunPacmanTrial(c, 4);
+  const TeachingTrialResult r = RunTrial(c, 4);
   EXPECT_EQ(r.advice_used, 300);
   ASSERT_TRUE(r.budget_finish_episode.has_value());
   int seen = 0;
@@ -61,37 +61,37 @@ TEST(TeachingEndToEndTest, EarlyAdvisingSpendsTheBudgetFirst) {
 }
 
 TEST(TeachingEndToEndTest, CurveAndAverageScore) {
-  PacmanTrialConfig c = Config("none", 20);
+  TrialConfig c = Config("none", 20);
   c.setup.protocol.eval_every = 10;
   c.setup.protocol.eval_games = 5;
-  const TeachingTrialResult r = RunPacmanTrial(c, 2);
+  const TeachingTrialResult r = RunTrial(c, 2);
   ASSERT_EQ(r.curve.size(), 3u);
   EXPECT_EQ(r.curve[2].episodes, 20);
   EXPECT_DOUBLE_EQ(r.average_score, (r.curve[1].mean_score + r.curve[2].mean_score) / 2);
 }
 
 TEST(TeachingEndToEndTest, RefusesBadConfigurations) {
-  PacmanTrialConfig c = Config("mistake:t=100", 2);
-  EXPECT_THROW(RunPacmanTrial(c, 1), Error);  // intention unknown
+  TrialConfig c = Config("mistake:t=100", 2);
+  EXPECT_THROW(RunTrial(c, 1), Error);  // intention unknown
   c.setup.intention_known = true;
-  EXPECT_NO_THROW(RunPacmanTrial(c, 1));
-  PacmanTrialConfig no_policy = Config("early", 2);
+  EXPECT_NO_THROW(RunTrial(c, 1));
+  TrialConfig no_policy = Config("early", 2);
   no_policy.acting = nullptr;
-  EXPECT_THROW(RunPacmanTrial(no_policy, 1), Error);
+  EXPECT_THROW(RunTrial(no_policy, 1), Error);
 }
 
 // `ltt gaps`: recording the acting policy's gaps changes nothing about the run, and records
 // one gap per training decision, also without a teacher and once the budget is spent.
 TEST(TeachingEndToEndTest, GapsAreRecordedAtEveryTrainingDecisionWithoutChangingTheRun) {
   for (const std::string teacher : {"none", "early", "importance:t=100"}) {
-    PacmanTrialConfig c = Config(teacher, 6);
+    TrialConfig c = Config(teacher, 6);
     c.setup.budget = 150;
     c.setup.protocol.eval_every = 3;  // test episodes record nothing
     c.setup.protocol.eval_games = 2;
-    const TeachingTrialResult plain = RunPacmanTrial(c, 5);
+    const TeachingTrialResult plain = RunTrial(c, 5);
     std::vector<double> gaps;
     c.setup.gaps = &gaps;
-    const TeachingTrialResult recorded = RunPacmanTrial(c, 5);
+    const TeachingTrialResult recorded = RunTrial(c, 5);
     ASSERT_EQ(plain.episodes.size(), recorded.episodes.size()) << teacher;
     long decisions = 0;
     for (std::size_t e = 0; e < plain.episodes.size(); ++e) {
@@ -103,11 +103,11 @@ TEST(TeachingEndToEndTest, GapsAreRecordedAtEveryTrainingDecisionWithoutChanging
     EXPECT_EQ(static_cast<long>(gaps.size()), decisions) << teacher;
     for (double g : gaps) EXPECT_GE(g, 0.0);
   }
-  PacmanTrialConfig no_policy = Config("none", 1);
+  TrialConfig no_policy = Config("none", 1);
   no_policy.acting = nullptr;
   std::vector<double> gaps;
   no_policy.setup.gaps = &gaps;
-  EXPECT_THROW(RunPacmanTrial(no_policy, 1), Error);
+  EXPECT_THROW(RunTrial(no_policy, 1), Error);
 }
 
 }  // namespace

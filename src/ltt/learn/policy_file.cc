@@ -19,6 +19,17 @@ namespace {
   FailAt(source, line, what);
 }
 
+constexpr long kMaxSparseWeights = 10'000'000;
+
+// Domain and view names: lower-case letters, digits and '-', as the registry spells them.
+bool IsName(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  for (char ch : s)
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-' || ch == '_'))
+      return false;
+  return true;
+}
+
 double ParseNumber(const std::string& source, int line, const std::string& what,
                    const std::string& text) {
   return ParseFiniteNumber(source, line, what, text);
@@ -119,9 +130,16 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
     const auto space = t.find_first_of(" \t");
     const std::string key = t.substr(0, space);
     const std::string value = space == std::string::npos ? "" : Trim(t.substr(space));
-    if (key == "features") {
-      if (value != "depth" && value != "custom")
-        Fail(source, line, "features '" + value + "': expected depth or custom");
+    if (key == "domain") {
+      if (!IsName(value))
+        Fail(source, line, "domain '" + Shorten(value) + "': expected a domain name");
+      if (have_features) Fail(source, line, "the domain line comes before the features line");
+      p.domain = value;
+    } else if (key == "features") {
+      if (p.domain == "pacman" && value != "depth" && value != "custom")
+        Fail(source, line, "features '" + Shorten(value) + "': expected depth or custom");
+      if (!IsName(value))
+        Fail(source, line, "features '" + Shorten(value) + "': expected a feature view name");
       p.features = value;
       have_features = true;
     } else if (key == "algorithm") {
@@ -167,9 +185,11 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
       have_bias = true;
     } else if (key == "weights") {
       const double v = ParseNumber(source, line, "weights", value);
-      if (v < 0 || v > kMaxFeatures || v != std::floor(v))
+      // Pac-Man's views are dense and small; a tile coding or a table may have millions
+      const long most = p.domain == "pacman" ? kMaxFeatures : kMaxSparseWeights;
+      if (v < 0 || v > static_cast<double>(most) || v != std::floor(v))
         Fail(source, line,
-             "weights '" + value + "': expected a count in 0.." + std::to_string(kMaxFeatures));
+             "weights '" + value + "': expected a count in 0.." + std::to_string(most));
       weight_count = static_cast<long>(v);
       for (long k = 0; k < weight_count; ++k) {
         ++i;
@@ -185,7 +205,7 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
     } else {
       Fail(source, line,
            "unknown key '" + key +
-               "' (expected features, algorithm, alpha, epsilon, gamma, lambda, beta, rho, "
+               "' (expected domain, features, algorithm, alpha, epsilon, gamma, lambda, beta, rho, "
                "episodes, seed, command, eval_games, eval_mean, bias, weights or end)");
     }
   }
@@ -196,7 +216,9 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
   if (!ended) Fail(source, last, "no 'end' line (truncated file?)");
   if ((p.eval_games > 0) != have_eval_mean)
     Fail(source, last, "eval_games and eval_mean come together: one of them is missing");
-  const int needed = FeatureSetSize(p.features);
+  // other domains' sizes are checked against the domain when the policy is used
+  const int needed =
+      p.domain == "pacman" ? FeatureSetSize(p.features) : static_cast<int>(p.weights.size());
   if (static_cast<int>(p.weights.size()) != needed)
     Fail(source, last,
          std::to_string(p.weights.size()) + " weights for feature set '" + p.features +
@@ -218,7 +240,8 @@ std::string FormatPolicy(const Policy& p) {
   const auto number = ExactNumber;
   std::ostringstream out;
   out << "ltt-policy 1\n"
-      << "features " << p.features << "\n"
+      << (p.domain != "pacman" ? "domain " + p.domain + "\n" : "") << "features " << p.features
+      << "\n"
       << "algorithm " << p.algorithm << "\n"
       << "alpha " << number(p.params.alpha) << "\n"
       << "epsilon " << number(p.params.epsilon) << "\n"

@@ -3,7 +3,8 @@
 // read too. Format (one "key value" per line, '#' comments, weights last):
 //
 //   ltt-policy 1
-//   features custom            depth | custom
+//   domain mountain-car        optional, Pac-Man when absent (then written only for others)
+//   features custom            a view of the domain (Pac-Man: depth | custom)
 //   algorithm q                sarsa | q | r | unknown
 //   alpha 0.001  epsilon 0.05  gamma 0.999  lambda 0  beta 0.0001  rho 0   (one per line)
 //   episodes 1000              training episodes behind the weights
@@ -26,7 +27,8 @@
 namespace ltt {
 
 struct Policy {
-  std::string features;  // feature set name
+  std::string domain = "pacman";  // the registry's domain name (files without one: Pac-Man)
+  std::string features;           // the domain's feature view
   std::string algorithm = "unknown";
   LearnerParams params;
   double rho = 0.0;

@@ -2,4 +2,4 @@ find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
 ltt_library(ltt_run
   SOURCES experiment_config.cc plan.cc job_runner.cc runner.cc
-  DEPS ltt_pacman ltt_store tomlplusplus::tomlplusplus Threads::Threads)
+  DEPS ltt_registry ltt_pacman ltt_store tomlplusplus::tomlplusplus Threads::Threads)

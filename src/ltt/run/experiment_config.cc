@@ -11,11 +11,46 @@
 #include "ltt/core/error.h"
 #include "ltt/core/text_file.h"
 #include "ltt/core/toml_keys.h"
-#include "ltt/pacman/student_spec.h"
-#include "ltt/teach/teacher_spec.h"
+#include "ltt/registry/registry.h"
+#include "ltt/registry/student_spec.h"
+#include "ltt/registry/teacher_spec.h"
 
 namespace ltt {
 namespace {
+
+std::set<std::string> AsSet(const std::vector<std::string>& names) {
+  return {names.begin(), names.end()};
+}
+
+std::vector<std::string> ViewNames(const Domain& domain) {
+  std::vector<std::string> names;
+  for (const ViewInfo& v : domain.views()) names.push_back(v.name);
+  return names;
+}
+
+std::vector<std::string> LearnedTeacherNames() {
+  std::vector<std::string> names;
+  for (const TeacherEntry& t : TeacherEntries())
+    if (t.learned) names.push_back(t.name);
+  return names;
+}
+
+// An acting block's defaults are the paper's acting-policy settings on Pac-Man (see
+// docs/experiments.md); on another domain, its default view and, once the learner is
+// known, the domain's settings for that learner.
+void DomainDefaults(const Domain& domain, ActingBlock& a) {
+  if (domain.name() != "pacman") a.features = domain.default_view();
+}
+
+void DomainLearnerDefaults(const Domain& domain, ActingBlock& a) {
+  if (domain.name() == "pacman") return;
+  const LearnerParams p = domain.StudentParams(a.learner);
+  a.alpha = p.alpha;
+  a.epsilon = p.epsilon;
+  a.gamma = p.gamma;
+  a.lambda = p.lambda;
+  a.beta = p.beta;
+}
 
 // Reads one table's keys into a struct, checking names, types and ranges.
 class Reader {
@@ -230,6 +265,11 @@ std::string HexDigest(const std::string& text) {
   return buf;
 }
 
+std::shared_ptr<const Domain> ExperimentConfig::MakeDomain() const {
+  if (domain == "pacman") return ltt::MakeDomain("pacman:rules=" + rules);
+  return ltt::MakeDomain(domain);
+}
+
 const ActingBlock* ExperimentConfig::FindActing(const std::string& n) const {
   for (const auto& a : acting)
     if (a.name == n) return &a;
@@ -278,6 +318,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
 
   ExperimentConfig c;
   c.scale = scale;
+  std::shared_ptr<const Domain> domain;
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
     if (key != "experiment" && key != "protocol" && key != "acting" && key != "teacher" &&
@@ -295,7 +336,16 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Seed("seed", c.seed);
     r.Int("trials", c.trials, 1, 100000);
     r.String("rules", c.rules, {"paper", "human-study"});
+    r.String("domain", c.domain);
     r.NoOthers();
+    try {
+      domain = MakeDomain(c.domain);
+    } catch (const Error& e) {
+      r.Fail(exp->get("domain"), "domain", e.what());
+    }
+    if (domain->name() != "pacman" && exp->contains("rules"))
+      r.Fail(exp->get("rules"), "rules",
+             "game rules are Pac-Man's; domain '" + c.domain + "' has none");
   }
   if (const toml::table* p = root["protocol"].as_table()) {
     Reader r(path, *p, "protocol.");
@@ -325,13 +375,15 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
   };
   each("acting", [&](const toml::table& t, const std::string& prefix) {
     ActingBlock a;
+    DomainDefaults(*domain, a);
     Reader r(path, t, prefix);
     r.Required("name");
     r.Name("name", a.name);
     unique(r, t, "acting", a.name);
     r.String("file", a.file);
-    r.String("learner", a.learner, {"sarsa", "q", "r"});
-    r.String("features", a.features, {"depth", "custom"});
+    r.String("learner", a.learner, AsSet(LearnerNames()));
+    DomainLearnerDefaults(*domain, a);
+    r.String("features", a.features, AsSet(ViewNames(*domain)));
     r.Int("episodes", a.episodes, 1, 100000000);
     r.Int("count", a.count, 1, 100000);
     r.Int("eval_games", a.eval_games, 1, 1000000);
@@ -362,12 +414,13 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
   });
   each("teacher", [&](const toml::table& t, const std::string& prefix) {
     TeacherBlock b;
+    if (domain->name() != "pacman") b.student = "sarsa:" + domain->default_view();
     Reader r(path, t, prefix);
     r.Required("name");
     r.Required("acting");
     r.Name("name", b.name);
     unique(r, t, "teacher", b.name);
-    r.String("kind", b.kind, {"qteach-off", "qteach-on", "zimmer"});
+    r.String("kind", b.kind, AsSet(LearnedTeacherNames()));
     r.String("intention", b.intention, {"known", "unknown"});
     r.String("student", b.student);
     r.String("acting", b.acting);
@@ -385,19 +438,20 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.String("value_form", b.value_form, {"separate", "shared"});
     r.NoOthers();
     try {
-      StudentSpec::Parse(b.student);
+      StudentSpec::Parse(b.student, domain.get());
     } catch (const Error& e) {
       r.Fail(t.get("student"), "student", e.what());
     }
     if (!c.FindActing(b.acting))
       r.Fail(t.get("acting"), "acting", "'" + b.acting + "': no [[acting]] with that name");
-    if (b.kind != "qteach-off" && b.intention != "known")
+    if (FindTeacherEntry(b.kind, "kind").needs_intention && b.intention != "known")
       r.Fail(t.get("intention"), "intention",
              b.kind + " needs the student's intended action: use \"known\"");
     c.teachers.push_back(b);
   });
   each("arm", [&](const toml::table& t, const std::string& prefix) {
     ArmBlock a;
+    if (domain->name() != "pacman") a.student = "sarsa:" + domain->default_view();
     Reader r(path, t, prefix);
     r.Required("name");
     r.Name("name", a.name);
@@ -419,7 +473,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Bool("update_acting", a.update_acting);
     r.NoOthers();
     try {
-      StudentSpec::Parse(a.student);
+      StudentSpec::Parse(a.student, domain.get());
     } catch (const Error& e) {
       r.Fail(t.get("student"), "student", e.what());
     }
@@ -454,12 +508,17 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
             t.get("learned"), "learned",
             "'" + a.learned + "' is a " + tb->kind + " teacher, the arm's teacher is " + spec.name);
     }
-    if ((spec.name == "mistake" || spec.name == "predictive" || spec.name == "qteach-on" ||
-         spec.name == "zimmer") &&
-        a.intention != "known")
+    if (spec.needs_intention() && a.intention != "known")
       r.Fail(t.get("teacher"), "intention",
              "teacher '" + a.teacher +
                  "' needs the student's intended action: set intention = \"known\"");
+    const ActingBlock* acting_block = c.FindActing(a.acting);
+    const ViewInfo* acting_view = acting_block ? domain->FindView(acting_block->features) : nullptr;
+    if (acting_view && spec.entry->dense_acting && acting_view->sparse)
+      r.Fail(t.get("teacher"), "teacher",
+             "'" + a.teacher + "' reads the acting policy's feature values, and view '" +
+                 acting_view->name + "' of " + domain->name() +
+                 " is sparse: use a teacher that reads only Q-values");
     c.arms.push_back(a);
   });
   if (c.arms.empty() && c.acting.empty() && c.teachers.empty())

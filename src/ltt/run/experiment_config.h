@@ -6,11 +6,14 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace ltt {
+
+class Domain;
 
 struct ActingBlock {  // [[acting]]: an acting policy, trained or given
   std::string name;
@@ -61,7 +64,8 @@ struct ExperimentConfig {
   std::string scale;  // the scale applied, "" for none
   std::uint64_t seed = 1;
   int trials = 30;
-  std::string rules = "paper";
+  std::string rules = "paper";     // Pac-Man's rule set
+  std::string domain = "pacman";   // a domain spec, NAME[:key=value,...] (the registry's)
   int episodes = 1000, eval_every = 10, eval_games = 30;  // [protocol]
   std::vector<ActingBlock> acting;
   std::vector<TeacherBlock> teachers;
@@ -70,6 +74,8 @@ struct ExperimentConfig {
   std::string resolved_text;  // the fully resolved config, as TOML (stored with results)
   std::string hash;           // hex digest of resolved_text
 
+  // The domain, with Pac-Man's rules from `rules`.
+  std::shared_ptr<const Domain> MakeDomain() const;
   const ActingBlock* FindActing(const std::string& n) const;
   const TeacherBlock* FindTeacher(const std::string& n) const;
 };

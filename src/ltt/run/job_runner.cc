@@ -7,8 +7,7 @@
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
-#include "ltt/pacman/pacman_environment.h"
-#include "ltt/pacman/pacman_teaching.h"
+#include "ltt/registry/trial.h"
 
 namespace ltt {
 namespace {
@@ -25,18 +24,18 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
   const ActingBlock& a = c.acting[static_cast<std::size_t>(job.block)];
   JobOutput out;
   Policy policy;
-  auto game = std::make_shared<const Game>(Maze::A(), Rules::Named(c.rules));
+  const std::shared_ptr<const Domain> domain = c.MakeDomain();
   if (!a.file.empty()) {
     policy = ParsePolicy(a.file_text, a.file);
   } else {
     policy.features = a.features;
   }
-  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {policy.features});
+  policy.domain = domain->name();
+  std::unique_ptr<Environment> env_owner = domain->MakeEnvironment({policy.features});
+  Environment& env = *env_owner;
   std::unique_ptr<Learner> learner;
   if (!a.file.empty()) {
-    learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm, env.ViewSize(0),
-                          policy.params);
-    policy.ApplyTo(*learner);
+    learner = LearnerFromPolicy(*domain, policy);
   } else {
     LearnerParams p = LearnerParams::Defaults(a.learner);
     p.alpha = a.alpha;
@@ -44,7 +43,7 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
     p.gamma = a.gamma;
     p.lambda = a.lambda;
     p.beta = a.beta;
-    learner = MakeLearner(a.learner, env.ViewSize(0), p);
+    learner = MakeLearner(a.learner, env.ViewSize(0), p, domain->StudentValueForm(a.features));
     Student student(*learner, 0);
     const RunSeeds seeds{job.seed};
     Rng rng(seeds.Exploration());
@@ -59,6 +58,7 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
       out.record.episodes.push_back(
           {static_cast<int>(e) + 1, r.training[e].score, r.training[e].length, 0});
     policy = Policy::FromLearner(*learner, a.features);
+    policy.domain = domain->name();
     policy.episodes = a.episodes;
     policy.seed = job.seed;
     policy.command =
@@ -139,11 +139,11 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
   const TeacherBlock& t = c.teachers[static_cast<std::size_t>(job.block)];
   const std::string acting_name = ActingInput(c, t.acting, 0);
   const Policy acting = ParsePolicy(Artifact(artifacts, acting_name), acting_name);
-  PacmanTeacherTraining training;
-  training.student = StudentSpec::Parse(t.student);
+  TeacherTrainingConfig training;
+  training.domain = c.MakeDomain();
+  training.student = StudentSpec::Parse(t.student, training.domain.get());
   training.kind = t.kind;
   training.acting = &acting;
-  training.rules = Rules::Named(c.rules);
   training.setup.sessions = t.sessions;
   training.setup.horizon = t.horizon;
   training.setup.zimmer_span = t.span;
@@ -157,7 +157,7 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
   training.options.acting_state = t.acting_state;
   training.options.budget_feature = t.budget_feature;
   training.options.shared_value = t.value_form == "shared";
-  TeacherFile file = TrainPacmanTeacher(training, job.seed);
+  TeacherFile file = TrainLearnedTeacher(training, job.seed);
   file.command = "experiment " + c.name + ", [[teacher]] " + t.name;
   JobOutput out;
   out.record.summary = {{"kind", "teacher"},
@@ -175,10 +175,10 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
 JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
                    const std::map<std::string, std::string>& artifacts) {
   const ArmBlock& arm = c.arms[static_cast<std::size_t>(job.block)];
-  PacmanTrialConfig tc;
-  tc.student = StudentSpec::Parse(arm.student);
+  TrialConfig tc;
+  tc.domain = c.MakeDomain();
+  tc.student = StudentSpec::Parse(arm.student, tc.domain.get());
   tc.teacher = arm.teacher;
-  tc.rules = Rules::Named(c.rules);
   tc.setup.budget = arm.budget;
   tc.setup.intention_known = arm.intention == "known";
   tc.setup.protocol.episodes = c.episodes;
@@ -200,7 +200,7 @@ JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
     learned = ParseTeacherFile(Artifact(artifacts, name), name);
     tc.learned = &learned;
   }
-  const TeachingTrialResult r = RunPacmanTrial(tc, job.seed);
+  const TeachingTrialResult r = RunTrial(tc, job.seed);
   JobOutput out;
   TrialRecord& rec = out.record;
   int advice = 0;

@@ -1,4 +1,5 @@
 ltt_library(ltt_teach
-  SOURCES acting_policy.cc advised_student.cc learned_teacher.cc predictive_advising.cc
-          teacher_file.cc teacher_spec.cc teaching_run.cc
+  SOURCES acting_policy.cc advised_student.cc learned_teacher.cc learned_teacher_entries.cc
+          predictive_advising.cc early_advising.cc every_n_steps.cc importance_advising.cc
+          teacher_file.cc teaching_run.cc
   DEPS ltt_learn)

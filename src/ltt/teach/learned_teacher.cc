@@ -32,7 +32,7 @@ void LearnedTeacherConfig::Validate() const {
   if (!(gap_scale >= 0.0) || !std::isfinite(gap_scale))
     throw Error("teacher gap scale " + std::to_string(gap_scale) +
                 ": expected 0 (no gap feature) or a positive number");
-  if (acting_features < 1 || num_weights() > kMaxFeatures)
+  if (acting_state && (acting_features < 1 || num_weights() > kMaxFeatures))
     throw Error("acting features " + std::to_string(acting_features) + ": expected 1.." +
                 std::to_string(kMaxFeatures / 2 - 5));
   if ((kind == TeacherKind::kQTeachOn || kind == TeacherKind::kZimmer) && !intention_known)
@@ -126,18 +126,22 @@ bool LearnedTeacher::ShouldAdvise(const AdviceContext& c, Rng& rng) {
 
 void LearnedTeacher::AfterStudentStep(double reward, bool /*episode_end*/) {
   if (config_.kind == TeacherKind::kZimmer && started_ && !ended_)
-    pending_reward_ += reward / 100.0;
+    pending_reward_ += domain_ ? domain_->ZimmerStepReward(reward) : reward / 100.0;
 }
 
 void LearnedTeacher::EndStudentEpisode(double score) {
   if (config_.kind != TeacherKind::kZimmer || ended_) return;
-  if (started_ && recent_count_ > 0) {
+  if (started_) {
     // summed oldest first, as the scores came
     double mean = 0.0;
     for (int i = recent_count_; i > 0; --i)
       mean += recent_scores_[static_cast<std::size_t>((recent_next_ - i + kRecent) % kRecent)];
-    mean /= static_cast<double>(recent_count_);
-    pending_reward_ += std::max(0.0, (score - mean) / 100.0);
+    if (recent_count_ > 0) mean /= static_cast<double>(recent_count_);
+    const double* recent = recent_count_ > 0 ? &mean : nullptr;
+    if (domain_)
+      pending_reward_ += domain_->ZimmerEpisodeReward(score, recent);
+    else if (recent)
+      pending_reward_ += std::max(0.0, (score - mean) / 100.0);
   }
   recent_scores_[static_cast<std::size_t>(recent_next_)] = score;
   recent_next_ = (recent_next_ + 1) % kRecent;

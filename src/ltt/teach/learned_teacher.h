@@ -7,9 +7,11 @@
 //        (f4 intended != greedy, known-intention variants only), phi_Sigma(s, a*)]
 // Q_T is linear with one weight block (x, 1) per teaching action.
 // Rewards: Q-Teaching r_T = Q_Sigma(s, a*) - Q_Sigma(s, a^) on advice, 0 otherwise, with
-// a^ = argmin Q_Sigma (off-student) or the announced intention (on-student). Zimmer (our own
-// stand-in for a Mountain-Car reward): the student's step reward / 100, plus at
-// each episode end max(0, (G_e - mean of the previous 10 episodes' scores) / 100).
+// a^ = argmin Q_Sigma (off-student) or the announced intention (on-student). Zimmer: the
+// domain's measure of the student's progress (Domain::ZimmerStepReward and
+// ZimmerEpisodeReward; on Pac-Man, our stand-in: the step reward / 100, plus at each episode
+// end max(0, (G_e - mean of the previous 10 episodes' scores) / 100); on Mountain Car,
+// Zimmer's own: -1 a step and a bonus at the goal).
 // A session is one student's training; the teacher's episode ends when the budget runs
 // out or at the horizon. Learner: alpha 0.002, lambda 0.9, gamma 0.999 (the paper gives
 // alpha and lambda; gamma is our choice). docs/decisions.md explains each choice.
@@ -18,6 +20,7 @@
 #include <array>
 #include <string>
 
+#include "ltt/learn/domain.h"
 #include "ltt/learn/q_lambda.h"
 #include "ltt/teach/teacher.h"
 
@@ -78,6 +81,9 @@ class LearnedTeacher final : public Teacher {
   // Zimmer's reward is the student's progress, so it sees the episodes after the budget too
   bool observes_whole_run() const override { return config_.kind == TeacherKind::kZimmer; }
   const LearnedTeacherConfig& config() const { return config_; }
+  // The domain whose measure of the student's progress is Zimmer's reward (not owned; the
+  // Pac-Man measure when none is set).
+  void set_domain(const Domain* domain) { domain_ = domain; }
 
   // Training: epsilon-greedy teaching actions and learning; otherwise greedy and frozen.
   void SetTraining(bool training, double epsilon);
@@ -105,6 +111,7 @@ class LearnedTeacher final : public Teacher {
   double pending_reward_ = 0.0;
   // Zimmer: the session's last kRecent episode scores, a ring (no allocation per episode)
   static constexpr int kRecent = 10;
+  const Domain* domain_ = nullptr;
   std::array<double, kRecent> recent_scores_{};
   int recent_count_ = 0, recent_next_ = 0;  // scores held; slot the next one goes to
   Observation teaching_obs_;

@@ -124,3 +124,23 @@ bool PredictiveAdvising::ShouldAdvise(const AdviceContext& c, Rng& /*rng*/) {
 }
 
 }  // namespace ltt
+
+#include "ltt/teach/teacher_entry.h"
+
+namespace ltt {
+
+TeacherEntry PredictiveAdvisingEntry() {
+  TeacherEntry e;
+  e.name = "predictive";
+  e.summary = "Predictive Advising: advise important states where a predicted move is wrong";
+  e.params = {ParamSpec::Number("t", 200, 0, 1e12, "the importance threshold on the gap"),
+              ParamSpec::Number("c", 1000, 1e-9, 1e12, "the ranking model's regularisation C")};
+  e.needs_intention = true;
+  e.dense_acting = true;
+  e.make = [](const ParamValues& p, const TeacherFile*) {
+    return std::make_unique<PredictiveAdvising>(p.Number("t"), p.Number("c"));
+  };
+  return e;
+}
+
+}  // namespace ltt

@@ -84,9 +84,15 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       f.config.budget = WholeNumber(source, line, key, v, 1);
     } else if (key == "horizon") {
       f.config.horizon = WholeNumber(source, line, key, v, 1);
+    } else if (key == "domain") {
+      if (v.empty() || v.size() > 64 || v.find_first_of(" \t") != std::string::npos)
+        Fail(source, line, "domain '" + Shorten(v) + "': expected a domain name");
+      f.domain = v;
     } else if (key == "acting-features") {
-      if (v != "custom" && v != "depth")
-        Fail(source, line, "acting-features '" + v + "': expected custom or depth");
+      if (f.domain == "pacman" && v != "custom" && v != "depth")
+        Fail(source, line, "acting-features '" + Shorten(v) + "': expected custom or depth");
+      if (v.empty() || v.size() > 64)
+        Fail(source, line, "acting-features '" + Shorten(v) + "': expected a feature view name");
       f.acting_features = v;
     } else if (key == "acting-size") {
       f.config.acting_features = WholeNumber(source, line, key, v, 1);
@@ -171,8 +177,9 @@ TeacherFile ReadTeacherFile(const std::string& path) {
 std::string FormatTeacherFile(const TeacherFile& f) {
   const auto num = ExactNumber;
   std::ostringstream out;
-  out << "ltt-teacher 1\n"
-      << "kind " << TeacherKindName(f.config.kind) << "\n"
+  out << "ltt-teacher 1\n";
+  if (f.domain != "pacman") out << "domain " << f.domain << "\n";
+  out << "kind " << TeacherKindName(f.config.kind) << "\n"
       << "intention " << (f.config.intention_known ? "known" : "unknown") << "\n"
       << "budget " << f.config.budget << "\n"
       << "horizon " << f.config.horizon << "\n"

@@ -1,6 +1,7 @@
 // Trained-teacher files, versioned like learner policies, so learned teachers are saved,
 // shipped and reused. Format (one "key value" per line, '#' comments, weights last):
 //   ltt-teacher 1
+//   domain mountain-car        optional, Pac-Man when absent (then written only for others)
 //   kind qteach-off            qteach-off | qteach-on | zimmer
 //   intention unknown          known | unknown (adds f4)
 //   budget 1000  horizon 500  acting-features custom  acting-size 7
@@ -22,6 +23,7 @@ namespace ltt {
 
 struct TeacherFile {
   LearnedTeacherConfig config;
+  std::string domain = "pacman";  // files without a domain line are Pac-Man's
   std::string acting_features = "custom";
   int sessions = 0;
   std::uint64_t seed = 0;

@@ -1,5 +1,6 @@
-#include "ltt/pacman/student_spec.h"
+#include "ltt/registry/student_spec.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -7,26 +8,36 @@
 #include <vector>
 
 #include "ltt/core/error.h"
+#include "ltt/pacman/pacman_domain.h"
+#include "ltt/registry/registry.h"
 
 namespace ltt {
 
-StudentSpec StudentSpec::Parse(const std::string& text) {
+StudentSpec StudentSpec::Parse(const std::string& text, const Domain* domain) {
+  static const PacmanDomain pacman;
+  if (!domain) domain = &pacman;
   std::vector<std::string> parts;
   std::istringstream in(text);
   for (std::string p; std::getline(in, p, ':');) parts.push_back(p);
   auto fail = [&](const std::string& what) -> void {
     throw Error("student '" + text + "': " + what);
   };
-  if (parts.size() < 2) fail("expected ALGORITHM:FEATURES, e.g. sarsa:depth or sarsa:custom");
+  if (parts.size() < 2) fail("expected ALGORITHM:FEATURES, e.g. sarsa:" + domain->default_view());
   StudentSpec s;
   s.text = text;
   s.algorithm = parts[0];
-  if (s.algorithm != "sarsa" && s.algorithm != "q" && s.algorithm != "r")
-    fail("algorithm '" + s.algorithm + "': expected sarsa, q or r");
+  const std::vector<std::string> algorithms = LearnerNames();
+  if (std::find(algorithms.begin(), algorithms.end(), s.algorithm) == algorithms.end())
+    fail("algorithm '" + Shorten(s.algorithm) + "': expected " + NameList(algorithms));
   s.features = parts[1];
-  if (s.features != "depth" && s.features != "custom")
-    fail("features '" + s.features + "': expected depth or custom");
-  s.params = LearnerParams::Defaults(s.algorithm);
+  if (!domain->FindView(s.features)) {
+    std::vector<std::string> views;
+    for (const ViewInfo& v : domain->views()) views.push_back(v.name);
+    fail("features '" + Shorten(s.features) + "': expected " + NameList(views) + " (the views of " +
+         domain->name() + ")");
+  }
+  s.params = domain->StudentParams(s.algorithm);
+  s.form = domain->StudentValueForm(s.features);
   for (std::size_t i = 2; i < parts.size(); ++i) {
     std::istringstream kvs(parts[i]);
     for (std::string kv; std::getline(kvs, kv, ',');) {

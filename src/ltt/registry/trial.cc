@@ -1,0 +1,132 @@
+#include "ltt/registry/trial.h"
+
+#include "ltt/core/error.h"
+#include "ltt/learn/make_learner.h"
+#include "ltt/pacman/pacman_domain.h"
+#include "ltt/registry/registry.h"
+#include "ltt/registry/teacher_spec.h"
+
+namespace ltt {
+namespace {
+
+std::shared_ptr<const Domain> OrPacman(const std::shared_ptr<const Domain>& d) {
+  return d ? d : std::make_shared<PacmanDomain>();
+}
+
+std::vector<std::string> Views(const std::string& student, const Policy* acting) {
+  std::vector<std::string> views{student};
+  if (acting && acting->features != student) views.push_back(acting->features);
+  return views;
+}
+
+const ViewInfo& ActingView(const Domain& domain, const Policy& policy) {
+  const ViewInfo* v = domain.FindView(policy.features);
+  if (!v)
+    throw Error("acting policy: its feature view '" + policy.features + "' is not one of " +
+                domain.name() + "'s");
+  if (static_cast<int>(policy.weights.size()) != v->features)
+    throw Error("acting policy: " + std::to_string(policy.weights.size()) + " weights, view " +
+                v->name + " of " + domain.name() + " has " + std::to_string(v->features));
+  return *v;
+}
+
+ActingPolicy MakeActing(const Domain& domain, const Policy& policy, const Environment& env) {
+  ActingView(domain, policy);
+  LinearQ q(static_cast<int>(policy.weights.size()), domain.StudentValueForm(policy.features));
+  q.SetWeights(policy.bias, policy.weights);
+  return ActingPolicy(std::move(q), env.ViewIndex(policy.features), policy.params.gamma);
+}
+
+void CheckView(const Domain& domain, const StudentSpec& student) {
+  if (!domain.FindView(student.features))
+    throw Error("student '" + student.text + "': " + domain.name() + " has no view '" +
+                student.features + "'");
+}
+
+}  // namespace
+
+std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& policy) {
+  const ViewInfo& view = ActingView(domain, policy);
+  auto learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm, view.features,
+                             policy.params, domain.StudentValueForm(view.name));
+  policy.ApplyTo(*learner);
+  return learner;
+}
+
+TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const ProgressFn& progress) {
+  const std::shared_ptr<const Domain> domain = OrPacman(c.domain);
+  CheckView(*domain, c.student);
+  const TeacherSpec spec = ParseTeacherSpec(c.teacher);
+  const bool advising = spec.name != "none";
+  if (advising && !c.acting) throw Error("teacher '" + c.teacher + "' needs an acting policy");
+  if (c.setup.budget < 0)
+    throw Error("budget " + std::to_string(c.setup.budget) + ": expected >= 0");
+  if (spec.needs_intention() && !c.setup.intention_known)
+    throw Error("teacher '" + c.teacher +
+                "' needs the student's intended action: set intention = known");
+  // recording the gaps needs the acting policy even when no advice is given
+  const bool gaps = c.setup.gaps != nullptr;
+  if (gaps && !c.acting) throw Error("recording the gaps needs an acting policy");
+  const Policy* acting_policy = advising || gaps ? c.acting : nullptr;
+  if (acting_policy && spec.entry->dense_acting && ActingView(*domain, *acting_policy).sparse)
+    throw Error("teacher '" + c.teacher + "' reads the acting policy's feature values, and " +
+                domain->name() + "'s view '" + acting_policy->features +
+                "' is sparse: use a teacher that reads only Q-values");
+  std::unique_ptr<Environment> env =
+      domain->MakeEnvironment(Views(c.student.features, acting_policy));
+  auto learner =
+      MakeLearner(c.student.algorithm, env->ViewSize(0), c.student.params, c.student.form);
+  const RunSeeds seeds{seed};
+  if (!acting_policy)
+    return RunTeachingTrial(*env, *learner, 0, nullptr, nullptr, c.setup, seeds, progress);
+  ActingPolicy acting = MakeActing(*domain, *acting_policy, *env);
+  acting.set_learning(c.update_acting);
+  if (!advising)
+    return RunTeachingTrial(*env, *learner, 0, &acting, nullptr, c.setup, seeds, progress);
+  std::unique_ptr<Teacher> teacher = MakeTeacher(spec, c.learned);
+  if (auto* learned = dynamic_cast<LearnedTeacher*>(teacher.get())) {
+    if (learned->config().acting_state &&
+        learned->config().acting_features != env->ViewSize(acting.view()))
+      throw Error("teacher '" + c.teacher + "' was trained with " +
+                  std::to_string(learned->config().acting_features) +
+                  " acting features, the acting policy has " +
+                  std::to_string(env->ViewSize(acting.view())));
+    learned->set_domain(domain.get());
+  }
+  return RunTeachingTrial(*env, *learner, 0, &acting, teacher.get(), c.setup, seeds, progress);
+}
+
+TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t seed,
+                                const ProgressFn& progress) {
+  if (!c.acting) throw Error("training a teacher needs an acting policy");
+  const std::shared_ptr<const Domain> domain = OrPacman(c.domain);
+  CheckView(*domain, c.student);
+  const ViewInfo& acting_view = ActingView(*domain, *c.acting);
+  std::unique_ptr<Environment> env = domain->MakeEnvironment(Views(c.student.features, c.acting));
+  ActingPolicy acting = MakeActing(*domain, *c.acting, *env);
+  LearnedTeacherConfig tc = c.options;
+  tc.kind = ParseTeacherKind(c.kind);
+  tc.intention_known = c.setup.intention_known;
+  tc.budget = c.setup.budget;
+  tc.horizon = tc.kind == TeacherKind::kZimmer ? c.setup.zimmer_span : c.setup.horizon;
+  tc.acting_features = env->ViewSize(acting.view());
+  // a sparse view's thousands of binary features do not fit a teaching state: the teacher
+  // then sees the run (budget, episode, advice) and, when asked, the gap
+  if (acting_view.sparse) tc.acting_state = false;
+  LearnedTeacher teacher(tc);
+  teacher.set_domain(domain.get());
+  const StudentSpec student = c.student;
+  const int size = env->ViewSize(0);
+  const TeacherTrainingResult r = TrainTeacher(
+      *env, [&] { return MakeLearner(student.algorithm, size, student.params, student.form); }, 0,
+      acting, teacher, c.setup, seed, progress);
+  TeacherFile file = TeacherFile::FromTeacher(teacher, c.acting->features);
+  file.domain = domain->name();
+  file.sessions = c.setup.sessions;
+  file.seed = seed;
+  file.mean_session_episodes = r.mean_session_episodes;
+  file.mean_budget_finish = r.mean_budget_finish;
+  return file;
+}
+
+}  // namespace ltt

@@ -1,0 +1,52 @@
+// Teaching on any registered domain: builds the environment (student and acting feature
+// views), the student, the acting policy and the teacher from names and files, and runs one
+// trial or trains a learned teacher. What `ltt teach`, `ltt train-teacher` and the runner
+// call.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "ltt/learn/domain.h"
+#include "ltt/learn/policy_file.h"
+#include "ltt/registry/student_spec.h"
+#include "ltt/teach/teacher_file.h"
+#include "ltt/teach/teaching_run.h"
+
+namespace ltt {
+
+struct TrialConfig {
+  std::shared_ptr<const Domain> domain;  // null: Pac-Man with the paper's rules
+  StudentSpec student;
+  std::string teacher = "none";          // teacher spec (teacher_spec.h)
+  const Policy* acting = nullptr;        // required unless the teacher is "none"
+  const TeacherFile* learned = nullptr;  // for learned teachers (else their policy=FILE)
+  TeachingSetup setup;
+  bool update_acting = false;  // learn Q_Sigma while teaching (off: it stays frozen)
+};
+
+TeachingTrialResult RunTrial(const TrialConfig& config, std::uint64_t seed,
+                             const ProgressFn& progress = {});
+
+struct TeacherTrainingConfig {
+  std::shared_ptr<const Domain> domain;  // null: Pac-Man with the paper's rules
+  StudentSpec student;
+  std::string kind = "qteach-off";  // qteach-off | qteach-on | zimmer
+  const Policy* acting = nullptr;
+  TeacherTrainingSetup setup;
+  // the teacher's learner parameters and teaching-state options; its kind, intention,
+  // budget, horizon and acting size come from the fields above (on a domain whose acting
+  // view is sparse, the acting features stay out of the teaching state)
+  LearnedTeacherConfig options;
+};
+
+// Trains a learned teacher; the file records its settings (seed, sessions, session time).
+TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& config, std::uint64_t seed,
+                                const ProgressFn& progress = {});
+
+// A learner for a policy file: its algorithm, its parameters, the domain's value form, its
+// weights. Throws when the policy's view is not the domain's or its size differs.
+std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& policy);
+
+}  // namespace ltt
