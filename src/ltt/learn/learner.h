@@ -10,6 +10,7 @@
 // Q-values are cached at evaluation and never recomputed after a weight change.
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -55,6 +56,10 @@ class Learner {
     executed_ = index;
   }
   double cached_q(int index) const { return q_values_[static_cast<std::size_t>(index)]; }
+  // The cached Q-values of the current state's legal actions, in observation order.
+  std::span<const double> cached_qs() const {
+    return {q_values_.data(), static_cast<std::size_t>(current_.num_actions())};
+  }
   const Observation& current() const { return current_; }
   bool test_mode() const { return test_; }
 

@@ -58,7 +58,7 @@ int AdvisedStudent::Act(Environment& env, Rng& rng) {
     std::optional<int> intended;
     if (intention_known_) intended = student_.chosen();
     const AdviceContext context{acting_obs_,     values,   intended, budget_.remaining(),
-                                budget_.total(), episode_, step_};
+                                budget_.total(), episode_, step_,    student_.cached_qs()};
     consulted_step_ = consulted_episode_ = true;
     if (teacher_.ShouldAdvise(context, rng)) {
       LTT_CHECK_EQ(acting_obs_.action(values.best), student_.current().action(values.best));

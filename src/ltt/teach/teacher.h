@@ -14,6 +14,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include "ltt/core/rng.h"
@@ -30,6 +31,9 @@ struct AdviceContext {
   int budget_total = 0;
   int student_episode = 0;  // 0-based training episode of the student
   int episode_step = 0;     // decisions already taken in this episode
+  // The student's own Q-values of the legal actions (its view, in the same action order),
+  // for student-initiated advising: a student asks when they say it is unsure.
+  std::span<const double> student_q = {};
 };
 
 class Teacher {
