@@ -1,0 +1,4 @@
+ltt_library(ltt_gridworld
+  SOURCES gridworld.cc gridworld_environment.cc gridworld_student.cc value_iteration.cc
+          advice_map_teacher.cc advice_map_study.cc advice_map_output.cc
+  DEPS ltt_core ltt_learn ltt_teach fmt::fmt)
