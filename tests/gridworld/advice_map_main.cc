@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,6 +17,8 @@
 #include "ltt/core/error.h"
 #include "ltt/core/summary.h"
 #include "ltt/gridworld/advice_map_output.h"
+#include "ltt/gridworld/gridworld_student.h"
+#include "ltt/gridworld/value_iteration.h"
 
 namespace {
 
@@ -25,17 +29,78 @@ void WriteFile(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw ltt::Error("cannot write " + path.string());
 }
 
+// The score of the teacher's own policy, Q* followed greedily: the best a student can reach.
+ltt::Summary OptimalScore(const ltt::AdviceMapSetup& setup, int games) {
+  ltt::GridworldEnvironment env(setup.slip);
+  const ltt::ActingPolicy acting =
+      ltt::MakeGridworldActingPolicy(setup.slip, ltt::GridworldStudentParams().gamma);
+  ltt::Observation obs;
+  std::vector<double> scores;
+  for (int g = 0; g < games; ++g) {
+    env.Reset(ltt::DeriveSeed(setup.seed, static_cast<std::uint64_t>(g), 41));
+    while (!env.terminal()) {
+      env.Observe(acting.view(), obs);
+      env.Step(obs.action(acting.Evaluate(obs).best));
+    }
+    scores.push_back(env.episode_return());
+  }
+  return ltt::Summarize(scores);
+}
+
+// Q*'s gap max_a Q - min_a Q in every cell: what Importance Advising and Mistake Correcting
+// compare with their threshold.
+std::string GapMap(const ltt::AdviceMapSetup& setup) {
+  using L = ltt::GridworldLayout;
+  const ltt::GridworldOptimum opt =
+      ltt::SolveGridworld(setup.slip, ltt::GridworldStudentParams().gamma);
+  std::string out = "Q* gap (max - min over the four moves) per cell:\n     ";
+  for (int col = 0; col < L::kCols; ++col) out += fmt::format("{:>6}", col);
+  out += '\n';
+  for (int row = 0; row < L::kRows; ++row) {
+    out += fmt::format("{:>5}", row);
+    for (int col = 0; col < L::kCols; ++col) {
+      const ltt::GridCell c{row, col};
+      const ltt::CellKind kind = ltt::KindOf(c);
+      if (kind == ltt::CellKind::kWall || ltt::IsTerminalCell(c)) {
+        out += fmt::format("{:>6}", kind == ltt::CellKind::kWall   ? "#"
+                                    : kind == ltt::CellKind::kGoal ? "G"
+                                                                   : "X");
+        continue;
+      }
+      const auto b = opt.q.begin() + ltt::GridworldEnvironment::TableIndex(c, 0);
+      out += fmt::format("{:>6.1f}", *std::max_element(b, b + 4) - *std::min_element(b, b + 4));
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+// Each trial uses the same seeds under every teacher, so trial scores pair up: the mean
+// difference to the first teacher and its 95% interval (normal approximation).
+std::string PairedDifference(const ltt::AdviceMapResult& r, const ltt::AdviceMapResult& base) {
+  if (&r == &base || r.trial_scores.size() < 2) return "";
+  std::vector<double> d;
+  for (std::size_t t = 0; t < r.trial_scores.size(); ++t)
+    d.push_back(r.trial_scores[t] - base.trial_scores[t]);
+  const ltt::Summary s = ltt::Summarize(d);
+  const double half = 1.96 * s.sd / std::sqrt(static_cast<double>(d.size()));
+  return fmt::format("{:+.2f} ± {:.2f}", s.mean, half);
+}
+
 std::string SummaryTable(const std::vector<ltt::AdviceMapResult>& results,
                          const ltt::AdviceMapSetup& setup) {
   using L = ltt::GridworldLayout;
+  constexpr int kOptimalGames = 10000;
+  const ltt::Summary optimal = OptimalScore(setup, kOptimalGames);
   std::string out = fmt::format(
       "{} trials per teacher, budget {}, {} training episodes, greedy evaluation of {} games "
       "every {} episodes, slip {}; score = mean of a trial's evaluation points after "
-      "training began (best possible about 75: 83 without slip)\n\n",
+      "training began. Q* followed greedily scores {:.2f} (sd {:.2f}, {} games).\n\n",
       setup.trials, setup.budget, setup.protocol.episodes, setup.protocol.eval_games,
-      setup.protocol.eval_every, setup.slip);
-  out += fmt::format("{:<18} {:>8} {:>8} {:>7} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "teacher",
-                     "advice/t", "score", "sd", "first", "train", "start", "dmg<=1", "goal<=1");
+      setup.protocol.eval_every, setup.slip, optimal.mean, optimal.sd, kOptimalGames);
+  out += fmt::format("{:<18} {:>8} {:>8} {:>7} {:>16} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "teacher",
+                     "advice/t", "score", "sd", "vs " + results.front().teacher, "first", "train",
+                     "start", "dmg<=1", "goal<=1");
   for (const ltt::AdviceMapResult& r : results) {
     const ltt::Summary s = ltt::Summarize(r.trial_scores);
     const ltt::Summary train = ltt::Summarize(r.trial_training_scores);
@@ -45,13 +110,17 @@ std::string SummaryTable(const std::vector<ltt::AdviceMapResult>& results,
         r.advice_used == 0 ? 0.0
                            : static_cast<double>(at_start) / static_cast<double>(r.advice_used);
     out += fmt::format(
-        "{:<18} {:>8.1f} {:>8.2f} {:>7.2f} {:>8.2f} {:>8.2f} {:>7.0f}% {:>8.0f}% {:>8.0f}%\n",
-        r.teacher, static_cast<double>(r.advice_used) / r.trials, s.mean, s.sd, first, train.mean,
-        100.0 * start_share, 100.0 * ltt::ShareNear(r.counts, L::kDamage, 1),
+        "{:<18} {:>8.1f} {:>8.2f} {:>7.2f} {:>16} {:>8.2f} {:>8.2f} {:>7.0f}% {:>8.0f}% "
+        "{:>8.0f}%\n",
+        r.teacher, static_cast<double>(r.advice_used) / r.trials, s.mean, s.sd,
+        PairedDifference(r, results.front()), first, train.mean, 100.0 * start_share,
+        100.0 * ltt::ShareNear(r.counts, L::kDamage, 1),
         100.0 * ltt::ShareNear(r.counts, L::kGoal, 1));
   }
   out +=
-      "\nadvice/t: advice used per trial; sd: of the trial scores; first: mean greedy score "
+      "\nadvice/t: advice used per trial; sd: of the trial scores; vs: the paired mean "
+      "difference of the trial scores to the first teacher, with its 95% interval; first: mean "
+      "greedy score "
       "after the first evaluation block; train: mean training-episode score; start, dmg<=1, "
       "goal<=1: share of the advice at the start, within one step of the damaging cell, "
       "within one step of the goal\n";
@@ -68,11 +137,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> teachers = {"none", "early", "importance:t=20", "mistake:t=20"};
   app.add_option("--out", out_dir, "output folder (created)")->required();
   app.add_option("--trials", setup.trials, "teaching trials per teacher")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100000000));
   app.add_option("--episodes", setup.protocol.episodes, "training episodes per trial")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100000000));
   app.add_option("--budget", setup.budget, "advice budget per trial")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 100000000));
   app.add_option("--eval-every", setup.protocol.eval_every, "episodes between evaluations");
   app.add_option("--eval-games", setup.protocol.eval_games, "greedy games per evaluation");
   app.add_option("--seed", setup.seed, "root seed of the trials");
@@ -86,7 +155,7 @@ int main(int argc, char** argv) {
       results.push_back(ltt::RunAdviceMap(spec, setup));
       maps += ltt::AdviceMapText(results.back()) + "\n";
     }
-    const std::string text = maps + SummaryTable(results, setup);
+    const std::string text = maps + GapMap(setup) + "\n" + SummaryTable(results, setup);
     std::filesystem::create_directories(out_dir);
     const std::filesystem::path dir(out_dir);
     WriteFile(dir / "advice_map.csv", ltt::AdviceMapCsv(results));
