@@ -3,10 +3,12 @@
 
 Usage: scripts/plot_gridworld.py ADVICE_CSV --out MAP.png [--curves CURVES_CSV --curves-out CURVES.png]
 
-ADVICE_CSV has the columns teacher,row,col,kind,count (kind: open, wall, start, goal, damage).
-One panel per teacher, in the file's order: the count of advice given in each cell as colour
-(and as a number where it is not zero), walls in grey, the start, goal and damaging cell
-marked S, G and X; the panel's title is the teacher spec and its total. With --curves, the
+ADVICE_CSV has the columns teacher,row,col,kind,count[,visits] (kind: open, wall, start, goal,
+damage). One panel per teacher, in the file's order: the count of advice given in each cell as
+colour (and as a number where it is not zero), walls in grey, the start, goal and damaging
+cell marked S, G and X; the panel's title is the teacher spec and its total. When the file
+has visits (the student's training decisions per cell), a second row of panels shows them on
+a logarithmic colour scale. With --curves, the
 mean learning curves (teacher,trials,episodes,mean_score,sd_over_trials) are drawn too, with
 a 95% band for the mean over the trials.
 """
@@ -19,9 +21,11 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
 import numpy as np  # noqa: E402
 
 MAP_COLUMNS = ["teacher", "row", "col", "kind", "count"]
+MAP_COLUMNS_WITH_VISITS = MAP_COLUMNS + ["visits"]
 CURVE_COLUMNS = ["teacher", "trials", "episodes", "mean_score", "sd_over_trials"]
 KINDS = {"open", "wall", "start", "goal", "damage"}
 MARKS = {"start": "S", "goal": "G", "damage": "X"}
@@ -32,12 +36,14 @@ def fail(message):
     sys.exit(2)
 
 
-def read_rows(path, columns):
+def read_rows(path, *layouts):
+    """The rows of a CSV whose header is one of `layouts`."""
     try:
         with open(path, newline="") as f:
             reader = csv.DictReader(f)
-            if reader.fieldnames != columns:
-                fail(f"{path}: expected the columns {','.join(columns)}, found "
+            if reader.fieldnames not in layouts:
+                expected = " or ".join(",".join(c) for c in layouts)
+                fail(f"{path}: expected the columns {expected}, found "
                      f"{','.join(reader.fieldnames or [])}")
             return list(reader)
     except OSError as e:
@@ -52,20 +58,21 @@ def number(path, line, row, key, kind):
 
 
 def read_maps(path):
-    """{teacher: (counts array, kinds array)} in the file's order."""
-    rows = read_rows(path, MAP_COLUMNS)
+    """{teacher: (counts, kinds, visits or None)} in the file's order."""
+    rows = read_rows(path, MAP_COLUMNS, MAP_COLUMNS_WITH_VISITS)
     if not rows:
         fail(f"{path}: no cells")
     cells = {}
     for line, r in enumerate(rows, start=2):
         row, col = number(path, line, r, "row", int), number(path, line, r, "col", int)
         count = number(path, line, r, "count", int)
+        visits = number(path, line, r, "visits", int) if "visits" in r else None
         if r["kind"] not in KINDS:
             fail(f"{path}, line {line}: kind = {r['kind']!r}, expected one of "
                  f"{', '.join(sorted(KINDS))}")
-        if row < 0 or col < 0 or count < 0:
-            fail(f"{path}, line {line}: row, col and count must not be negative")
-        cells.setdefault(r["teacher"], []).append((row, col, r["kind"], count))
+        if row < 0 or col < 0 or count < 0 or (visits is not None and visits < 0):
+            fail(f"{path}, line {line}: row, col, count and visits must not be negative")
+        cells.setdefault(r["teacher"], []).append((row, col, r["kind"], count, visits))
     maps = {}
     for teacher, entries in cells.items():
         rows_n = 1 + max(e[0] for e in entries)
@@ -73,46 +80,65 @@ def read_maps(path):
         if len(entries) != rows_n * cols_n:
             fail(f"{path}: teacher {teacher!r} has {len(entries)} cells, expected "
                  f"{rows_n} x {cols_n}")
+        if len({(e[0], e[1]) for e in entries}) != len(entries):
+            fail(f"{path}: teacher {teacher!r} lists a cell twice")
         counts = np.zeros((rows_n, cols_n))
+        visits = np.zeros((rows_n, cols_n)) if entries[0][4] is not None else None
         kinds = np.full((rows_n, cols_n), "open", dtype=object)
-        for row, col, kind, count in entries:
+        for row, col, kind, count, seen in entries:
             counts[row, col] = count
             kinds[row, col] = kind
-        maps[teacher] = (counts, kinds)
+            if visits is not None:
+                visits[row, col] = seen
+        maps[teacher] = (counts, kinds, visits)
     return maps
+
+
+def mark_cells(ax, kinds, counts, numbers):
+    """S, G and X on the special cells; the counts as numbers when `numbers`."""
+    top = max(1.0, counts.max())
+    for (row, col), kind in np.ndenumerate(kinds):
+        if kind == "wall":
+            continue
+        label = MARKS.get(kind, "")
+        if numbers and counts[row, col] > 0:
+            label = f"{label}{int(counts[row, col])}"
+        if label:
+            colour = "white" if counts[row, col] > 0.6 * top else "black"
+            ax.text(col, row, label, ha="center", va="center", fontsize=7, color=colour,
+                    fontweight="bold" if kind in MARKS else "normal")
+    ax.set_xticks(range(counts.shape[1]))
+    ax.set_yticks(range(counts.shape[0]))
+    ax.tick_params(labelsize=7)
 
 
 def draw_maps(maps, out):
     n = len(maps)
-    ncols = min(n, 4)
-    nrows = math.ceil(n / ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(4.2 * ncols, 4.2 * nrows), squeeze=False)
-    for ax in axes.flat[n:]:
-        ax.set_visible(False)
-    for ax, (teacher, (counts, kinds)) in zip(axes.flat, maps.items()):
-        shown = np.ma.masked_where(kinds == "wall", counts)
+    with_visits = all(v is not None for _, _, v in maps.values())
+    nrows = 2 if with_visits else 1
+    fig, axes = plt.subplots(nrows, n, figsize=(4.2 * n, 4.2 * nrows), squeeze=False)
+    for i, (teacher, (counts, kinds, visits)) in enumerate(maps.items()):
+        ax = axes[0][i]
         cmap = plt.get_cmap("YlOrRd").copy()
         cmap.set_bad("0.45")  # walls
-        image = ax.imshow(shown, cmap=cmap, vmin=0, vmax=max(1.0, counts.max()))
+        image = ax.imshow(np.ma.masked_where(kinds == "wall", counts), cmap=cmap, vmin=0,
+                          vmax=max(1.0, counts.max()))
         fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
-        top = max(1.0, counts.max())
-        for (row, col), kind in np.ndenumerate(kinds):
-            if kind == "wall":
-                continue
-            dark = counts[row, col] > 0.6 * top
-            colour = "white" if dark else "black"
-            label = MARKS.get(kind, "")
-            if counts[row, col] > 0:
-                label = f"{label}{int(counts[row, col])}"
-            if label:
-                ax.text(col, row, label, ha="center", va="center", fontsize=7, color=colour,
-                        fontweight="bold" if kind in MARKS else "normal")
-        ax.set_xticks(range(counts.shape[1]))
-        ax.set_yticks(range(counts.shape[0]))
-        ax.tick_params(labelsize=7)
+        mark_cells(ax, kinds, counts, numbers=True)
         ax.set_title(f"{teacher}\n{int(counts.sum())} pieces of advice", fontsize=9)
-    fig.suptitle("Where the advice was given (summed over the trials; S start, G goal, "
-                 "X damage, grey walls)", fontsize=10)
+        if with_visits:
+            ax = axes[1][i]
+            cmap = plt.get_cmap("Blues").copy()
+            cmap.set_bad("0.45")
+            hidden = (kinds == "wall") | (visits <= 0)
+            image = ax.imshow(np.ma.masked_where(hidden, visits), cmap=cmap,
+                              norm=LogNorm(vmin=1, vmax=max(2.0, visits.max())))
+            fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
+            mark_cells(ax, kinds, visits, numbers=False)
+            ax.set_title(f"{teacher}\nstudent's training decisions (log scale)", fontsize=9)
+    fig.suptitle("Where the advice was given, summed over the trials (S start, G goal, "
+                 "X damage, grey walls" + ("; below: where the student went" if with_visits
+                                           else "") + ")", fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     plt.close(fig)
@@ -145,7 +171,7 @@ def draw_curves(path, out):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("advice_csv", help="teacher,row,col,kind,count")
+    ap.add_argument("advice_csv", help="teacher,row,col,kind,count[,visits]")
     ap.add_argument("--out", required=True, help="PNG of the advice maps")
     ap.add_argument("--curves", help="curves CSV (teacher,trials,episodes,mean_score,sd_over_trials)")
     ap.add_argument("--curves-out", help="PNG of the learning curves (needs --curves)")

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -75,16 +76,19 @@ std::string GapMap(const ltt::AdviceMapSetup& setup) {
   return out;
 }
 
-// Each trial uses the same seeds under every teacher, so trial scores pair up: the mean
-// difference to the first teacher and its 95% interval (normal approximation).
-std::string PairedDifference(const ltt::AdviceMapResult& r, const ltt::AdviceMapResult& base) {
-  if (&r == &base || r.trial_scores.size() < 2) return "";
+// Each trial uses the same seeds under every teacher, so trial numbers pair up: the mean
+// difference to the first teacher's and its 95% interval (normal approximation).
+std::string PairedDifference(const std::vector<double>& x, const std::vector<double>& base) {
+  if (&x == &base || x.size() < 2 || x.size() != base.size()) return "";
   std::vector<double> d;
-  for (std::size_t t = 0; t < r.trial_scores.size(); ++t)
-    d.push_back(r.trial_scores[t] - base.trial_scores[t]);
+  for (std::size_t t = 0; t < x.size(); ++t) d.push_back(x[t] - base[t]);
   const ltt::Summary s = ltt::Summarize(d);
   const double half = 1.96 * s.sd / std::sqrt(static_cast<double>(d.size()));
   return fmt::format("{:+.2f} ± {:.2f}", s.mean, half);
+}
+
+std::vector<double> Damaged(const ltt::AdviceMapResult& r) {
+  return {r.trial_damaged.begin(), r.trial_damaged.end()};
 }
 
 std::string SummaryTable(const std::vector<ltt::AdviceMapResult>& results,
@@ -98,32 +102,60 @@ std::string SummaryTable(const std::vector<ltt::AdviceMapResult>& results,
       "training began. Q* followed greedily scores {:.2f} (sd {:.2f}, {} games).\n\n",
       setup.trials, setup.budget, setup.protocol.episodes, setup.protocol.eval_games,
       setup.protocol.eval_every, setup.slip, optimal.mean, optimal.sd, kOptimalGames);
-  out += fmt::format("{:<18} {:>8} {:>8} {:>7} {:>16} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "teacher",
-                     "advice/t", "score", "sd", "vs " + results.front().teacher, "first", "train",
-                     "start", "dmg<=1", "goal<=1");
+  const ltt::AdviceMapResult& base = results.front();
+  const std::vector<double> base_damaged = Damaged(base);
+  out += fmt::format("{:<16} {:>8} {:>7} {:>6} {:>15} {:>7} {:>7} {:>8} {:>15} {:>6} {:>7} {:>8}\n",
+                     "teacher", "advice/t", "score", "sd", "vs " + base.teacher, "first", "train",
+                     "damaged", "vs " + base.teacher, "start", "dmg<=1", "goal<=1");
   for (const ltt::AdviceMapResult& r : results) {
     const ltt::Summary s = ltt::Summarize(r.trial_scores);
     const ltt::Summary train = ltt::Summarize(r.trial_training_scores);
+    const std::vector<double> damaged = Damaged(r);
     const double first = r.mean_curve.size() > 1 ? r.mean_curve[1].mean_score : 0.0;
     const long at_start = r.counts[static_cast<std::size_t>(ltt::CellIndex(L::kStart))];
     const double start_share =
         r.advice_used == 0 ? 0.0
                            : static_cast<double>(at_start) / static_cast<double>(r.advice_used);
     out += fmt::format(
-        "{:<18} {:>8.1f} {:>8.2f} {:>7.2f} {:>16} {:>8.2f} {:>8.2f} {:>7.0f}% {:>8.0f}% "
-        "{:>8.0f}%\n",
+        "{:<16} {:>8.1f} {:>7.2f} {:>6.2f} {:>15} {:>7.2f} {:>7.2f} {:>8.2f} {:>15} {:>5.0f}% "
+        "{:>6.0f}% {:>7.0f}%\n",
         r.teacher, static_cast<double>(r.advice_used) / r.trials, s.mean, s.sd,
-        PairedDifference(r, results.front()), first, train.mean, 100.0 * start_share,
-        100.0 * ltt::ShareNear(r.counts, L::kDamage, 1),
+        &r == &base ? "" : PairedDifference(r.trial_scores, base.trial_scores), first, train.mean,
+        ltt::Summarize(damaged).mean, &r == &base ? "" : PairedDifference(damaged, base_damaged),
+        100.0 * start_share, 100.0 * ltt::ShareNear(r.counts, L::kDamage, 1),
         100.0 * ltt::ShareNear(r.counts, L::kGoal, 1));
   }
+  // where the student went, and when it was damaged
+  constexpr int kEarly = 20;
+  out += fmt::format("\n{:<16} {:>14} {:>14} {:>14} {:>14}\n", "teacher", "decisions/t",
+                     "beside dmg/t", fmt::format("dmg ep 1-{}", kEarly),
+                     fmt::format("dmg ep {}-{}", kEarly + 1, setup.protocol.episodes));
+  for (const ltt::AdviceMapResult& r : results) {
+    long all = 0, beside = 0;
+    for (int i = 0; i < L::kCells; ++i) {
+      const ltt::GridCell c = ltt::CellAt(i);
+      const long n = r.visits[static_cast<std::size_t>(i)];
+      all += n;
+      if (std::abs(c.row - L::kDamage.row) + std::abs(c.col - L::kDamage.col) == 1) beside += n;
+    }
+    long early = 0, late = 0;
+    for (std::size_t e = 0; e < r.damaged_by_episode.size(); ++e)
+      (e < kEarly ? early : late) += r.damaged_by_episode[e];
+    const auto per_trial = [&r](long total) { return static_cast<double>(total) / r.trials; };
+    out += fmt::format("{:<16} {:>14.1f} {:>14.1f} {:>14.2f} {:>14.2f}\n", r.teacher,
+                       per_trial(all), per_trial(beside), per_trial(early), per_trial(late));
+  }
   out +=
-      "\nadvice/t: advice used per trial; sd: of the trial scores; vs: the paired mean "
-      "difference of the trial scores to the first teacher, with its 95% interval; first: mean "
-      "greedy score "
-      "after the first evaluation block; train: mean training-episode score; start, dmg<=1, "
-      "goal<=1: share of the advice at the start, within one step of the damaging cell, "
-      "within one step of the goal\n";
+      "\nadvice/t: advice used per trial; score: a trial's mean greedy score over its "
+      "evaluation points after training began, averaged over the trials; sd: of the trial "
+      "scores; vs: the paired mean difference to the first teacher, with its 95% interval; "
+      "first: mean greedy score after the first evaluation block; train: mean "
+      "training-episode score; damaged: training episodes per trial that ended in the "
+      "damaging cell; start, dmg<=1, goal<=1: share of the advice at the start, within one "
+      "step of the damaging cell, within one step of the goal; decisions/t: the student's "
+      "training decisions per trial; beside dmg/t: those in the three open cells next to the "
+      "damaging cell; dmg ep: training episodes per trial that ended in the damaging cell, "
+      "early and late in training\n";
   return out;
 }
 
@@ -150,12 +182,14 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     std::vector<ltt::AdviceMapResult> results;
-    std::string maps;
+    std::string maps, visit_maps;
     for (const std::string& spec : teachers) {
       results.push_back(ltt::RunAdviceMap(spec, setup));
       maps += ltt::AdviceMapText(results.back()) + "\n";
+      visit_maps += ltt::VisitMapText(results.back()) + "\n";
     }
-    const std::string text = maps + GapMap(setup) + "\n" + SummaryTable(results, setup);
+    const std::string text =
+        maps + visit_maps + GapMap(setup) + "\n" + SummaryTable(results, setup);
     std::filesystem::create_directories(out_dir);
     const std::filesystem::path dir(out_dir);
     WriteFile(dir / "advice_map.csv", ltt::AdviceMapCsv(results));

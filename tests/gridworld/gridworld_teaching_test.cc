@@ -6,12 +6,14 @@
 
 #include <algorithm>
 #include <numeric>
+#include <unordered_set>
 
 #include "ltt/core/error.h"
 #include "ltt/gridworld/advice_map_output.h"
 #include "ltt/gridworld/advice_map_study.h"
 #include "ltt/gridworld/gridworld_student.h"
 #include "ltt/gridworld/value_iteration.h"
+#include "ltt/gridworld/visit_counting_environment.h"
 #include "ltt/teach/early_advising.h"
 #include "ltt/teach/teacher_spec.h"
 #include "ltt/teach/teaching_run.h"
@@ -148,6 +150,14 @@ TEST(GridworldTeachingTest, TheStudySumsItsTrials) {
   ASSERT_EQ(early.mean_curve.size(), 4u);  // before training, after 20, 40 and 60 episodes
   EXPECT_EQ(early.mean_curve.back().episodes, 60);
   EXPECT_EQ(early.trial_scores.size(), 3u);
+  ASSERT_EQ(early.trial_damaged.size(), 3u);
+  for (int d : early.trial_damaged) EXPECT_TRUE(d >= 0 && d <= 60);
+  ASSERT_EQ(early.damaged_by_episode.size(), 60u);
+  EXPECT_EQ(std::accumulate(early.damaged_by_episode.begin(), early.damaged_by_episode.end(), 0),
+            std::accumulate(early.trial_damaged.begin(), early.trial_damaged.end(), 0));
+  // every piece of advice was given at one of the student's training decisions
+  for (std::size_t c = 0; c < early.visits.size(); ++c) EXPECT_GE(early.visits[c], early.counts[c]);
+  EXPECT_GT(Sum(early.visits), 3 * 60 * 18 - 1);  // no episode is shorter than 18 steps
   // trial seeds are fixed: the same study gives the same numbers
   const AdviceMapResult again = RunAdviceMap("early", SmallStudy());
   EXPECT_EQ(again.counts, early.counts);
@@ -163,6 +173,42 @@ TEST(GridworldTeachingTest, TheStudySumsItsTrials) {
   EXPECT_THROW(RunAdviceMap("early", bad), Error);
 }
 
+// Only the episodes with the given seeds are counted: a trial's training decisions, not its
+// evaluation games.
+TEST(GridworldTeachingTest, VisitsCountTheTrainingDecisions) {
+  GridworldEnvironment env;
+  VisitCountingEnvironment counted(env);
+  const RunSeeds seeds{23};
+  std::unordered_set<std::uint64_t> training;
+  for (int e = 0; e < 30; ++e) training.insert(seeds.TrainingEpisode(e));
+  counted.CountOnlySeeds(training);
+  EXPECT_EQ(counted.ViewSize(counted.ViewIndex("table")), 400);
+  auto student = MakeGridworldStudent(env);
+  TeachingSetup setup;
+  setup.protocol = {.episodes = 30, .eval_every = 10, .eval_games = 5};
+  const TeachingTrialResult r =
+      RunTeachingTrial(counted, *student, 0, nullptr, nullptr, setup, seeds);
+  long steps = 0;
+  for (const EpisodeStats& e : r.episodes) steps += e.length;
+  EXPECT_EQ(Sum(counted.visits()), steps);
+  EXPECT_EQ(r.curve.size(), 4u);  // the evaluation games ran, uncounted
+  EXPECT_GT(counted.visits()[static_cast<std::size_t>(CellIndex(L::kStart))], 0);
+}
+
+// The returns of the three ways an episode ends never overlap.
+TEST(GridworldTeachingTest, DamageIsToldByTheReturn) {
+  GridworldEnvironment env;
+  Rng actions(9);
+  int damaged = 0;
+  for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+    env.Reset(seed);
+    while (!env.terminal()) env.Step(static_cast<int>(actions.Below(4)));
+    EXPECT_EQ(EndedInDamage(env.episode_return()), env.cell() == L::kDamage);
+    damaged += env.cell() == L::kDamage ? 1 : 0;
+  }
+  EXPECT_GT(damaged, 0);
+}
+
 TEST(GridworldTeachingTest, TheOutputs) {
   AdviceMapResult r;
   r.teacher = "importance:t=20,spacing=2";
@@ -170,15 +216,16 @@ TEST(GridworldTeachingTest, TheOutputs) {
   r.counts[static_cast<std::size_t>(CellIndex({5, 5}))] = 7;
   r.counts[static_cast<std::size_t>(CellIndex(L::kStart))] = 3;
   r.advice_used = 10;
+  r.visits[static_cast<std::size_t>(CellIndex({5, 5}))] = 12;
   r.mean_curve = {{0, -50.0, 1.5}, {10, 20.0, 0.0}};
   const std::string csv = AdviceMapCsv({r, r});
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 100);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "teacher,row,col,kind,count");
-  EXPECT_NE(csv.find("\"importance:t=20,spacing=2\",5,5,open,7\n"), std::string::npos);
-  EXPECT_NE(csv.find(",9,0,start,3\n"), std::string::npos);
-  EXPECT_NE(csv.find(",4,5,damage,0\n"), std::string::npos);
-  EXPECT_NE(csv.find(",2,4,wall,0\n"), std::string::npos);
-  EXPECT_NE(csv.find(",0,9,goal,0\n"), std::string::npos);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "teacher,row,col,kind,count,visits");
+  EXPECT_NE(csv.find("\"importance:t=20,spacing=2\",5,5,open,7,12\n"), std::string::npos);
+  EXPECT_NE(csv.find(",9,0,start,3,0\n"), std::string::npos);
+  EXPECT_NE(csv.find(",4,5,damage,0,0\n"), std::string::npos);
+  EXPECT_NE(csv.find(",2,4,wall,0,0\n"), std::string::npos);
+  EXPECT_NE(csv.find(",0,9,goal,0,0\n"), std::string::npos);
   const std::string curves = AdviceCurvesCsv({r});
   EXPECT_EQ(curves,
             "teacher,trials,episodes,mean_score,sd_over_trials\n"
@@ -191,6 +238,8 @@ TEST(GridworldTeachingTest, TheOutputs) {
   EXPECT_NE(text.find('G'), std::string::npos);
   EXPECT_NE(text.find('X'), std::string::npos);
   EXPECT_NE(text.find('7'), std::string::npos);
+  EXPECT_NE(VisitMapText(r).find("12 training decisions of the student over 2 trials"),
+            std::string::npos);
   EXPECT_DOUBLE_EQ(ShareNear(r.counts, L::kDamage, 1), 0.7);
   EXPECT_DOUBLE_EQ(ShareNear(AdviceCounts{}, L::kDamage, 1), 0.0);
 }

@@ -42,12 +42,12 @@ long CountAt(const AdviceCounts& counts, GridCell c) {
 }  // namespace
 
 std::string AdviceMapCsv(const std::vector<AdviceMapResult>& results) {
-  std::string out = "teacher,row,col,kind,count\n";
+  std::string out = "teacher,row,col,kind,count,visits\n";
   for (const AdviceMapResult& r : results)
     for (int i = 0; i < L::kCells; ++i) {
       const GridCell c = CellAt(i);
-      out += fmt::format("{},{},{},{},{}\n", CsvField(r.teacher), c.row, c.col, KindName(KindOf(c)),
-                         CountAt(r.counts, c));
+      out += fmt::format("{},{},{},{},{},{}\n", CsvField(r.teacher), c.row, c.col,
+                         KindName(KindOf(c)), CountAt(r.counts, c), CountAt(r.visits, c));
     }
   return out;
 }
@@ -61,9 +61,10 @@ std::string AdviceCurvesCsv(const std::vector<AdviceMapResult>& results) {
   return out;
 }
 
-std::string AdviceMapText(const AdviceMapResult& r) {
-  std::string out =
-      fmt::format("{}: {} pieces of advice over {} trials\n", r.teacher, r.advice_used, r.trials);
+namespace {
+
+// the picture of AdviceMapText, under the given first line
+std::string CountMap(const AdviceCounts& counts, std::string out) {
   out += "     ";
   for (int col = 0; col < L::kCols; ++col) out += fmt::format("{:>6}", col);
   out += '\n';
@@ -71,7 +72,7 @@ std::string AdviceMapText(const AdviceMapResult& r) {
     out += fmt::format("{:>5}", row);
     for (int col = 0; col < L::kCols; ++col) {
       const GridCell c{row, col};
-      const long n = CountAt(r.counts, c);
+      const long n = CountAt(counts, c);
       switch (KindOf(c)) {
         case CellKind::kWall:
           out += fmt::format("{:>6}", "#");
@@ -93,6 +94,20 @@ std::string AdviceMapText(const AdviceMapResult& r) {
     out += '\n';
   }
   return out;
+}
+
+}  // namespace
+
+std::string AdviceMapText(const AdviceMapResult& r) {
+  return CountMap(r.counts, fmt::format("{}: {} pieces of advice over {} trials\n", r.teacher,
+                                        r.advice_used, r.trials));
+}
+
+std::string VisitMapText(const AdviceMapResult& r) {
+  long all = 0;
+  for (long n : r.visits) all += n;
+  return CountMap(r.visits, fmt::format("{}: {} training decisions of the student over {} trials\n",
+                                        r.teacher, all, r.trials));
 }
 
 double ShareNear(const AdviceCounts& counts, GridCell centre, int radius) {

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <memory>
+#include <unordered_set>
 
 #include "ltt/core/error.h"
 #include "ltt/core/summary.h"
 #include "ltt/gridworld/gridworld_student.h"
 #include "ltt/gridworld/value_iteration.h"
+#include "ltt/gridworld/visit_counting_environment.h"
 #include "ltt/teach/teacher_spec.h"
 #include "ltt/teach/teaching_run.h"
 
@@ -62,12 +64,25 @@ AdviceMapResult RunAdviceMap(const std::string& teacher_spec, const AdviceMapSet
     // teachers ignore it
     teaching.intention_known = true;
     const RunSeeds seeds{DeriveSeed(setup.seed, static_cast<std::uint64_t>(t), 31)};
-    const TeachingTrialResult r = RunTeachingTrial(env, *student, GridworldEnvironment::kTableView,
-                                                   &acting, &teacher, teaching, seeds);
+    VisitCountingEnvironment counted(env);
+    std::unordered_set<std::uint64_t> training;
+    for (int e = 0; e < setup.protocol.episodes; ++e) training.insert(seeds.TrainingEpisode(e));
+    counted.CountOnlySeeds(std::move(training));
+    const TeachingTrialResult r = RunTeachingTrial(
+        counted, *student, GridworldEnvironment::kTableView, &acting, &teacher, teaching, seeds);
+    for (std::size_t c = 0; c < result.visits.size(); ++c) result.visits[c] += counted.visits()[c];
     for (std::size_t c = 0; c < result.counts.size(); ++c) result.counts[c] += teacher.counts()[c];
     result.advice_used += r.advice_used;
     result.trial_scores.push_back(r.average_score);
     result.trial_training_scores.push_back(r.mean_training_score);
+    result.damaged_by_episode.resize(std::max(result.damaged_by_episode.size(), r.episodes.size()));
+    int damaged = 0;
+    for (std::size_t e = 0; e < r.episodes.size(); ++e) {
+      const int hit = EndedInDamage(r.episodes[e].score) ? 1 : 0;
+      damaged += hit;
+      result.damaged_by_episode[e] += hit;
+    }
+    result.trial_damaged.push_back(damaged);
     curves.push_back(r.curve);
   }
   result.mean_curve = MeanCurve(curves);

@@ -33,7 +33,20 @@ struct AdviceMapResult {
   // each trial's average score: the mean of its evaluation points after training began
   std::vector<double> trial_scores;
   std::vector<double> trial_training_scores;  // each trial's mean training-episode score
+  // each trial's training episodes that ended in the damaging cell: the robot's damage
+  // while it learned
+  std::vector<int> trial_damaged;
+  // by training episode, summed over the trials: how many ended in the damaging cell
+  std::vector<int> damaged_by_episode;
+  // the cells of the student's training decisions (evaluation games not counted), summed
+  // over the trials: where it went, advised or not
+  AdviceCounts visits{};
 };
+
+// Whether an episode with this return ended in the damaging cell. Exact for this layout: a
+// truncated episode returns -100, one that reaches the goal at least +1, and the damaging
+// cell is 10 moves from the start, so damage returns -109 or less.
+inline bool EndedInDamage(double episode_return) { return episode_return < -100.0; }
 
 // Throws ltt::Error for a bad spec or setup (as ParseTeacherSpec and MakeTeacher do).
 AdviceMapResult RunAdviceMap(const std::string& teacher_spec, const AdviceMapSetup& setup);
