@@ -131,8 +131,9 @@ def draw_maps(maps, out):
             cmap = plt.get_cmap("Blues").copy()
             cmap.set_bad("0.45")
             hidden = (kinds == "wall") | (visits <= 0)
+            low = visits[~hidden].min() if (~hidden).any() else 1.0
             image = ax.imshow(np.ma.masked_where(hidden, visits), cmap=cmap,
-                              norm=LogNorm(vmin=1, vmax=max(2.0, visits.max())))
+                              norm=LogNorm(vmin=low, vmax=max(2.0 * low, visits.max())))
             fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
             mark_cells(ax, kinds, visits, numbers=False)
             ax.set_title(f"{teacher}\nstudent's training decisions (log scale)", fontsize=9)

@@ -127,9 +127,10 @@ std::string SummaryTable(const std::vector<ltt::AdviceMapResult>& results,
   }
   // where the student went, and when it was damaged
   constexpr int kEarly = 20;
-  out += fmt::format("\n{:<16} {:>14} {:>14} {:>14} {:>14}\n", "teacher", "decisions/t",
-                     "beside dmg/t", fmt::format("dmg ep 1-{}", kEarly),
-                     fmt::format("dmg ep {}-{}", kEarly + 1, setup.protocol.episodes));
+  out +=
+      fmt::format("\n{:<16} {:>12} {:>12} {:>12} {:>14} {:>14} {:>14}\n", "teacher", "budget out",
+                  "out at ep", "decisions/t", "beside dmg/t", fmt::format("dmg ep 1-{}", kEarly),
+                  fmt::format("dmg ep {}-{}", kEarly + 1, setup.protocol.episodes));
   for (const ltt::AdviceMapResult& r : results) {
     long all = 0, beside = 0;
     for (int i = 0; i < L::kCells; ++i) {
@@ -142,7 +143,13 @@ std::string SummaryTable(const std::vector<ltt::AdviceMapResult>& results,
     for (std::size_t e = 0; e < r.damaged_by_episode.size(); ++e)
       (e < kEarly ? early : late) += r.damaged_by_episode[e];
     const auto per_trial = [&r](long total) { return static_cast<double>(total) / r.trials; };
-    out += fmt::format("{:<16} {:>14.1f} {:>14.1f} {:>14.2f} {:>14.2f}\n", r.teacher,
+    std::vector<double> finish;
+    for (int f : r.trial_budget_finish)
+      if (f > 0) finish.push_back(f);
+    const std::string out_at =
+        finish.empty() ? "-" : fmt::format("{:.1f}", ltt::Summarize(finish).median);
+    out += fmt::format("{:<16} {:>11.0f}% {:>12} {:>12.1f} {:>14.1f} {:>14.2f} {:>14.2f}\n",
+                       r.teacher, 100.0 * static_cast<double>(finish.size()) / r.trials, out_at,
                        per_trial(all), per_trial(beside), per_trial(early), per_trial(late));
   }
   out +=
@@ -152,8 +159,10 @@ std::string SummaryTable(const std::vector<ltt::AdviceMapResult>& results,
       "first: mean greedy score after the first evaluation block; train: mean "
       "training-episode score; damaged: training episodes per trial that ended in the "
       "damaging cell; start, dmg<=1, goal<=1: share of the advice at the start, within one "
-      "step of the damaging cell, within one step of the goal; decisions/t: the student's "
-      "training decisions per trial; beside dmg/t: those in the three open cells next to the "
+      "step of the damaging cell, within one step of the goal; budget out: share of the trials "
+      "whose budget ran out; out at ep: the median training "
+      "episode in which it did; decisions/t: the student's training "
+      "decisions per trial; beside dmg/t: those in the three open cells next to the "
       "damaging cell; dmg ep: training episodes per trial that ended in the damaging cell, "
       "early and late in training\n";
   return out;

@@ -150,6 +150,9 @@ TEST(GridworldTeachingTest, TheStudySumsItsTrials) {
   ASSERT_EQ(early.mean_curve.size(), 4u);  // before training, after 20, 40 and 60 episodes
   EXPECT_EQ(early.mean_curve.back().episodes, 60);
   EXPECT_EQ(early.trial_scores.size(), 3u);
+  EXPECT_EQ(early.trial_advice, (std::vector<int>{50, 50, 50}));
+  ASSERT_EQ(early.trial_budget_finish.size(), 3u);
+  for (int f : early.trial_budget_finish) EXPECT_TRUE(f >= 1 && f <= 5);  // about 20 steps each
   ASSERT_EQ(early.trial_damaged.size(), 3u);
   for (int d : early.trial_damaged) EXPECT_TRUE(d >= 0 && d <= 60);
   ASSERT_EQ(early.damaged_by_episode.size(), 60u);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 namespace ltt {
@@ -65,8 +66,13 @@ namespace {
 
 // the picture of AdviceMapText, under the given first line
 std::string CountMap(const AdviceCounts& counts, std::string out) {
+  // columns wide enough for the largest count and its 'S', with two spaces between
+  long top = 0;
+  for (long n : counts) top = std::max(top, n);
+  const int width = std::max(6, static_cast<int>(fmt::format("S{}", top).size()) + 2);
+  const auto cell = [width](const std::string& text) { return fmt::format("{:>{}}", text, width); };
   out += "     ";
-  for (int col = 0; col < L::kCols; ++col) out += fmt::format("{:>6}", col);
+  for (int col = 0; col < L::kCols; ++col) out += cell(std::to_string(col));
   out += '\n';
   for (int row = 0; row < L::kRows; ++row) {
     out += fmt::format("{:>5}", row);
@@ -75,19 +81,19 @@ std::string CountMap(const AdviceCounts& counts, std::string out) {
       const long n = CountAt(counts, c);
       switch (KindOf(c)) {
         case CellKind::kWall:
-          out += fmt::format("{:>6}", "#");
+          out += cell("#");
           break;
         case CellKind::kGoal:
-          out += fmt::format("{:>6}", "G");
+          out += cell("G");
           break;
         case CellKind::kDamage:
-          out += fmt::format("{:>6}", "X");
+          out += cell("X");
           break;
         case CellKind::kStart:
-          out += fmt::format("{:>6}", fmt::format("S{}", n));
+          out += cell(fmt::format("S{}", n));
           break;
         case CellKind::kOpen:
-          out += n == 0 ? fmt::format("{:>6}", ".") : fmt::format("{:>6}", n);
+          out += cell(n == 0 ? "." : std::to_string(n));
           break;
       }
     }

@@ -75,6 +75,8 @@ AdviceMapResult RunAdviceMap(const std::string& teacher_spec, const AdviceMapSet
     result.advice_used += r.advice_used;
     result.trial_scores.push_back(r.average_score);
     result.trial_training_scores.push_back(r.mean_training_score);
+    result.trial_advice.push_back(r.advice_used);
+    result.trial_budget_finish.push_back(r.budget_finish_episode.value_or(0));
     result.damaged_by_episode.resize(std::max(result.damaged_by_episode.size(), r.episodes.size()));
     int damaged = 0;
     for (std::size_t e = 0; e < r.episodes.size(); ++e) {

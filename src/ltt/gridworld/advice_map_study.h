@@ -33,6 +33,9 @@ struct AdviceMapResult {
   // each trial's average score: the mean of its evaluation points after training began
   std::vector<double> trial_scores;
   std::vector<double> trial_training_scores;  // each trial's mean training-episode score
+  std::vector<int> trial_advice;              // each trial's advice used
+  // each trial's 1-based training episode in which the budget ran out, 0 if it lasted
+  std::vector<int> trial_budget_finish;
   // each trial's training episodes that ended in the damaging cell: the robot's damage
   // while it learned
   std::vector<int> trial_damaged;
