@@ -148,7 +148,7 @@ std::string SummaryTable(const std::vector<ltt::AdviceMapResult>& results,
       if (f > 0) finish.push_back(f);
     const std::string out_at =
         finish.empty() ? "-" : fmt::format("{:.1f}", ltt::Summarize(finish).median);
-    out += fmt::format("{:<16} {:>11.0f}% {:>12} {:>12.1f} {:>14.1f} {:>14.2f} {:>14.2f}\n",
+    out += fmt::format("{:<16} {:>11.1f}% {:>12} {:>12.1f} {:>14.1f} {:>14.2f} {:>14.2f}\n",
                        r.teacher, 100.0 * static_cast<double>(finish.size()) / r.trials, out_at,
                        per_trial(all), per_trial(beside), per_trial(early), per_trial(late));
   }
