@@ -9,3 +9,12 @@ ltt_test(ltt_gridworld_learning_test
 add_executable(ltt_gridworld_advice_map advice_map_main.cc)
 target_link_libraries(ltt_gridworld_advice_map PRIVATE ltt_gridworld CLI11::CLI11)
 ltt_configure_target(ltt_gridworld_advice_map)
+# the study program and the plot script end to end, with Debian's python3
+find_program(LTT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(LTT_PYTHON3)
+  add_test(NAME gridworld.plot
+           COMMAND ${LTT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plot_gridworld_test.py
+                   $<TARGET_FILE:ltt_gridworld_advice_map>
+                   ${PROJECT_SOURCE_DIR}/scripts/plot_gridworld.py)
+  set_tests_properties(gridworld.plot PROPERTIES LABELS cli TIMEOUT 120)
+endif()
