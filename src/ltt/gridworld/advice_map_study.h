@@ -1,8 +1,9 @@
 // Where does a teacher spend a small budget in the gridworld? T seeded teaching trials of a
 // fresh tabular Sarsa student each, advised with the exact optimal policy by a teacher made
-// from a spec ("early", "importance:t=20", ...), counting the advised cells; the counts are
-// summed over the trials and the learning curves averaged. Trial t uses the same seeds for
-// every teacher, so teachers are compared on the same episodes' random numbers.
+// from a spec ("early", "importance:t=20", ...), counting the advised cells, the cells of the
+// student's training decisions and the episodes that ended in the damaging cell; the counts
+// are summed over the trials and the learning curves averaged. Trial t uses the same seeds
+// for every teacher, so teachers are compared on the same episodes' random numbers.
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,8 @@
 // Where the student goes: a gridworld seen through a decorator that counts the cell of every
 // decision (every Step) in the episodes it is told to count. A teaching trial runs its
 // training episodes and its greedy evaluation games in one environment; the study counts
-// only the training episodes, which it recognises by their seeds.
+// only the training episodes, which it recognises by their seeds (an evaluation game would
+// be counted only if its 64-bit seed equalled a training episode's).
 #pragma once
 
 #include <cstdint>
