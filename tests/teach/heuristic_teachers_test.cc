@@ -105,11 +105,12 @@ TEST(HeuristicTeachersTest, SpecsParseAndRejectBadInput) {
   };
   EXPECT_EQ(error("socratic"),
             "teacher 'socratic': unknown teacher 'socratic' (expected one of none, early, every, "
-            "importance, mistake, predictive, qteach-off, qteach-on or zimmer)");
+            "importance, mistake, predictive, ask-uncertain, joint, qteach-off, qteach-on or "
+            "zimmer)");
   EXPECT_EQ(error("importanse"),
             "teacher 'importanse': unknown teacher 'importanse' (expected one of none, early, "
-            "every, importance, mistake, predictive, qteach-off, qteach-on or zimmer); did you "
-            "mean 'importance'?");
+            "every, importance, mistake, predictive, ask-uncertain, joint, qteach-off, qteach-on "
+            "or zimmer); did you mean 'importance'?");
   EXPECT_EQ(
       error("importance:x=1"),
       "teacher 'importance:x=1': unknown parameter 'x' (expected t, spacing, decay, decay_gamma); "

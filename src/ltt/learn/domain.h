@@ -38,7 +38,11 @@ class Domain {
   // The learner parameters a student of this algorithm starts from when a spec does not
   // say otherwise, and the form of its value function on `view`.
   virtual LearnerParams StudentParams(const std::string& algorithm) const {
-    return LearnerParams::Defaults(algorithm);
+    // the reference code's defaults for its three algorithms; a learner added since starts
+    // from the plain defaults and says its own through the spec
+    if (algorithm == "sarsa" || algorithm == "q" || algorithm == "r")
+      return LearnerParams::Defaults(algorithm);
+    return LearnerParams{};
   }
   virtual ValueForm StudentValueForm(const std::string& /*view*/) const { return {}; }
 

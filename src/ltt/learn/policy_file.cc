@@ -143,8 +143,9 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
       p.features = value;
       have_features = true;
     } else if (key == "algorithm") {
-      if (value != "sarsa" && value != "q" && value != "r" && value != "unknown")
-        Fail(source, line, "algorithm '" + value + "': expected sarsa, q, r or unknown");
+      // sarsa, q, r, unknown (a plain reference file), or a learner registered since
+      if (!IsName(value))
+        Fail(source, line, "algorithm '" + Shorten(value) + "': expected sarsa, q, r or unknown");
       p.algorithm = value;
     } else if (key == "alpha") {
       p.params.alpha = ParseNumber(source, line, "alpha", value);

@@ -4,6 +4,7 @@
 
 #include "ltt/core/error.h"
 #include "ltt/core/nearest_name.h"
+#include "ltt/learn/make_learner.h"
 
 namespace ltt {
 
@@ -37,8 +38,8 @@ const Entry& Find(const std::vector<Entry>& entries, const std::string& name,
 
 }  // namespace
 
-const std::vector<DomainEntry>& DomainEntries() {
-  static const std::vector<DomainEntry> entries = {
+std::vector<DomainEntry>& MutableDomains() {
+  static std::vector<DomainEntry> entries = {
 #define LTT_DOMAIN(entry) entry##Entry(),
 #define LTT_LEARNER(name, summary)
 #define LTT_TEACHER(entry)
@@ -50,10 +51,12 @@ const std::vector<DomainEntry>& DomainEntries() {
   return entries;
 }
 
-const std::vector<LearnerEntry>& LearnerEntries() {
-  static const std::vector<LearnerEntry> entries = {
+std::vector<LearnerEntry>& MutableLearners() {
+  static std::vector<LearnerEntry> entries = {
 #define LTT_DOMAIN(entry)
-#define LTT_LEARNER(name, summary) {name, summary},
+#define LTT_LEARNER(name, summary) \
+  {name, summary,                  \
+   [](int n, const LearnerParams& p, ValueForm f) { return MakeLearner(name, n, p, f); }},
 #define LTT_TEACHER(entry)
 #include "ltt/registry/registry.def"
 #undef LTT_DOMAIN
@@ -63,8 +66,8 @@ const std::vector<LearnerEntry>& LearnerEntries() {
   return entries;
 }
 
-const std::vector<TeacherEntry>& TeacherEntries() {
-  static const std::vector<TeacherEntry> entries = {
+std::vector<TeacherEntry>& MutableTeachers() {
+  static std::vector<TeacherEntry> entries = {
 #define LTT_DOMAIN(entry)
 #define LTT_LEARNER(name, summary)
 #define LTT_TEACHER(entry) entry##Entry(),
@@ -74,6 +77,34 @@ const std::vector<TeacherEntry>& TeacherEntries() {
 #undef LTT_TEACHER
   };
   return entries;
+}
+
+const std::vector<DomainEntry>& DomainEntries() { return MutableDomains(); }
+const std::vector<LearnerEntry>& LearnerEntries() { return MutableLearners(); }
+const std::vector<TeacherEntry>& TeacherEntries() { return MutableTeachers(); }
+
+namespace {
+
+template <typename Entry>
+void Add(std::vector<Entry>& entries, Entry entry, const std::string& what) {
+  if (entry.name.empty() || !entry.make)
+    throw Error("registering a " + what + ": it needs a name and a factory");
+  for (const Entry& e : entries)
+    if (e.name == entry.name)
+      throw Error("registering " + what + " '" + entry.name + "': the name is taken");
+  entries.push_back(std::move(entry));
+}
+
+}  // namespace
+
+void RegisterDomain(DomainEntry entry) { Add(MutableDomains(), std::move(entry), "domain"); }
+void RegisterLearner(LearnerEntry entry) { Add(MutableLearners(), std::move(entry), "learner"); }
+void RegisterTeacher(TeacherEntry entry) { Add(MutableTeachers(), std::move(entry), "teacher"); }
+
+std::unique_ptr<Learner> MakeRegisteredLearner(const std::string& algorithm, int num_features,
+                                               const LearnerParams& params, ValueForm form) {
+  params.Validate();
+  return FindLearnerEntry(algorithm, "learner").make(num_features, params, form);
 }
 
 std::vector<std::string> DomainNames() { return Names(DomainEntries()); }

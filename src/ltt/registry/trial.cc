@@ -47,8 +47,9 @@ void CheckView(const Domain& domain, const StudentSpec& student) {
 
 std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& policy) {
   const ViewInfo& view = ActingView(domain, policy);
-  auto learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm, view.features,
-                             policy.params, domain.StudentValueForm(view.name));
+  auto learner =
+      MakeRegisteredLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm, view.features,
+                            policy.params, domain.StudentValueForm(view.name));
   policy.ApplyTo(*learner);
   return learner;
 }
@@ -74,8 +75,8 @@ TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const Pro
                 "' is sparse: use a teacher that reads only Q-values");
   std::unique_ptr<Environment> env =
       domain->MakeEnvironment(Views(c.student.features, acting_policy));
-  auto learner =
-      MakeLearner(c.student.algorithm, env->ViewSize(0), c.student.params, c.student.form);
+  auto learner = MakeRegisteredLearner(c.student.algorithm, env->ViewSize(0), c.student.params,
+                                       c.student.form);
   const RunSeeds seeds{seed};
   if (!acting_policy)
     return RunTeachingTrial(*env, *learner, 0, nullptr, nullptr, c.setup, seeds, progress);
@@ -118,8 +119,9 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
   const StudentSpec student = c.student;
   const int size = env->ViewSize(0);
   const TeacherTrainingResult r = TrainTeacher(
-      *env, [&] { return MakeLearner(student.algorithm, size, student.params, student.form); }, 0,
-      acting, teacher, c.setup, seed, progress);
+      *env,
+      [&] { return MakeRegisteredLearner(student.algorithm, size, student.params, student.form); },
+      0, acting, teacher, c.setup, seed, progress);
   TeacherFile file = TeacherFile::FromTeacher(teacher, c.acting->features);
   file.domain = domain->name();
   file.sessions = c.setup.sessions;

@@ -4,7 +4,7 @@
 
 #include "ltt/core/distribution.h"
 #include "ltt/core/error.h"
-#include "ltt/learn/make_learner.h"
+#include "ltt/registry/registry.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/trial.h"
@@ -37,13 +37,13 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
   if (!a.file.empty()) {
     learner = LearnerFromPolicy(*domain, policy);
   } else {
-    LearnerParams p = LearnerParams::Defaults(a.learner);
+    LearnerParams p = domain->StudentParams(a.learner);
     p.alpha = a.alpha;
     p.epsilon = a.epsilon;
     p.gamma = a.gamma;
     p.lambda = a.lambda;
     p.beta = a.beta;
-    learner = MakeLearner(a.learner, env.ViewSize(0), p, domain->StudentValueForm(a.features));
+    learner = MakeRegisteredLearner(a.learner, env.ViewSize(0), p, domain->StudentValueForm(a.features));
     Student student(*learner, 0);
     const RunSeeds seeds{job.seed};
     Rng rng(seeds.Exploration());
