@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "commands.h"
+#include "ltt/gridworld/gridworld_student.h"
+#include "ltt/registry/registry.h"
 #include "ltt/core/error.h"
 #include "ltt/game/playout.h"
 #include "ltt/learn/make_learner.h"
@@ -121,6 +123,19 @@ std::vector<Workload> AllWorkloads() {
                    });
                  },
                  "mountain-car"});
+  // the gridworld's tabular student: one active feature per action, a Q-table in effect
+  all.push_back({"sarsa-table", "Sarsa(lambda) learning, gridworld one-hot table, epsilon 0.1",
+                 [](double seconds) {
+                   GridworldEnvironment env;
+                   auto learner = MakeGridworldStudent(env);
+                   Student student(*learner, 0);
+                   Rng rng(1);
+                   return StepsPerSecond(seconds, [&](std::uint64_t g) {
+                     return static_cast<long>(
+                         RunEpisode(env, student, /*test=*/false, DeriveSeed(5, g), rng).length);
+                   });
+                 },
+                 "gridworld"});
   return all;
 }
 
@@ -129,7 +144,7 @@ void RunBench(const BenchOptions& o) {
   std::vector<const Workload*> chosen;
   if (!o.domain.empty() &&
       std::none_of(all.begin(), all.end(), [&](const Workload& w) { return w.domain == o.domain; }))
-    throw Error("bench: --domain '" + o.domain + "': expected 'pacman' or 'mountain-car'");
+    throw Error("bench: --domain '" + o.domain + "': expected " + NameList(DomainNames()));
   if (o.workloads.empty())
     for (const auto& w : all)
       if (o.domain.empty() || w.domain == o.domain) chosen.push_back(&w);
@@ -166,7 +181,7 @@ void AddBench(CLI::App& app) {
   cmd->add_option("--seconds", opts->seconds, "Minimum time per workload")
       ->check(CLI::Range(0.01, 3600.0))
       ->capture_default_str();
-  cmd->add_option("--domain", opts->domain, "Only this domain's workloads (pacman, mountain-car)");
+  cmd->add_option("--domain", opts->domain, "Only this domain's workloads (" + NameList(DomainNames()) + ")");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts] { RunBench(*opts); });
 }

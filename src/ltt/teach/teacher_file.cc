@@ -162,7 +162,8 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
     Fail(source, last,
          std::to_string(f.weights.size()) + " weights, expected " +
              std::to_string(f.config.num_weights()) + " for this kind, intention and acting size");
-  if (f.config.acting_features != FeatureSetSize(f.acting_features))
+  // Pac-Man's sizes are known here; other domains' are checked against the domain when used
+  if (f.domain == "pacman" && f.config.acting_features != FeatureSetSize(f.acting_features))
     Fail(source, last,
          "acting-size " + std::to_string(f.config.acting_features) +
              " does not match acting-features " + f.acting_features + " (" +
