@@ -1,7 +1,12 @@
-"""Draws the figures of an ltt reproduction report from the CSV files that `ltt report`
-writes next to report.md (data/*.csv). Run with Debian's python3 and matplotlib:
-    python3 plot_report.py [--] REPORT_DIR
-Prints one line per figure written; exits 1 if matplotlib is missing."""
+"""Draws the figures of `ltt report` and `ltt plot` from the CSV files they write into
+REPORT_DIR/data: the paper's figures (curves.csv, advice_quality.csv, correlation.csv,
+budget_use.csv) and the figures any experiment gets (plot_*.csv: learning curves, budget use,
+score intervals, IQM, probability of improvement, performance profiles). Every number drawn
+was computed by ltt (its stats library); this script only draws. One script serves both
+commands; ltt has it compiled in and writes it beside the data. Run with Debian's python3
+and matplotlib:
+    python3 plot_report.py [--format png,pdf,svg] [--figures DIR] [--] REPORT_DIR
+Prints one line per figure file written; exits 1 if matplotlib is missing."""
 import argparse
 import csv
 import os
@@ -41,12 +46,20 @@ def styles(n):
              MARKERS[i % len(MARKERS)]) for i in range(n)]
 
 
+FORMATS = ("png", "pdf", "svg")
+
+
 def read(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
 
 
-def main(out):
+def number(text):
+    """A CSV number; ltt leaves a cell empty where a value could not be computed."""
+    return float(text) if text not in ("", None) else float("nan")
+
+
+def main(out, formats=("png",), figures=None):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -56,15 +69,23 @@ def main(out):
         print("matplotlib is not available", file=sys.stderr)
         return 1
     data = os.path.join(out, "data")
-    figures = os.path.join(out, "figures")
+    figures = figures or os.path.join(out, "figures")
     os.makedirs(figures, exist_ok=True)
 
-    def save(fig, name):
-        path = os.path.join(figures, name)
-        fig.tight_layout()
-        fig.savefig(path, dpi=110)
+    def save(fig, name, note=None):
+        """Writes the figure in every format asked for; `note` (what a band or bar is) goes
+        under the axes, so the figure says it even without the report's caption."""
+        if note:
+            fig.text(0.01, 0.01, note, fontsize=7, ha="left", va="bottom", wrap=True,
+                     color="#333333")
+            fig.tight_layout(rect=(0, 0.06, 1, 1))
+        else:
+            fig.tight_layout()
+        for fmt in formats:
+            path = os.path.join(figures, os.path.splitext(name)[0] + "." + fmt)
+            fig.savefig(path, dpi=110)
+            print(path)
         plt.close(fig)
-        print(path)
 
     # learning curves with 95% CI bands, one figure per panel and intention
     curves = os.path.join(data, "curves.csv")
@@ -165,7 +186,167 @@ def main(out):
             # below the axes: with 14 lines a legend inside would hide some of them
             ax.legend(fontsize=7, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.14))
             save(fig, name)
+
+    draw_any_experiment(data, plt, save)
     return 0
+
+
+def draw_line_panel(ax, rows, xkey):
+    """Lines with their bands, one per label in the order ltt wrote them."""
+    labels = list(dict.fromkeys(r["label"] for r in rows))
+    for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
+        pts = [r for r in rows if r["label"] == label]
+        x = [number(p[xkey]) for p in pts]
+        m = [number(p["mean"]) for p in pts]
+        ax.plot(x, m, color=colour, linestyle=linestyle, marker=marker,
+                markevery=max(1, len(x) // 10), markersize=4, label=label)
+        lo = [number(p["low"]) for p in pts]
+        hi = [number(p["high"]) for p in pts]
+        ax.fill_between(x, lo, hi, color=colour, alpha=0.15, linewidth=0)
+    return labels
+
+
+def legend(ax, n):
+    # with many lines a legend inside the axes hides some of them: put it below
+    if n > 6:
+        ax.legend(fontsize=7, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.16))
+    else:
+        ax.legend(fontsize=8)
+
+
+def draw_intervals(ax, items, xlabel):
+    """One horizontal interval per item (label, estimate, low, high), top to bottom, each in
+    its own colour and marker."""
+    for i, ((label, est, lo, hi), (colour, _, marker)) in enumerate(
+            zip(items, styles(len(items)))):
+        y = len(items) - 1 - i
+        lo = est if lo != lo else lo  # NaN: no interval, just the estimate
+        hi = est if hi != hi else hi
+        ax.errorbar([est], [y], xerr=[[est - lo], [hi - est]], fmt=marker, color=colour,
+                    capsize=3, markersize=6)
+    ax.set_yticks(range(len(items)))
+    ax.set_yticklabels([it[0] for it in reversed(items)])
+    ax.set_ylim(-0.6, len(items) - 0.4)
+    ax.set_xlabel(xlabel)
+    ax.grid(axis="x", alpha=0.3)
+
+
+MEASURES = [("final", "final evaluation score\n(game points)"),
+            ("average", "average score\n(game points)"),
+            ("auc", "AUC: sum of the curve's points\n(game points x evaluations)")]
+
+
+def draw_any_experiment(data, plt, save):
+    """The figures of data/plot_*.csv, which ltt writes for any experiment's panels (and for
+    curve files): figures/KIND_STEM.EXT for each KIND the panel lists."""
+    path = os.path.join(data, "plot_panels.csv")
+    if not os.path.exists(path):
+        return
+    panels = read(path)
+
+    def rows_of(name):
+        p = os.path.join(data, name)
+        return read(p) if os.path.exists(p) else []
+
+    curves, budget = rows_of("plot_curves.csv"), rows_of("plot_budget.csv")
+    scores, aggregate = rows_of("plot_scores.csv"), rows_of("plot_aggregate.csv")
+    poi, profiles = rows_of("plot_poi.csv"), rows_of("plot_profiles.csv")
+    for panel in panels:
+        stem, title, band = panel["stem"], panel["title"], panel["band"]
+        kinds = [k for k in panel["figures"].split(";") if k]
+        if "curves" in kinds:
+            rows = [r for r in curves if r["stem"] == stem]
+            fig, ax = plt.subplots(figsize=(7, 4.8))
+            n = len(draw_line_panel(ax, rows, "episodes"))
+            ax.set_xlabel("training episodes")
+            ax.set_ylabel("score (game points, mean of the evaluation games)")
+            ax.set_title("Learning curves: " + title)
+            legend(ax, n)
+            save(fig, "curves_" + stem, "Band: " + band + ".")
+        if "budget" in kinds:
+            rows = [r for r in budget if r["stem"] == stem]
+            fig, ax = plt.subplots(figsize=(7, 4.8))
+            n = len(draw_line_panel(ax, rows, "episode"))
+            ax.set_xlabel("training episode")
+            ax.set_ylabel("advice used so far (pieces of advice)")
+            ax.set_title("Budget use: " + title)
+            legend(ax, n)
+            save(fig, "budget_" + stem, "Band: " + band + ".")
+        if "scores" in kinds:
+            rows = [r for r in scores if r["stem"] == stem]
+            present = [(m, x) for m, x in MEASURES if any(r["measure"] == m for r in rows)]
+            labels = list(dict.fromkeys(r["label"] for r in rows))
+            fig, axes = plt.subplots(1, len(present), sharey=True,
+                                     figsize=(3.2 * len(present) + 1.5, 0.45 * len(labels) + 2))
+            axes = axes if len(present) > 1 else [axes]
+            for ax, (measure, xlabel) in zip(axes, present):
+                items = []
+                for label in labels:
+                    for r in rows:
+                        if r["label"] == label and r["measure"] == measure:
+                            items.append((label, number(r["mean"]), number(r["low"]),
+                                          number(r["high"])))
+                draw_intervals(ax, items, xlabel)
+            fig.suptitle("Scores per arm: " + title, fontsize=11)
+            save(fig, "scores_" + stem,
+                 "Marker: mean over the trials; bar: 95% t interval (" + panel["trials"]
+                 + " trials).")
+        if "aggregate" in kinds:
+            rows = [r for r in aggregate if r["stem"] == stem]
+            labels = list(dict.fromkeys(r["label"] for r in rows))
+            stats = [s for s in ("IQM", "mean") if any(r["statistic"] == s for r in rows)]
+            fig, axes = plt.subplots(1, len(stats), sharey=True,
+                                     figsize=(3.4 * len(stats) + 1.5, 0.45 * len(labels) + 2))
+            axes = axes if len(stats) > 1 else [axes]
+            for ax, stat in zip(axes, stats):
+                items = [(r["label"], number(r["estimate"]), number(r["low"]), number(r["high"]))
+                         for r in rows if r["statistic"] == stat]
+                draw_intervals(ax, items, stat + " of the average score\n(game points)")
+            fig.suptitle("Aggregate scores: " + title, fontsize=11)
+            save(fig, "aggregate_" + stem,
+                 "Bars: 95% stratified-bootstrap intervals over the trials (rliable's method).")
+        if "poi" in kinds:
+            rows = [r for r in poi if r["stem"] == stem]
+            items = [("P(%s > %s)" % (r["first"], r["second"]), number(r["poi"]),
+                      number(r["low"]), number(r["high"])) for r in rows]
+            fig, ax = plt.subplots(figsize=(7, 0.45 * len(items) + 2))
+            draw_intervals(ax, items, "probability of improvement of the average score")
+            ax.axvline(0.5, color="black", linewidth=0.8, linestyle=":")
+            ax.set_xlim(0, 1)
+            ax.set_title("Probability of improvement: " + title)
+            save(fig, "poi_" + stem,
+                 "P(X > Y): the chance a trial of X scores above a trial of Y; 0.5: no "
+                 "difference; bars: 95% stratified-bootstrap intervals.")
+        if "profile" in kinds:
+            rows = [r for r in profiles if r["stem"] == stem]
+            labels = list(dict.fromkeys(r["label"] for r in rows))
+            fig, ax = plt.subplots(figsize=(7, 4.8))
+            for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
+                pts = [r for r in rows if r["label"] == label]
+                x = [number(p["threshold"]) for p in pts]
+                ax.plot(x, [number(p["fraction"]) for p in pts], color=colour,
+                        linestyle=linestyle, marker=marker, markevery=5, markersize=4,
+                        label=label, drawstyle="steps-post")
+                ax.fill_between(x, [number(p["low"]) for p in pts],
+                                [number(p["high"]) for p in pts], color=colour, alpha=0.12,
+                                linewidth=0, step="post")
+            ax.set_xlabel("score threshold τ (game points)")
+            ax.set_ylabel("fraction of trials with average score > τ")
+            ax.set_ylim(-0.02, 1.02)
+            ax.set_title("Performance profiles: " + title)
+            legend(ax, len(labels))
+            save(fig, "profile_" + stem, "Band: 95% stratified-bootstrap interval.")
+
+
+def parse_formats(values):
+    formats = []
+    for value in values or ["png"]:
+        for f in value.split(","):
+            if f not in FORMATS:
+                raise SystemExit("plot_report.py: --format %r: expected png, pdf or svg" % f)
+            if f not in formats:
+                formats.append(f)
+    return formats
 
 
 if __name__ == "__main__":
@@ -173,5 +354,11 @@ if __name__ == "__main__":
         description="Draws the figures of an ltt report from the data/*.csv files beside "
                     "its report.md, into REPORT_DIR/figures.")
     parser.add_argument("report_dir", metavar="REPORT_DIR", nargs="?", default=".",
-                        help="the folder `ltt report --out` wrote (default: the current one)")
-    sys.exit(main(parser.parse_args().report_dir))
+                        help="the folder `ltt report --out` or `ltt plot --out` wrote "
+                             "(default: the current one)")
+    parser.add_argument("--format", action="append", metavar="png,pdf,svg",
+                        help="file formats, repeatable or a comma list (default: png)")
+    parser.add_argument("--figures", metavar="DIR",
+                        help="where the figures go (default: REPORT_DIR/figures)")
+    args = parser.parse_args()
+    sys.exit(main(args.report_dir, parse_formats(args.format), args.figures))

@@ -21,6 +21,7 @@ void AddGaps(CLI::App& app);
 void AddTrainTeacher(CLI::App& app);
 void AddRun(CLI::App& app);
 void AddReport(CLI::App& app);
+void AddPlot(CLI::App& app);
 void AddStats(CLI::App& app);
 void AddExport(CLI::App& app);
 void AddMerge(CLI::App& app);

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   ltt::cli::AddGaps(app);
   ltt::cli::AddRun(app);
   ltt::cli::AddReport(app);
+  ltt::cli::AddPlot(app);
   ltt::cli::AddStats(app);
   ltt::cli::AddExport(app);
   ltt::cli::AddMerge(app);

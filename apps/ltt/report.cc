@@ -25,7 +25,8 @@ struct ReportCliOptions {
 };
 
 void PrintResult(const ReportResult& r) {
-  fmt::print("report written to {}\n{}\n", r.report_path, ClaimsLine(r));
+  fmt::print("report written to {}\n", r.report_path);
+  if (r.paper) fmt::print("{}\n", ClaimsLine(r));  // claims belong to the paper's experiments
   if (r.figures_unavailable)  // loudly: the report lacks its figures
     fmt::print(stderr, "ltt: warning: {}; report.md has the tables only\n", r.figures_note);
   if (r.figures_skipped)
@@ -113,7 +114,10 @@ void AddReport(CLI::App& app) {
   auto o = std::make_shared<ReportCliOptions>();
   CLI::App* cmd =
       app.add_subcommand("report", "Write report.md (tables, claims, figures) from results stores");
-  cmd->add_option("stores", o->stores, "Results stores of the paper's experiments")->required();
+  cmd->add_option("stores", o->stores,
+                  "Results stores: of the paper's experiments (tables, claims) or any other "
+                  "(statistics and figures per panel)")
+      ->required();
   cmd->add_option("--out", o->out, "Report folder")->capture_default_str();
   cmd->add_option("--python", o->python, "python3 with matplotlib, for the figures")
       ->capture_default_str();

@@ -1,15 +1,25 @@
-// ltt watch: one game with a saved policy, drawn frame by frame in the terminal.
+// ltt watch: one game with a saved policy, drawn frame by frame in the terminal, with the
+// policy's Q-value of each legal move at every step. With --teacher (and its acting policy
+// and budget, as `ltt teach` takes them) a teacher advises the policy while it plays: advised
+// steps are marked and the budget left is shown. Colour only on a terminal without NO_COLOR.
+#include <fmt/core.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <thread>
 
 #include "commands.h"
+#include "ltt/core/error.h"
 #include "ltt/game/render.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/pacman/pacman_environment.h"
+#include "ltt/teach/acting_policy.h"
+#include "ltt/teach/teacher_spec.h"
 #include "seed_option.h"
 
 namespace ltt::cli {
@@ -20,29 +30,109 @@ struct WatchOptions {
   std::uint64_t seed = 1;
   double speed = 10.0;  // frames per second
   int max_steps = 0;    // 0: the whole game
+  std::string teacher = "none", acting_policy, intention = "unknown";
+  int budget = 1000;
 };
+
+// ANSI colours, or nothing: escape codes in a file or a pipe are noise to whoever reads it.
+struct Palette {
+  std::string advised, chosen, reset;
+};
+Palette MakePalette(bool tty) {
+  if (!tty || std::getenv("NO_COLOR") != nullptr) return {};
+  return {"\033[1;33m", "\033[1;32m", "\033[0m"};
+}
+
+// "UP 12.3  LEFT 40.1*": each legal move's Q under the policy; * marks the move played.
+std::string QLine(const Learner& learner, int played, const Palette& c) {
+  const Observation& obs = learner.current();
+  std::string line = "Q";
+  for (int i = 0; i < obs.num_actions(); ++i) {
+    const std::string cell = fmt::format("{} {:.1f}{}", MoveName(MoveFromIndex(obs.action(i))),
+                                         learner.cached_q(i), i == played ? "*" : "");
+    line += "  " + (i == played ? c.chosen + cell + c.reset : cell);
+  }
+  return line;
+}
+
+std::unique_ptr<Teacher> TeacherFor(const WatchOptions& o) {
+  const TeacherSpec spec = ParseTeacherSpec(o.teacher);  // fail early on a bad name
+  if (spec.name == "none") return nullptr;
+  if (o.acting_policy.empty())
+    throw Error("--teacher " + o.teacher + " needs --acting-policy FILE");
+  std::unique_ptr<Teacher> teacher = MakeTeacher(spec);
+  if (teacher->needs_intention() && o.intention != "known")
+    throw Error("--teacher " + o.teacher +
+                " needs the student's intended move: use --intention known");
+  return teacher;
+}
 
 void RunWatch(const WatchOptions& o) {
   const Policy policy = ReadPolicy(o.policy);
+  std::unique_ptr<Teacher> teacher = TeacherFor(o);
+  std::optional<Policy> acting_file;
+  std::vector<std::string> views{policy.features};
+  if (teacher) {
+    acting_file = ReadPolicy(o.acting_policy);
+    if (acting_file->features != policy.features) views.push_back(acting_file->features);
+  }
   auto game = std::make_shared<const Game>(Maze::A());
-  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {policy.features});
+  PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), views);
   auto learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm,
                              env.ViewSize(0), policy.params);
   policy.ApplyTo(*learner);
+  std::optional<ActingPolicy> acting;
+  if (acting_file) {
+    LinearQ q(static_cast<int>(acting_file->weights.size()));
+    q.SetWeights(acting_file->bias, acting_file->weights);
+    acting.emplace(std::move(q), env.ViewIndex(acting_file->features), acting_file->params.gamma);
+  }
   Rng rng(o.seed);
-  Observation obs;
+  Rng teacher_rng(DeriveSeed(o.seed, 0, 17));
+  Observation obs, acting_obs;
   env.Reset(DeriveSeed(o.seed, 0, 16));
   env.Observe(0, obs);
   learner->StartEpisode(obs, /*test=*/true, rng);
   const bool tty = isatty(STDOUT_FILENO) != 0;
+  const Palette colour = MakePalette(tty);
   const auto frame = std::chrono::duration<double>(o.speed > 0 ? 1.0 / o.speed : 0.0);
+  int budget_left = o.budget, advised_steps = 0;
+  bool consulted_episode = false;
+  if (teacher) teacher->BeginStudentEpisode(0);
   while (!env.terminal() && (o.max_steps == 0 || env.episode_steps() < o.max_steps)) {
-    const Move move = MoveFromIndex(learner->current().action(learner->executed()));
+    // the teacher is asked while budget is left, as in training (teaching_run.h)
+    bool advised = false, consulted = false;
+    if (teacher && budget_left > 0) {
+      env.Observe(acting->view(), acting_obs);
+      const ActingValues values = acting->Evaluate(acting_obs);
+      std::optional<int> intended;
+      if (o.intention == "known") intended = learner->chosen();
+      const AdviceContext context{acting_obs, values,        intended,           budget_left,
+                                  o.budget,   /*episode*/ 0, env.episode_steps()};
+      consulted = consulted_episode = true;
+      if (teacher->ShouldAdvise(context, teacher_rng)) {
+        advised = true;
+        --budget_left;
+        ++advised_steps;
+        learner->Override(values.best);
+      }
+    }
+    const int played = learner->executed();
+    const Move move = MoveFromIndex(learner->current().action(played));
     if (tty) std::cout << "\033[H\033[2J";
     std::cout << DrawState(game->maze(), env.state()) << "step " << env.episode_steps()
-              << "  score " << env.state().score << "  next move " << MoveName(move) << "\n";
+              << "  score " << env.state().score << "  next move " << MoveName(move);
+    if (teacher) {
+      if (advised)
+        std::cout << "  " << colour.advised << "ADVISED (the policy chose "
+                  << MoveName(MoveFromIndex(learner->current().action(learner->chosen()))) << ")"
+                  << colour.reset;
+      std::cout << "  budget left " << budget_left << " of " << o.budget;
+    }
+    std::cout << "\n" << QLine(*learner, played, colour) << "\n";
     std::cout.flush();
     const double reward = env.Step(Index(move));
+    if (consulted) teacher->AfterStudentStep(reward, env.terminal());
     if (env.terminal()) {
       learner->AfterStep(reward, nullptr, rng);
     } else {
@@ -51,10 +141,17 @@ void RunWatch(const WatchOptions& o) {
     }
     if (tty && o.speed > 0) std::this_thread::sleep_for(frame);
   }
+  if (teacher) {
+    if (consulted_episode) teacher->EndStudentEpisode(env.state().score);
+    teacher->EndSession();
+  }
+  const std::string advice = teacher ? fmt::format("; {} steps advised, budget left {} of {}",
+                                                   advised_steps, budget_left, o.budget)
+                                     : std::string();
   if (!env.terminal()) {  // --max-steps ended it, not the game
     std::cout << "stopped at the step limit (--max-steps " << o.max_steps << ") after "
               << env.episode_steps() << " steps: score " << env.state().score
-              << " (the game is not over)\n";
+              << " (the game is not over)" << advice << "\n";
     return;
   }
   const StepEvents& ev = env.last_events();
@@ -63,14 +160,15 @@ void RunWatch(const WatchOptions& o) {
                 : ev.level_cleared ? " (level cleared)"
                 : ev.time_limit    ? " (time limit)"
                                    : "")
-            << "\n";
+            << advice << "\n";
 }
 
 }  // namespace
 
 void AddWatch(CLI::App& app) {
   auto o = std::make_shared<WatchOptions>();
-  CLI::App* cmd = app.add_subcommand("watch", "Play one game with a policy, frame by frame");
+  CLI::App* cmd = app.add_subcommand(
+      "watch", "Play one game with a policy, frame by frame (optionally advised by a teacher)");
   cmd->add_option("--policy", o->policy, "Policy file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--seed", o->seed, "Seed of the game")
       ->check(SeedNumber())
@@ -80,6 +178,18 @@ void AddWatch(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-steps", o->max_steps, "Stop after this many steps (0: whole game)")
       ->check(CLI::Range(0, 100000));
+  cmd->add_option("--teacher", o->teacher,
+                  "A teacher advising the policy: none, early, every[:n=4], importance[:t=200], "
+                  "mistake[:t=100], predictive[:t=200], qteach-off|qteach-on|zimmer:policy=FILE")
+      ->capture_default_str();
+  cmd->add_option("--acting-policy", o->acting_policy, "The teacher's acting policy (policy file)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--budget", o->budget, "Pieces of advice")
+      ->check(CLI::Range(0, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--intention", o->intention, "Does the policy announce its intended move?")
+      ->check(CLI::IsMember({"known", "unknown"}))
+      ->capture_default_str();
   cmd->callback([o] { RunWatch(*o); });
 }
 

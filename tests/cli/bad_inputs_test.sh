@@ -524,6 +524,23 @@ bad "report over a symbolic link" error "report-link/report.md: cannot write rep
   --same link-target --same s.db -- report s.db --out report-link --no-figures
 bad "report with a failing figure script" error "the figure script failed: /bin/false exited with status 1" \
   --absent pwned --same s.db -- report s.db --out 'r;touch pwned;#' --python /bin/false
+printf 'episodes,mean_score,sd_score\n0,1.5,2\n10,abc,2\n' >bad-curve.csv
+bad "plot of a missing file" error "missing.db: no such file" --absent plot-out -- \
+  plot missing.db --out plot-out
+bad "plot of a file that is neither store nor curve" error "exp.toml: neither a results store" \
+  --absent plot-out -- plot exp.toml --out plot-out
+bad "plot of a truncated store" error "truncated.db" --absent plot-out --same truncated.db -- \
+  plot truncated.db --out plot-out
+bad "plot of a folder" error "csv-blocked: not a regular file" --absent plot-out -- \
+  plot csv-blocked --out plot-out
+bad "plot of a curve with a bad number" error "bad-curve.csv:3: mean_score 'abc' is not a number" \
+  --absent plot-out -- plot bad-curve.csv --out plot-out
+bad "plot in an unknown format" usage "'gif' is not a figure format: expected png, pdf or svg" \
+  --absent plot-out --same s.db -- plot s.db --format png,gif --out plot-out
+bad "plot in an empty format" usage "an empty figure format" --absent plot-out --same s.db -- \
+  plot s.db --format png, --out plot-out
+bad "plot with a failing figure script" error "no figures: /bin/false exited with status 1" \
+  --absent pwned --same s.db -- plot s.db --out 'p;touch pwned;#' --python /bin/false
 bad "stats to a full stdout" error "cannot write the output to stdout" --stdout /dev/full --same s.db -- \
   stats s.db --json
 bad "export over a symbolic link" error "csv-link/trials.csv: cannot write CSV file: it is a symbolic link" \

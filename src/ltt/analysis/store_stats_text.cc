@@ -25,17 +25,9 @@ std::string Interval(const std::optional<double>& low, const std::optional<doubl
 std::string Percent(double level) { return fmt::format("{:g}%", level * 100.0); }
 
 std::string ArmsSection(const StoreStats& s) {
-  const std::string ci = Percent(s.level) + " CI";
-  TextTable t({"arm", "panel", "n", "failed", "mean", "sd", "cv", ci, "IQM", "IQM " + ci, "AUC",
-               "advice", "budget end", "no end"},
-              2);
-  for (const ArmStats& a : s.arms) {
-    t.AddRow({a.arm, a.panel, std::to_string(a.n), std::to_string(a.failed), Fixed(a.mean),
-              Fixed(a.sd), Fixed(a.cv, 3), Interval(a.ci_low, a.ci_high), Fixed(a.iqm),
-              Interval(a.iqm_ci_low, a.iqm_ci_high), Fixed(a.auc_mean),
-              Fixed(a.advice_used_mean, 1), Fixed(a.budget_finish_episode_mean, 1),
-              std::to_string(a.budget_unfinished)});
-  }
+  const StatsTableCells cells = ArmCells(s);
+  TextTable t(cells.header, 2);
+  for (const auto& row : cells.rows) t.AddRow(row);
   return fmt::format("student arms (metric {})\n", s.metric) + t.Render();
 }
 
@@ -46,15 +38,11 @@ std::string PanelSection(const StoreStats& s, const PanelStats& p) {
   if (p.comparisons.empty()) return out + "\n";
   out += fmt::format(" (paired by trial index, Bonferroni x{}, alpha {:g})\n", p.comparisons.size(),
                      s.alpha);
-  TextTable t({"first", "second", "pairs", "diff", "t", "p", "p adj", "sig", "welch diff",
-               "welch p", "welch p >", "P(first>second)", Percent(s.level) + " CI"},
-              2);
+  const StatsTableCells cells = ComparisonCells(s, p);
+  TextTable t(cells.header, 2);
+  for (const auto& row : cells.rows) t.AddRow(row);
   std::string notes;
   for (const ArmComparison& c : p.comparisons) {
-    t.AddRow({c.first, c.second, std::to_string(c.n_pairs), Fixed(c.mean_difference),
-              Fixed(c.paired_t, 3), P(c.paired_p), P(c.p_adjusted), c.significant ? "yes" : "no",
-              Fixed(c.welch_difference), P(c.welch_p), P(c.welch_p_greater), Fixed(c.poi, 3),
-              Interval(c.poi_ci_low, c.poi_ci_high, 3)});
     for (const std::string& note : c.notes) {
       notes += fmt::format("  {} vs {}: {}\n", c.first, c.second, note);
     }
@@ -103,6 +91,46 @@ std::string TeacherSection(const StoreStats& s) {
 }
 
 }  // namespace
+
+StatsTableCells ArmCells(const StoreStats& s, const std::string& panel) {
+  const std::string ci = Percent(s.level) + " CI";
+  StatsTableCells cells;
+  cells.header = {"arm", "panel", "n",         "failed", "mean",   "sd",         "cv",
+                  ci,    "IQM",   "IQM " + ci, "AUC",    "advice", "budget end", "no end"};
+  for (const ArmStats& a : s.arms) {
+    if (!panel.empty() && a.panel != panel) continue;
+    cells.rows.push_back({a.arm, a.panel, std::to_string(a.n), std::to_string(a.failed),
+                          Fixed(a.mean), Fixed(a.sd), Fixed(a.cv, 3), Interval(a.ci_low, a.ci_high),
+                          Fixed(a.iqm), Interval(a.iqm_ci_low, a.iqm_ci_high), Fixed(a.auc_mean),
+                          Fixed(a.advice_used_mean, 1), Fixed(a.budget_finish_episode_mean, 1),
+                          std::to_string(a.budget_unfinished)});
+  }
+  return cells;
+}
+
+StatsTableCells ComparisonCells(const StoreStats& s, const PanelStats& p) {
+  StatsTableCells cells;
+  cells.header = {"first",
+                  "second",
+                  "pairs",
+                  "diff",
+                  "t",
+                  "p",
+                  "p adj",
+                  "sig",
+                  "welch diff",
+                  "welch p",
+                  "welch p >",
+                  "P(first>second)",
+                  Percent(s.level) + " CI"};
+  for (const ArmComparison& c : p.comparisons)
+    cells.rows.push_back({c.first, c.second, std::to_string(c.n_pairs), Fixed(c.mean_difference),
+                          Fixed(c.paired_t, 3), P(c.paired_p), P(c.p_adjusted),
+                          c.significant ? "yes" : "no", Fixed(c.welch_difference), P(c.welch_p),
+                          P(c.welch_p_greater), Fixed(c.poi, 3),
+                          Interval(c.poi_ci_low, c.poi_ci_high, 3)});
+  return cells;
+}
 
 std::string FormatStoreStats(const StoreStats& s) {
   std::string out = fmt::format(

@@ -2,32 +2,25 @@
 // figure script and writes the claims summary.
 #include "ltt/report/report.h"
 
-#include <fcntl.h>
 #include <fmt/core.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "ltt/core/error.h"
 #include "ltt/core/text_file.h"
+#include "ltt/report/figure_script.h"
+#include "ltt/report/generic_section.h"
 #include "ltt/report/paper_numbers.h"
 #include "ltt/report/report_common.h"
 #include "ltt/report/sections.h"
 
 namespace ltt {
-
-extern const char* const kPlotScript;
-
 namespace {
 
 using report::StoreData;
@@ -39,16 +32,28 @@ const StoreData* Find(const std::vector<StoreData>& stores, const std::string& n
   return nullptr;
 }
 
-void Header(const std::vector<StoreData>& stores, const std::string& note,
+// A report with a store of the paper's experiments is a reproduction of the paper; one of other
+// experiments only is titled by their names, with no word about the paper.
+void Header(const std::vector<StoreData>& stores, const std::string& note, bool paper,
             report::ReportWriter& w) {
-  w.md << "# ltt reproduction of \"Learning to Teach Reinforcement Learning Agents\"\n\n";
-  std::vector<std::string> off;
+  if (paper) {
+    w.md << "# ltt reproduction of \"Learning to Teach Reinforcement Learning Agents\"\n\n";
+  } else {
+    w.md << "# " << (stores.size() == 1 ? "Experiment " : "Experiments ");
+    for (std::size_t i = 0; i < stores.size(); ++i)
+      w.md << (i ? ", " : "") << "\"" << stores[i].name << "\"";
+    w.md << "\n\n";
+  }
+  std::vector<std::string> off, paper_stores;
   for (const auto& s : stores)
-    if (!s.paper_sizes()) off.push_back(s.name);
+    if (report::IsPaperExperiment(s.name)) {
+      paper_stores.push_back(s.name);
+      if (!s.paper_sizes()) off.push_back(s.name);
+    }
   if (!off.empty()) {
     w.md << "> **Not comparable with the paper.** ";
-    if (off.size() == stores.size())
-      w.md << "No store was made at the paper's sizes";
+    if (off.size() == paper_stores.size())
+      w.md << "No store of the paper's experiments was made at the paper's sizes";
     else {
       w.md << "These stores were not made at the paper's sizes: ";
       for (std::size_t i = 0; i < off.size(); ++i) w.md << (i ? ", " : "") << off[i];
@@ -65,8 +70,11 @@ void Header(const std::vector<StoreData>& stores, const std::string& note,
     std::size_t n = 0;
     for (const auto& [_, v] : s.arms) n += v.size();
     w.md << "| " << s.name << " | " << (s.scale.empty() ? "full" : s.scale) << " | "
-         << (s.paper_sizes() ? "the paper's" : "not the paper's") << " | " << n << " | " << s.failed
-         << " | " << report::F(s.job_seconds, 1) << " | " << s.commit << " |\n";
+         << (!report::IsPaperExperiment(s.name) ? "–"
+             : s.paper_sizes()                  ? "the paper's"
+                                                : "not the paper's")
+         << " | " << n << " | " << s.failed << " | " << report::F(s.job_seconds, 1) << " | "
+         << s.commit << " |\n";
   }
   w.md << "\n";
 }
@@ -120,66 +128,32 @@ void CheckEachExperimentOnce(const std::vector<StoreData>& stores) {
     }
 }
 
-// How running the figure script went.
-struct FigureRun {
-  enum class Outcome { kDone, kUnavailable, kFailed } outcome = Outcome::kDone;
-  std::string detail;  // for kUnavailable and kFailed
-};
-
-// Runs `python script out_dir` with an argument vector (no shell: any character in a path is
-// just a character), stdout and stderr into `log`, and waits for it.
-FigureRun RunFigureScript(const std::string& python, const std::string& script,
-                          const std::string& out_dir, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  // "--": a report folder whose name begins with "-" is still the folder, not an option
-  std::vector<std::string> args = {python, script, "--", out_dir};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = ::posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  FigureRun run;
-  if (rc == ENOENT || rc == EACCES || rc == ENOEXEC) {
-    run.outcome = FigureRun::Outcome::kUnavailable;
-    run.detail = python + " cannot be run (" + std::strerror(rc) + ")";
-    return run;
+// The sections of the paper's experiments, and a line for each one not given.
+void PaperSections(const std::vector<StoreData>& stores, report::ReportWriter& w) {
+  // table "teacherperf": from the teachers store, else from advice-quality (same teachers)
+  const StoreData* teachers = Find(stores, "teachers");
+  const StoreData* quality = Find(stores, "advice-quality");
+  const bool quality_has_teachers = quality && !report::TeacherActing(*quality).empty();
+  if (teachers)
+    report::TeachersSection(*teachers, quality_has_teachers ? quality : nullptr, w);
+  else if (quality_has_teachers)
+    report::TeachersSection(*quality, nullptr, w);
+  else
+    w.md << "## teachers\n\nNo store with the six teachers was given.\n\n";
+  const std::vector<
+      std::pair<std::string, std::function<void(const StoreData&, report::ReportWriter&)>>>
+      sections = {{"advice-quality", report::AdviceQualitySection},
+                  {"teacher-selection", report::TeacherSelectionSection},
+                  {"advice-distribution", report::AdviceDistributionSection}};
+  for (const auto& [name, section] : sections) {
+    bool found = false;
+    for (const auto& s : stores)
+      if (s.name == name) {
+        section(s, w);
+        found = true;
+      }
+    if (!found) w.md << "## " << name << "\n\nNo store for this experiment was given.\n\n";
   }
-  if (rc != 0) {
-    run.outcome = FigureRun::Outcome::kFailed;
-    run.detail = "cannot start " + python + ": " + std::strerror(rc);
-    return run;
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) {
-      run.outcome = FigureRun::Outcome::kFailed;
-      run.detail = std::string("cannot wait for the figure script: ") + std::strerror(errno);
-      return run;
-    }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return run;
-  // the script's own message and exit code when matplotlib is missing (scripts/plot_report.py)
-  const std::string text = [&] {
-    std::ifstream in(log);
-    std::ostringstream all;
-    all << in.rdbuf();
-    return all.str();
-  }();
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 1 &&
-      text.find("matplotlib is not available") != std::string::npos) {
-    run.outcome = FigureRun::Outcome::kUnavailable;
-    run.detail = python + " has no matplotlib";
-    return run;
-  }
-  run.outcome = FigureRun::Outcome::kFailed;
-  run.detail = WIFEXITED(status)
-                   ? python + " exited with status " + std::to_string(WEXITSTATUS(status))
-                   : python + " was killed by signal " + std::to_string(WTERMSIG(status));
-  return run;
 }
 
 }  // namespace
@@ -213,50 +187,45 @@ ReportResult WriteReport(const ReportOptions& o) {
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) throw Error(o.out_dir + ": cannot create the report folder: " + ec.message());
   report::ReportWriter w(o.out_dir);
-  Header(stores, o.title_note, w);
-  // table "teacherperf": from the teachers store, else from advice-quality (same teachers)
-  const StoreData* teachers = Find(stores, "teachers");
-  const StoreData* quality = Find(stores, "advice-quality");
-  const bool quality_has_teachers = quality && !report::TeacherActing(*quality).empty();
-  if (teachers)
-    report::TeachersSection(*teachers, quality_has_teachers ? quality : nullptr, w);
-  else if (quality_has_teachers)
-    report::TeachersSection(*quality, nullptr, w);
-  else
-    w.md << "## teachers\n\nNo store with the six teachers was given.\n\n";
-  const std::vector<
-      std::pair<std::string, std::function<void(const StoreData&, report::ReportWriter&)>>>
-      sections = {{"advice-quality", report::AdviceQualitySection},
-                  {"teacher-selection", report::TeacherSelectionSection},
-                  {"advice-distribution", report::AdviceDistributionSection}};
-  for (const auto& [name, section] : sections) {
-    bool found = false;
-    for (const auto& s : stores)
-      if (s.name == name) {
-        section(s, w);
-        found = true;
-      }
-    if (!found) w.md << "## " << name << "\n\nNo store for this experiment was given.\n\n";
+  bool paper = false;
+  for (const auto& s : stores) paper = paper || report::IsPaperExperiment(s.name);
+  Header(stores, o.title_note, paper, w);
+  if (paper) PaperSections(stores, w);
+  // any other experiment: the statistics of `ltt stats` and the figures of `ltt plot`
+  std::optional<report::PlotData> plot;
+  std::vector<std::pair<const StoreData*, report::PlotStats>> others;
+  std::vector<report::PlotPanel> panels;
+  std::set<std::string> generic_figures;
+  for (const auto& s : stores) {
+    if (report::IsPaperExperiment(s.name)) continue;
+    if (!plot) plot.emplace(w);
+    others.emplace_back(&s, report::ComputePlotStats(s.path));
+    for (auto& p : plot->AddStore(s, others.back().second)) {
+      for (const auto& kind : p.kinds)
+        generic_figures.insert("figures/" + kind + "_" + p.stem + ".png");
+      panels.push_back(std::move(p));
+    }
   }
   ReportResult result;
+  result.paper = paper;
   w.WriteData();  // the figures' data, before the script reads it
   // figures: the embedded script, run with Debian's python3
   const std::string script = o.out_dir + "/plot_report.py";
-  WriteTextFileAtomically(script, kPlotScript, "figure script");
+  WriteTextFileAtomically(script, report::PlotScriptText(), "figure script");
   std::string figures_failed;
   if (o.figures) {
     const std::string log_path = o.out_dir + "/figures.log";
     CheckReplaceable(log_path, "figure log");  // the script's output goes there, not through a FIFO
-    const FigureRun run = RunFigureScript(o.python, script, o.out_dir, log_path);
-    std::ifstream log(log_path);
-    for (std::string line; std::getline(log, line);)
-      if (line.size() > 4 && line.substr(line.size() - 4) == ".png") result.figures.push_back(line);
-    if (run.outcome == FigureRun::Outcome::kUnavailable) {
+    // "--": a report folder whose name begins with "-" is still the folder, not an option
+    const report::FigureRun run =
+        report::RunFigureScript(o.python, script, {"--", o.out_dir}, log_path);
+    result.figures = run.written;
+    if (run.outcome == report::FigureRun::Outcome::kUnavailable) {
       result.figures_skipped = true;
       result.figures_unavailable = true;
       result.figures_note = "figures were skipped: " + run.detail +
                             "; python3 with matplotlib is needed for them (see figures.log)";
-    } else if (run.outcome == FigureRun::Outcome::kFailed) {
+    } else if (run.outcome == report::FigureRun::Outcome::kFailed) {
       result.figures_skipped = true;
       figures_failed = run.detail;
       result.figures_note = "the figure script failed: " + run.detail + " (see figures.log)";
@@ -265,17 +234,23 @@ ReportResult WriteReport(const ReportOptions& o) {
     result.figures_skipped = true;
     result.figures_note = "figures were skipped (--no-figures)";
   }
-  w.md << "## Figures\n\n";
+  for (const auto& [s, stats] : others) report::GenericSection(*s, stats, panels, o.out_dir, w.md);
+  // the paper's figures in a section of their own; the others are in their panel's section
+  std::vector<std::string> listed;
+  for (const auto& f : result.figures) {
+    const std::string rel = std::filesystem::path(f).lexically_relative(o.out_dir).string();
+    if (!generic_figures.contains(rel)) listed.push_back(rel);
+  }
+  if (paper || result.figures_skipped || !listed.empty()) w.md << "## Figures\n\n";
   if (result.figures_skipped)
     w.md << result.figures_note
          << ". The tables above are complete; the data of every figure is in `data/`.\n\n";
-  for (const auto& f : result.figures) {
-    const std::string rel = std::filesystem::path(f).lexically_relative(o.out_dir).string();
+  for (const auto& rel : listed) {
     w.md << "![" << rel << "](" << rel << ")\n\n";
     for (const auto& c : w.captions)
       if (c.figure == rel) w.md << "*" << c.text << "*\n\n";
   }
-  Summary(w, result);
+  if (paper) Summary(w, result);
   result.report_path = o.out_dir + "/report.md";
   WriteTextFileAtomically(result.report_path, w.md.str(), "report");
   if (!figures_failed.empty())
