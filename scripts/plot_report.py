@@ -198,8 +198,9 @@ def draw_line_panel(ax, rows, xkey):
         pts = [r for r in rows if r["label"] == label]
         x = [number(p[xkey]) for p in pts]
         m = [number(p["mean"]) for p in pts]
-        ax.plot(x, m, color=colour, linestyle=linestyle, marker=marker,
-                markevery=max(1, len(x) // 10), markersize=4, label=label)
+        # markers spaced along the drawn line (also on a log axis), about ten per line
+        ax.plot(x, m, color=colour, linestyle=linestyle, marker=marker, markevery=0.1,
+                markersize=4, label=label)
         lo = [number(p["low"]) for p in pts]
         hi = [number(p["high"]) for p in pts]
         ax.fill_between(x, lo, hi, color=colour, alpha=0.15, linewidth=0)
@@ -237,6 +238,7 @@ MEASURES = [("final", "final evaluation score\n(game points)"),
 
 
 def draw_any_experiment(data, plt, save):
+    import matplotlib.ticker
     """The figures of data/plot_*.csv, which ltt writes for any experiment's panels (and for
     curve files): figures/KIND_STEM.EXT for each KIND the panel lists."""
     path = os.path.join(data, "plot_panels.csv")
@@ -267,7 +269,14 @@ def draw_any_experiment(data, plt, save):
             rows = [r for r in budget if r["stem"] == stem]
             fig, ax = plt.subplots(figsize=(7, 4.8))
             n = len(draw_line_panel(ax, rows, "episode"))
-            ax.set_xlabel("training episode")
+            # advice is mostly spent in the first episodes: a log axis shows them, as in the
+            # paper's budget figure, once the run spans more than a decade of episodes
+            if max((number(r["episode"]) for r in rows), default=1) >= 20:
+                ax.set_xscale("log")
+                ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+                ax.set_xlabel("training episode (log scale)")
+            else:
+                ax.set_xlabel("training episode")
             ax.set_ylabel("advice used so far (pieces of advice)")
             ax.set_title("Budget use: " + title)
             legend(ax, n)
@@ -325,10 +334,11 @@ def draw_any_experiment(data, plt, save):
                 pts = [r for r in rows if r["label"] == label]
                 x = [number(p["threshold"]) for p in pts]
                 ax.plot(x, [number(p["fraction"]) for p in pts], color=colour,
-                        linestyle=linestyle, marker=marker, markevery=5, markersize=4,
-                        label=label, drawstyle="steps-post")
+                        linestyle=linestyle, marker=marker, markevery=10, markersize=4,
+                        label=label, drawstyle="steps-post", zorder=3)
+                # faint: the bands of several arms overlap over most of the range
                 ax.fill_between(x, [number(p["low"]) for p in pts],
-                                [number(p["high"]) for p in pts], color=colour, alpha=0.12,
+                                [number(p["high"]) for p in pts], color=colour, alpha=0.07,
                                 linewidth=0, step="post")
             ax.set_xlabel("score threshold τ (game points)")
             ax.set_ylabel("fraction of trials with average score > τ")

@@ -27,7 +27,7 @@ struct ReportCliOptions {
 void PrintResult(const ReportResult& r) {
   fmt::print("report written to {}\n", r.report_path);
   if (r.paper) fmt::print("{}\n", ClaimsLine(r));  // claims belong to the paper's experiments
-  if (r.figures_unavailable)  // loudly: the report lacks its figures
+  if (r.figures_unavailable)                       // loudly: the report lacks its figures
     fmt::print(stderr, "ltt: warning: {}; report.md has the tables only\n", r.figures_note);
   if (r.figures_skipped)
     fmt::print("{}\n", r.figures_note);

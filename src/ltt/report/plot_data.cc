@@ -19,7 +19,7 @@ namespace ltt::report {
 namespace {
 
 constexpr const char* kCurveHeader = "episodes,mean_score,sd_score";
-constexpr int kProfileThresholds = 41;
+constexpr int kProfileThresholds = 81;
 // Budget use is drawn at most this many episodes per line: enough for a smooth line, and a
 // long run (100,000 episodes) does not make a CSV of millions of rows.
 constexpr std::size_t kMaxBudgetPoints = 1000;
@@ -203,7 +203,7 @@ std::vector<PlotPanel> PlotData::AddStore(const StoreData& d, const PlotStats& s
             return k / static_cast<double>(s.values().size());
           };
           BootstrapOptions options;
-          options.resamples = 500;  // 41 thresholds per arm: a coarser interval is enough
+          options.resamples = 500;  // 81 thresholds per arm: a coarser interval is enough
           const BootstrapInterval b = StratifiedBootstrapCi(
               m, above, stats.score.seed + static_cast<std::uint64_t>(i), options);
           profiles_ << Q(p.stem) << "," << Q(labels.at(a.arm)) << "," << N(tau) << ","
@@ -235,7 +235,7 @@ std::vector<PlotPanel> PlotData::AddStore(const StoreData& d, const PlotStats& s
       p.captions.push_back(fmt::format(
           "Per-arm intervals: the final evaluation score, the average score (mean of the "
           "evaluation points after training began, `ltt stats`' metric) and the AUC (sum of "
-          "the curve's points); dot: mean over {}, bar: 95% t interval.",
+          "the curve's points); marker: mean over {}, bar: 95% t interval.",
           n));
       p.kinds.push_back("aggregate");
       p.captions.push_back(fmt::format(
@@ -252,7 +252,7 @@ std::vector<PlotPanel> PlotData::AddStore(const StoreData& d, const PlotStats& s
     if (any_profile) {
       p.kinds.push_back("profile");
       p.captions.push_back(fmt::format(
-          "Performance profiles: the share of the {} whose average score exceeds tau; band: "
+          "Performance profiles: the share of the {} whose average score exceeds τ; band: "
           "95% stratified-bootstrap interval.",
           n));
     }
@@ -298,7 +298,7 @@ PlotPanel PlotData::AddCurveFiles(const std::vector<CurveFile>& files) {
   p.experiment = "curve files";
   p.panel = "curves";
   p.title = files.size() == 1 ? std::filesystem::path(files[0].path).filename().string()
-                              : "learning curves";
+                              : fmt::format("{} curve files", files.size());
   p.stem = Stem("curves");
   // each line is named by its file; by the whole path when two files share a name
   std::set<std::string> names;
@@ -311,7 +311,7 @@ PlotPanel PlotData::AddCurveFiles(const std::vector<CurveFile>& files) {
               << N(pt.mean - pt.sd) << "," << N(pt.mean + pt.sd) << "\n";
   }
   const std::string band =
-      "mean +- one SD of the evaluation games' scores at each point (one run each, so no "
+      "mean ± one SD of the evaluation games' scores at each point (one run each, so no "
       "interval over trials)";
   p.kinds = {"curves"};
   p.captions = {

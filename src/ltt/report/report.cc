@@ -69,7 +69,11 @@ void Header(const std::vector<StoreData>& stores, const std::string& note, bool 
   for (const auto& s : stores) {
     std::size_t n = 0;
     for (const auto& [_, v] : s.arms) n += v.size();
-    w.md << "| " << s.name << " | " << (s.scale.empty() ? "full" : s.scale) << " | "
+    w.md << "| " << s.name << " | "
+         << (!s.scale.empty()                    ? s.scale
+             : report::IsPaperExperiment(s.name) ? "full"
+                                                 : "–")
+         << " | "
          << (!report::IsPaperExperiment(s.name) ? "–"
              : s.paper_sizes()                  ? "the paper's"
                                                 : "not the paper's")
