@@ -16,11 +16,13 @@ add_test(NAME cli.playthrough
 add_test(NAME cli.progress
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.plot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:ltt>)
+add_test(NAME cli.watch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/watch_test.sh $<TARGET_FILE:ltt>
+                              ${PROJECT_SOURCE_DIR}/data/policies/acting-custom-q.policy)
 add_test(NAME cli.install
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
                  ${PROJECT_VERSION})
 set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.bad_inputs cli.curve_files
-                     cli.gaps cli.install cli.dump_states cli.playthrough cli.progress cli.plot
+                     cli.gaps cli.install cli.dump_states cli.playthrough cli.progress cli.plot cli.watch
                      PROPERTIES LABELS cli TIMEOUT 600)
 # The figure script's styles and a figure from synthetic data, with Debian's python3.
 find_program(LTT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)

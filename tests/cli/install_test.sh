@@ -15,4 +15,9 @@ out="$(PATH="$prefix/bin:$PATH" ltt --version)" || fail "ltt --version failed"
 [[ "$out" == "ltt $version (commit "*")" ]] || fail "ltt --version printed '$out'"
 PATH="$prefix/bin:$PATH" ltt evaluate --policy "$prefix/share/ltt/policies/paper-acting-custom-q.policy" \
   --episodes 1 >/dev/null || fail "the installed ltt cannot play with the installed policy"
+# the figure script is compiled in: the installed ltt draws away from any source or build tree
+(cd "$prefix" && PATH="$prefix/bin:$PATH" ltt train --episodes 10 --seed 1 --out p.policy \
+  --curve c.csv >/dev/null && PATH="$prefix/bin:$PATH" ltt plot c.csv --out figs >/dev/null) ||
+  fail "the installed ltt cannot plot a curve"
+[ -s "$prefix/figs/curves_curves.png" ] || fail "the installed ltt plot wrote no figure"
 echo "installed: $out"
