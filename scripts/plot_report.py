@@ -95,16 +95,8 @@ def main(out, formats=("png",), figures=None):
         rows = read(curves)
         for panel in dict.fromkeys(r["figure"] for r in rows):
             fig, ax = plt.subplots(figsize=(7, 4.5))
-            labels = list(dict.fromkeys(r["label"] for r in rows if r["figure"] == panel))
-            for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
-                pts = [r for r in rows if r["figure"] == panel and r["label"] == label]
-                x = [float(p["episodes"]) for p in pts]
-                m = [float(p["mean"]) for p in pts]
-                lo = [float(p["ci_low"]) for p in pts]
-                hi = [float(p["ci_high"]) for p in pts]
-                ax.plot(x, m, color=colour, linestyle=linestyle, marker=marker,
-                        markevery=max(1, len(x) // 10), markersize=4, label=label)
-                ax.fill_between(x, lo, hi, color=colour, alpha=0.15)
+            draw_line_panel(ax, [r for r in rows if r["figure"] == panel], "episodes",
+                            "ci_low", "ci_high")
             info = meta.get(panel, {})
             ax.set_xlabel(info.get("xlabel", "training episodes"))
             ax.set_ylabel(info.get("ylabel", "average score (points)"))
@@ -191,8 +183,9 @@ def main(out, formats=("png",), figures=None):
     return 0
 
 
-def draw_line_panel(ax, rows, xkey):
-    """Lines with their bands, one per label in the order ltt wrote them."""
+def draw_line_panel(ax, rows, xkey, low="low", high="high"):
+    """Lines with their bands, one per label in the order ltt wrote them: the paper's
+    learning curves and those of any experiment."""
     labels = list(dict.fromkeys(r["label"] for r in rows))
     for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
         pts = [r for r in rows if r["label"] == label]
@@ -201,8 +194,8 @@ def draw_line_panel(ax, rows, xkey):
         # markers spaced along the drawn line (also on a log axis), about ten per line
         ax.plot(x, m, color=colour, linestyle=linestyle, marker=marker, markevery=0.1,
                 markersize=4, label=label)
-        lo = [number(p["low"]) for p in pts]
-        hi = [number(p["high"]) for p in pts]
+        lo = [number(p[low]) for p in pts]
+        hi = [number(p[high]) for p in pts]
         ax.fill_between(x, lo, hi, color=colour, alpha=0.15, linewidth=0)
     return labels
 

@@ -64,6 +64,63 @@ class FiguresTest(unittest.TestCase):
                 self.assertTrue(os.path.getsize(os.path.join(out, "figures", name)) > 0)
 
 
+class AnyExperimentTest(unittest.TestCase):
+    """The figures of data/plot_*.csv (what `ltt plot` and the report of any experiment
+    draw), in every format asked for."""
+
+    def write(self, out, name, header, rows):
+        import csv
+        with open(os.path.join(out, "data", name), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(header)
+            w.writerows(rows)
+
+    def test_every_kind_in_every_format(self):
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            self.skipTest("matplotlib is not installed")
+        import tempfile
+        with tempfile.TemporaryDirectory() as out:
+            os.makedirs(os.path.join(out, "data"))
+            kinds = "curves;budget;scores;aggregate;poi;profile"
+            self.write(out, "plot_panels.csv",
+                       ["stem", "title", "experiment", "panel", "trials", "band", "figures"],
+                       [["x_default", "x, panel default", "x", "default", 3, "95% CI", kinds]])
+            arms = ["none", "early", "every, n=4"]  # a comma in a name survives the CSV
+            line = [["x_default", a, e, 10 * e + i, 10 * e + i - 1, 10 * e + i + 1]
+                    for i, a in enumerate(arms) for e in range(1, 5)]
+            self.write(out, "plot_curves.csv",
+                       ["stem", "label", "episodes", "mean", "low", "high"], line)
+            self.write(out, "plot_budget.csv",
+                       ["stem", "label", "episode", "mean", "low", "high"], line)
+            self.write(out, "plot_scores.csv",
+                       ["stem", "label", "measure", "mean", "low", "high"],
+                       [["x_default", a, m, 5, 4, ""] for a in arms
+                        for m in ("final", "average", "auc")])
+            self.write(out, "plot_aggregate.csv",
+                       ["stem", "label", "statistic", "estimate", "low", "high"],
+                       [["x_default", a, s, 5, 4, 6] for a in arms for s in ("IQM", "mean")])
+            self.write(out, "plot_poi.csv", ["stem", "first", "second", "poi", "low", "high"],
+                       [["x_default", "none", "early", 0.4, 0.1, 0.7]])
+            self.write(out, "plot_profiles.csv",
+                       ["stem", "label", "threshold", "fraction", "low", "high"],
+                       [["x_default", a, t, 1 - t / 10, 0, 1] for a in arms for t in range(11)])
+            figures = os.path.join(out, "figs")
+            self.assertEqual(plot_report.main(out, ["png", "pdf", "svg"], figures), 0)
+            for kind in kinds.split(";"):
+                for ext, head in (("png", b"\x89PNG"), ("pdf", b"%PDF"), ("svg", b"<?xml")):
+                    with open(os.path.join(figures, kind + "_x_default." + ext), "rb") as f:
+                        self.assertEqual(f.read(len(head)), head, kind + "." + ext)
+
+    def test_formats_are_checked(self):
+        self.assertEqual(plot_report.parse_formats(["png,svg", "pdf", "png"]),
+                         ["png", "svg", "pdf"])
+        self.assertEqual(plot_report.parse_formats(None), ["png"])
+        with self.assertRaises(SystemExit):
+            plot_report.parse_formats(["gif"])
+
+
 class CommandLineTest(unittest.TestCase):
     def run_script(self, *args):
         import subprocess

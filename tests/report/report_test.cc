@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "ltt/core/error.h"
+#include "ltt/core/summary.h"
 #include "ltt/report/report_common.h"
+#include "ltt/stats/descriptives.h"
 #include "ltt/store/result_store.h"
 #include "temp_dir.h"
 
@@ -38,12 +40,13 @@ struct ArmSpec {
   int finished = 0;  // trials (the first ones) whose budget ran out
 };
 
-std::string Config(int trials, const std::vector<ArmSpec>& arms) {
+std::string Config(int trials, const std::vector<ArmSpec>& arms,
+                   const std::string& experiment = "advice-distribution") {
   std::string c = fmt::format(
-      "[experiment]\nname = \"advice-distribution\"\nseed = 1\ntrials = {}\n\n[protocol]\n"
+      "[experiment]\nname = \"{}\"\nseed = 1\ntrials = {}\n\n[protocol]\n"
       "episodes = 1000\neval_every = 10\neval_games = 30\n\n[[acting]]\nname = \"shared\"\n"
       "file = \"x.policy\"\neval_games = 500\n",
-      trials);
+      experiment, trials);
   for (const auto& a : arms)
     c += fmt::format(
         "\n[[arm]]\nname = \"{}\"\npanel = \"{}\"\nstudent = \"sarsa:depth\"\nteacher = "
@@ -67,9 +70,10 @@ std::vector<ArmSpec> LowPanel() {
 }
 
 std::string WriteStore(const TempDir& dir, const std::string& file, int trials,
-                       const std::vector<ArmSpec>& arms, bool acting_gaps = true) {
+                       const std::vector<ArmSpec>& arms, bool acting_gaps = true,
+                       const std::string& experiment = "advice-distribution") {
   Manifest m;
-  m.config_text = Config(trials, arms);
+  m.config_text = Config(trials, arms, experiment);
   m.config_hash = "test";
   const std::string path = dir.File(file);
   ResultStore store = ResultStore::Open(path, m);
@@ -81,17 +85,19 @@ std::string WriteStore(const TempDir& dir, const std::string& file, int trials,
       const double s = Score(arms[k].offset, t, static_cast<int>(k), arms[k].amp);
       r.curve = {{0, 250, 1, 0}, {1000, s, 1, 10}};
       r.episodes = {{0, s, 100, 10}, {1, s, 100, 0}};
-      r.summary = {{"kind", "trial"},
-                   {"panel", arms[k].panel},
-                   {"average_score", s},
-                   {"budget_finish_episode", nullptr}};
+      r.summary = {
+          {"kind", "trial"},          {"panel", arms[k].panel},          {"average_score", s},
+          {"student", "sarsa:depth"}, {"teacher", arms[k].teacher},      {"mean_training_score", s},
+          {"advice_used", 10},        {"budget_finish_episode", nullptr}};
       if (t < arms[k].finished) r.summary["budget_finish_episode"] = 900 + t;
       store.Put(r);
     }
   TrialRecord acting;
   acting.arm = "acting/shared";
-  acting.summary = {{"kind", "acting"}, {"group", "shared"}, {"index", 0},  {"mean", 3600.0},
-                    {"sd", 1080.0},     {"cv", 0.3},         {"games", 500}};
+  acting.summary = {{"kind", "acting"},    {"group", "shared"},   {"index", 0},
+                    {"mean", 3600.0},      {"sd", 1080.0},        {"cv", 0.3},
+                    {"games", 500},        {"td_error_pct", 1.0}, {"median", 3500.0},
+                    {"mean_length", 900.0}};
   if (acting_gaps) acting.summary["gap_p50"] = 42.5;
   store.Put(acting);
   return path;
@@ -391,6 +397,52 @@ TEST(ReportTest, AnExperimentGivenTwiceIsRefused) {
                                 " is one already); give one store per experiment (ltt merge "
                                 "joins shards)");
   EXPECT_FALSE(std::filesystem::exists(o.out_dir));
+}
+
+// A store of an experiment that is not the paper's: titled by its name, a section per panel
+// with the columns of `ltt stats` and significance marks, and nothing about the paper.
+TEST(ReportTest, AnotherExperimentIsTitledByItsNameWithItsStatsAndNoClaims) {
+  const TempDir dir;
+  std::vector<ArmSpec> arms = LowPanel();
+  arms.push_back({"mine/none", "mine", "none", "unknown", 0});
+  ReportResult r;
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 5, arms, true, "my-experiment")}, &r);
+  EXPECT_EQ(md.substr(0, md.find('\n')), "# Experiment \"my-experiment\"");
+  EXPECT_NE(md.find("### Panel \"low\""), std::string::npos);
+  EXPECT_NE(md.find("### Panel \"mine\""), std::string::npos);
+  EXPECT_NE(md.find("| arm | panel | n | failed | mean | sd | cv | 95% CI | IQM | IQM 95% CI | "
+                    "AUC | advice | budget end | no end |"),
+            std::string::npos);
+  // Zimmer's arm is 160 points above no advice in every trial: significantly above it
+  EXPECT_NE(LineWith(md, "| low/zimmer | low |").find(" *"), std::string::npos) << md;
+  EXPECT_NE(LineWith(md, "| low/none | low/zimmer |").find("| **yes** |"), std::string::npos) << md;
+  for (const char* paper : {"reproduction", "Claims", "claims", "paper"})
+    EXPECT_EQ(md.find(paper), std::string::npos) << paper;
+  EXPECT_FALSE(r.paper);
+}
+
+// The curves' band is the t interval of the mean over the trials, from the stats library.
+TEST(ReportTest, AnotherExperimentsCurveBandIsTheTIntervalOverTrials) {
+  const TempDir dir;
+  const std::vector<ArmSpec> arms = {{"a", "p", "none", "unknown", 0},
+                                     {"b", "p", "none", "unknown", 30}};
+  Report(dir, {WriteStore(dir, "s.db", 6, arms, true, "bands")});
+  std::vector<double> at;
+  for (int t = 0; t < 6; ++t) at.push_back(Score(30, t, 1, 5));
+  const Descriptives d = Describe(at);
+  const std::string csv = ReadBytes(dir.File("report/data/plot_curves.csv"));
+  const std::string row = LineWith(csv, "\"bands_p\",\"b\",1000,");
+  ASSERT_FALSE(row.empty()) << csv;
+  std::vector<double> cells;
+  std::stringstream fields(row.substr(row.find(",1000,") + 6));
+  for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(std::stod(cell));
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_DOUBLE_EQ(cells[0], d.summary.mean);
+  EXPECT_DOUBLE_EQ(cells[1], d.ci.low);
+  EXPECT_DOUBLE_EQ(cells[2], d.ci.high);
+  const std::string panels = ReadBytes(dir.File("report/data/plot_panels.csv"));
+  EXPECT_NE(panels.find("\"curves;budget;scores;aggregate;poi;profile\""), std::string::npos)
+      << panels;
 }
 
 }  // namespace
