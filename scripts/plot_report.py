@@ -200,6 +200,13 @@ def draw_line_panel(ax, rows, xkey, low="low", high="high"):
     return labels
 
 
+def line_figure_size(rows):
+    """Taller when the legend goes below the axes (more than 6 lines), so the axes keep
+    their height."""
+    n = len(set(r["label"] for r in rows))
+    return (7, 4.8 + (0.2 * ((n + 1) // 2) + 0.3 if n > 6 else 0))
+
+
 def legend(ax, n):
     # with many lines a legend inside the axes hides some of them: put it below
     if n > 6:
@@ -251,16 +258,18 @@ def draw_any_experiment(data, plt, save):
         kinds = [k for k in panel["figures"].split(";") if k]
         if "curves" in kinds:
             rows = [r for r in curves if r["stem"] == stem]
-            fig, ax = plt.subplots(figsize=(7, 4.8))
+            fig, ax = plt.subplots(figsize=line_figure_size(rows))
             n = len(draw_line_panel(ax, rows, "episodes"))
+            ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
             ax.set_xlabel("training episodes")
-            ax.set_ylabel("score (game points, mean of the evaluation games)")
+            ax.set_ylabel("score (game points)")
             ax.set_title("Learning curves: " + title)
             legend(ax, n)
-            save(fig, "curves_" + stem, "Band: " + band + ".")
+            save(fig, "curves_" + stem,
+                 "Score: mean of the greedy evaluation games at each point. Band: " + band + ".")
         if "budget" in kinds:
             rows = [r for r in budget if r["stem"] == stem]
-            fig, ax = plt.subplots(figsize=(7, 4.8))
+            fig, ax = plt.subplots(figsize=line_figure_size(rows))
             n = len(draw_line_panel(ax, rows, "episode"))
             # advice is mostly spent in the first episodes: a log axis shows them, as in the
             # paper's budget figure, once the run spans more than a decade of episodes
@@ -269,6 +278,7 @@ def draw_any_experiment(data, plt, save):
                 ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
                 ax.set_xlabel("training episode (log scale)")
             else:
+                ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
                 ax.set_xlabel("training episode")
             ax.set_ylabel("advice used so far (pieces of advice)")
             ax.set_title("Budget use: " + title)
@@ -309,16 +319,10 @@ def draw_any_experiment(data, plt, save):
                  "Bars: 95% stratified-bootstrap intervals over the trials (rliable's method).")
         if "poi" in kinds:
             rows = [r for r in poi if r["stem"] == stem]
-            items = [("P(%s > %s)" % (r["first"], r["second"]), number(r["poi"]),
-                      number(r["low"]), number(r["high"])) for r in rows]
-            fig, ax = plt.subplots(figsize=(7, 0.45 * len(items) + 2))
-            draw_intervals(ax, items, "probability of improvement of the average score")
-            ax.axvline(0.5, color="black", linewidth=0.8, linestyle=":")
-            ax.set_xlim(0, 1)
-            ax.set_title("Probability of improvement: " + title)
-            save(fig, "poi_" + stem,
-                 "P(X > Y): the chance a trial of X scores above a trial of Y; 0.5: no "
-                 "difference; bars: 95% stratified-bootstrap intervals.")
+            if len(rows) <= 10:
+                draw_poi_intervals(plt, rows, title, stem, save)
+            else:
+                draw_poi_matrix(plt, rows, title, stem, save)
         if "profile" in kinds:
             rows = [r for r in profiles if r["stem"] == stem]
             labels = list(dict.fromkeys(r["label"] for r in rows))
@@ -339,6 +343,51 @@ def draw_any_experiment(data, plt, save):
             ax.set_title("Performance profiles: " + title)
             legend(ax, len(labels))
             save(fig, "profile_" + stem, "Band: 95% stratified-bootstrap interval.")
+
+
+def draw_poi_intervals(plt, rows, title, stem, save):
+    """Each pair's P(X > Y) with its interval, one row per pair (for a few pairs)."""
+    items = [("P(%s > %s)" % (r["first"], r["second"]), number(r["poi"]), number(r["low"]),
+              number(r["high"])) for r in rows]
+    fig, ax = plt.subplots(figsize=(8, 0.45 * len(items) + 2))
+    draw_intervals(ax, items, "probability of improvement of the average score")
+    ax.axvline(0.5, color="black", linewidth=0.8, linestyle=":")
+    ax.set_xlim(0, 1)
+    ax.set_title("Probability of improvement: " + title)
+    save(fig, "poi_" + stem,
+         "P(X > Y): the chance a trial of X scores above a trial of Y; 0.5: no difference; "
+         "bars: 95% stratified-bootstrap intervals.")
+
+
+def draw_poi_matrix(plt, rows, title, stem, save):
+    """P(row > column) for every pair as a matrix (for many pairs, where one row per pair
+    would make a figure too long to read); the intervals are in the report's table."""
+    arms = list(dict.fromkeys([r["first"] for r in rows] + [r["second"] for r in rows]))
+    index = {a: i for i, a in enumerate(arms)}
+    nan = float("nan")
+    values = [[nan] * len(arms) for _ in arms]
+    for r in rows:
+        p = number(r["poi"])
+        values[index[r["first"]]][index[r["second"]]] = p
+        values[index[r["second"]]][index[r["first"]]] = 1 - p  # P(Y > X) = 1 - P(X > Y)
+    size = 0.55 * len(arms) + 3
+    fig, ax = plt.subplots(figsize=(size + 1.5, size))
+    im = ax.imshow(values, vmin=0, vmax=1, cmap="coolwarm")
+    ax.set_xticks(range(len(arms)))
+    ax.set_xticklabels(arms, rotation=45, ha="right")
+    ax.set_yticks(range(len(arms)))
+    ax.set_yticklabels(arms)
+    for i in range(len(arms)):
+        for j in range(len(arms)):
+            if values[i][j] == values[i][j]:
+                ax.text(j, i, "%.2f" % values[i][j], ha="center", va="center", fontsize=7)
+    ax.set_xlabel("Y (column)")
+    ax.set_ylabel("X (row)")
+    fig.colorbar(im, label="P(X > Y) of the average score")
+    ax.set_title("Probability of improvement: " + title)
+    save(fig, "poi_" + stem,
+         "P(X > Y): the chance a trial of the row's arm scores above one of the column's; "
+         "0.5: no difference; intervals in the report's table and data/plot_poi.csv.")
 
 
 def parse_formats(values):
