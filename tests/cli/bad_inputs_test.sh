@@ -535,6 +535,8 @@ bad "plot of a folder" error "csv-blocked: not a regular file" --absent plot-out
   plot csv-blocked --out plot-out
 bad "plot of a curve with a bad number" error "bad-curve.csv:3: mean_score 'abc' is not a number" \
   --absent plot-out -- plot bad-curve.csv --out plot-out
+bad "plot under a regular file" error "regular-file/plots" --absent regular-file/plots --same s.db -- \
+  plot s.db --out regular-file/plots
 bad "plot in an unknown format" usage "'gif' is not a figure format: expected png, pdf or svg" \
   --absent plot-out --same s.db -- plot s.db --format png,gif --out plot-out
 bad "plot in an empty format" usage "an empty figure format" --absent plot-out --same s.db -- \

@@ -74,14 +74,16 @@ PlotData::PlotData(ReportWriter& w)
       poi_(w.Csv("plot_poi.csv", "stem,first,second,poi,low,high")),
       profiles_(w.Csv("plot_profiles.csv", "stem,label,threshold,fraction,low,high")) {}
 
-std::string PlotData::Stem(const std::string& wanted) {
+std::string PlotData::Stem(const std::string& wanted, bool* renamed) {
   std::string stem;
   for (const char c : wanted)
     stem +=
         std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '_' ? c : '-';
   const std::string base = stem;
-  for (int i = 2; std::find(stems_.begin(), stems_.end(), stem) != stems_.end(); ++i)
+  for (int i = 2; std::find(stems_.begin(), stems_.end(), stem) != stems_.end(); ++i) {
     stem = base + "-" + std::to_string(i);
+    if (renamed) *renamed = true;
+  }
   stems_.push_back(stem);
   return stem;
 }
@@ -100,7 +102,10 @@ std::vector<PlotPanel> PlotData::AddStore(const StoreData& d, const PlotStats& s
     p.experiment = d.name;
     p.panel = ps.panel;
     p.title = d.name + ", panel " + ps.panel;
-    p.stem = Stem(d.name + "_" + ps.panel);
+    bool renamed = false;
+    p.stem = Stem(d.name + "_" + ps.panel, &renamed);
+    // two stores of one experiment: the title says which file each figure is of
+    if (renamed) p.title += " (" + std::filesystem::path(d.path).filename().string() + ")";
     const auto labels = Labels(ps.arms, ps.panel);
     int trials = 0;
     bool any_curve = false, any_advice = false;

@@ -63,7 +63,8 @@ class PlotData {
   PlotPanel AddCurveFiles(const std::vector<CurveFile>& files);
 
  private:
-  std::string Stem(const std::string& wanted);
+  // `wanted` made a file-name part, with a number added if it is taken (then *renamed)
+  std::string Stem(const std::string& wanted, bool* renamed = nullptr);
   void AddPanel(const PlotPanel& p, int trials, const std::string& band);
 
   ReportWriter& w_;
