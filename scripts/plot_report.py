@@ -187,13 +187,19 @@ def draw_line_panel(ax, rows, xkey, low="low", high="high"):
     """Lines with their bands, one per label in the order ltt wrote them: the paper's
     learning curves and those of any experiment."""
     labels = list(dict.fromkeys(r["label"] for r in rows))
-    for label, (colour, linestyle, marker) in zip(labels, styles(len(labels))):
+    for i, (label, (colour, linestyle, marker)) in enumerate(
+            zip(labels, styles(len(labels)))):
         pts = [r for r in rows if r["label"] == label]
         x = [number(p[xkey]) for p in pts]
         m = [number(p["mean"]) for p in pts]
-        # markers spaced along the drawn line (also on a log axis), about ten per line
+        # lines that coincide (arms that spend the same budget) must not hide each other:
+        # each line is drawn thinner, with smaller markers, than the ones before it, so
+        # the earlier ones show around it; markers are spaced along the drawn line (also on
+        # a log axis), about ten per line
+        width = max(0.8, 2.6 - 1.8 * i / max(1, len(labels) - 1))
         ax.plot(x, m, color=colour, linestyle=linestyle, marker=marker, markevery=0.1,
-                markersize=4, label=label)
+                markersize=max(3.0, 7.0 - 4.0 * i / max(1, len(labels) - 1)),
+                linewidth=width, label=label)
         lo = [number(p[low]) for p in pts]
         hi = [number(p[high]) for p in pts]
         ax.fill_between(x, lo, hi, color=colour, alpha=0.15, linewidth=0)
@@ -280,6 +286,7 @@ def draw_any_experiment(data, plt, save):
             else:
                 ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
                 ax.set_xlabel("training episode")
+            ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
             ax.set_ylabel("advice used so far (pieces of advice)")
             ax.set_title("Budget use: " + title)
             legend(ax, n)

@@ -44,12 +44,13 @@ void GenericSection(const StoreData& d, const PlotStats& stats,
   md << "## Experiment \"" << d.name << "\"\n\n";
   md << fmt::format(
       "Store `{}`{}: {} records. Metric: the trial's average score (the mean of its "
-      "evaluation points after training began, {} games each); intervals {:g}%; IQM and "
+      "evaluation points after training began, {} game{} each); intervals {:g}%; IQM and "
       "P(first>second) from {} stratified-bootstrap resamples (seed {}), as `ltt stats {}` "
       "prints them.\n\n",
       std::filesystem::path(d.path).filename().string(),
       d.scale.empty() ? std::string() : ", scale \"" + d.scale + "\"", s.records, d.eval_games(),
-      s.level * 100, s.resamples, s.seed, std::filesystem::path(d.path).filename().string());
+      d.eval_games() == 1 ? "" : "s", s.level * 100, s.resamples, s.seed,
+      std::filesystem::path(d.path).filename().string());
   if (s.panels.empty()) md << "This store has no student trials.\n\n";
   for (const PanelStats& ps : s.panels) {
     md << "### Panel \"" << ps.panel << "\"\n\n";
