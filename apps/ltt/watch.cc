@@ -19,6 +19,7 @@
 #include "ltt/learn/policy_file.h"
 #include "ltt/pacman/pacman_environment.h"
 #include "ltt/teach/acting_policy.h"
+#include "ltt/teach/learned_teacher.h"
 #include "ltt/teach/teacher_spec.h"
 #include "seed_option.h"
 
@@ -86,6 +87,13 @@ void RunWatch(const WatchOptions& o) {
     LinearQ q(static_cast<int>(acting_file->weights.size()));
     q.SetWeights(acting_file->bias, acting_file->weights);
     acting.emplace(std::move(q), env.ViewIndex(acting_file->features), acting_file->params.gamma);
+    // a learned teacher reads the acting policy's features: they must be the ones it learned on
+    if (const auto* learned = dynamic_cast<const LearnedTeacher*>(teacher.get());
+        learned && learned->config().acting_features != env.ViewSize(acting->view()))
+      throw Error("--teacher " + o.teacher + ": trained with " +
+                  std::to_string(learned->config().acting_features) +
+                  " acting features, the acting policy " + o.acting_policy + " has " +
+                  std::to_string(env.ViewSize(acting->view())));
   }
   Rng rng(o.seed);
   Rng teacher_rng(DeriveSeed(o.seed, 0, 17));
