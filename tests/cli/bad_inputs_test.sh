@@ -401,6 +401,12 @@ bad "a store given as a policy" error "not a policy file" --same s.db -- evaluat
 bad "an experiment given as a policy" error "exp.toml:1: not a policy file" -- evaluate --policy exp.toml
 bad "NaN policy for inspect" error "nan.policy" -- inspect --state "$initial" --policy nan.policy
 bad "truncated policy for watch" error "truncated.policy" -- watch --policy truncated.policy --max-steps 1
+bad "watch with a teacher but no acting policy" error "--teacher every needs --acting-policy FILE" -- \
+  watch --policy "$P" --max-steps 1 --teacher every
+bad "watch with an unknown teacher" error "oracle" -- watch --policy "$P" --max-steps 1 --teacher oracle \
+  --acting-policy "$P"
+bad "watch with a teacher needing the intention" error "use --intention known" -- \
+  watch --policy "$P" --max-steps 1 --teacher mistake --acting-policy "$P"
 bad "NaN acting policy for train-teacher" error "nan.policy" --absent x.teacher -- \
   train-teacher --acting-policy nan.policy --sessions 1 --out x.teacher
 
