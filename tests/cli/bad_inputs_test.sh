@@ -401,6 +401,12 @@ bad "a store given as a policy" error "not a policy file" --same s.db -- evaluat
 bad "an experiment given as a policy" error "exp.toml:1: not a policy file" -- evaluate --policy exp.toml
 bad "NaN policy for inspect" error "nan.policy" -- inspect --state "$initial" --policy nan.policy
 bad "truncated policy for watch" error "truncated.policy" -- watch --policy truncated.policy --max-steps 1
+bad "watch with a teacher but no acting policy" error "--teacher every needs --acting-policy FILE" -- \
+  watch --policy "$P" --max-steps 1 --teacher every
+bad "watch with an unknown teacher" error "oracle" -- watch --policy "$P" --max-steps 1 --teacher oracle \
+  --acting-policy "$P"
+bad "watch with a teacher needing the intention" error "use --intention known" -- \
+  watch --policy "$P" --max-steps 1 --teacher mistake --acting-policy "$P"
 bad "NaN acting policy for train-teacher" error "nan.policy" --absent x.teacher -- \
   train-teacher --acting-policy nan.policy --sessions 1 --out x.teacher
 
@@ -524,6 +530,25 @@ bad "report over a symbolic link" error "report-link/report.md: cannot write rep
   --same link-target --same s.db -- report s.db --out report-link --no-figures
 bad "report with a failing figure script" error "the figure script failed: /bin/false exited with status 1" \
   --absent pwned --same s.db -- report s.db --out 'r;touch pwned;#' --python /bin/false
+printf 'episodes,mean_score,sd_score\n0,1.5,2\n10,abc,2\n' >bad-curve.csv
+bad "plot of a missing file" error "missing.db: no such file" --absent plot-out -- \
+  plot missing.db --out plot-out
+bad "plot of a file that is neither store nor curve" error "exp.toml: neither a results store" \
+  --absent plot-out -- plot exp.toml --out plot-out
+bad "plot of a truncated store" error "truncated.db" --absent plot-out --same truncated.db -- \
+  plot truncated.db --out plot-out
+bad "plot of a folder" error "csv-blocked: not a regular file" --absent plot-out -- \
+  plot csv-blocked --out plot-out
+bad "plot of a curve with a bad number" error "bad-curve.csv:3: mean_score 'abc' is not a number" \
+  --absent plot-out -- plot bad-curve.csv --out plot-out
+bad "plot under a regular file" error "regular-file/plots" --absent regular-file/plots --same s.db -- \
+  plot s.db --out regular-file/plots
+bad "plot in an unknown format" usage "'gif' is not a figure format: expected png, pdf or svg" \
+  --absent plot-out --same s.db -- plot s.db --format png,gif --out plot-out
+bad "plot in an empty format" usage "an empty figure format" --absent plot-out --same s.db -- \
+  plot s.db --format png, --out plot-out
+bad "plot with a failing figure script" error "no figures: /bin/false exited with status 1" \
+  --absent pwned --same s.db -- plot s.db --out 'p;touch pwned;#' --python /bin/false
 bad "stats to a full stdout" error "cannot write the output to stdout" --stdout /dev/full --same s.db -- \
   stats s.db --json
 bad "export over a symbolic link" error "csv-link/trials.csv: cannot write CSV file: it is a symbolic link" \
