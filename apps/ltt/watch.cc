@@ -20,7 +20,7 @@
 #include "ltt/pacman/pacman_environment.h"
 #include "ltt/teach/acting_policy.h"
 #include "ltt/teach/learned_teacher.h"
-#include "ltt/teach/teacher_spec.h"
+#include "ltt/registry/teacher_spec.h"
 #include "seed_option.h"
 
 namespace ltt::cli {
