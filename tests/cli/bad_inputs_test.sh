@@ -124,6 +124,7 @@ sed 's/^seed = 1$/seed = 2/' exp.toml >other.toml
 "$ltt" run exp.toml --store s.db -j 1 >/dev/null || { echo "fixture: run failed"; exit 1; }
 "$ltt" run other.toml --store other.db -j 1 >/dev/null || { echo "fixture: run failed"; exit 1; }
 cp s.db s-copy.db
+"$ltt" train --domain gridworld --episodes 5 --out gw.policy >/dev/null || { echo "fixture: gridworld train failed"; exit 1; }
 head -c 8192 s.db >truncated.db
 : >regular-file
 mkdir -p csv-blocked/episodes.csv  # a folder where export must write a file
@@ -704,6 +705,30 @@ printf "\\x$(printf %02x $((0x$page_type ^ 0x40)))" | dd of=corrupt.db bs=1 seek
 bad "run of a corrupt store" error "corrupt.db: corrupt store" --same corrupt.db -- \
   run exp.toml --store corrupt.db -j 1
 bad "stats of a corrupt store" error "corrupt.db: corrupt store" --same corrupt.db -- stats corrupt.db
+# Domains: names, parameters and views are the registry's; the error names the allowed ones
+bad "an unknown --domain, with the nearest name" usage "did you mean 'mountain-car'?" -- \
+  train --domain mountian-car --out never.policy
+bad "a domain parameter out of range" usage "tiling_seed=-3: expected a whole number in 0..1e+15" -- \
+  train --domain mountain-car:tiling_seed=-3 --out never.policy
+bad "an unknown domain parameter" usage "unknown parameter 'slipp' (expected slip); did you mean 'slip'?" -- \
+  teach --domain gridworld:slipp=0.2
+bad "a view the domain does not have" error "--features custom: mountain-car has no such view" \
+  --absent never.policy -- train --domain mountain-car --features custom --out never.policy
+bad "a student view the domain does not have" error "features 'depth': expected table or coords (the views of gridworld)" -- \
+  teach --domain gridworld --student sarsa:depth --episodes 1
+bad "a Pac-Man policy taught on Mountain Car" error "a policy for pacman, not for --domain mountain-car" -- \
+  teach --domain mountain-car --teacher early --acting-policy "$P" --episodes 1
+sed 's/^seed = 1$/seed = 1\ndomain = "chess"/' exp.toml >domain-chess.toml
+bad "an experiment on an unknown domain" error "domain-chess.toml:4: experiment.domain: domain 'chess': unknown domain 'chess' (expected one of pacman, mountain-car or gridworld)" \
+  --absent domain-chess.db -- run domain-chess.toml --store domain-chess.db
+sed 's/^seed = 1$/seed = 1\ndomain = "gridworld"\nrules = "paper"/' exp.toml >domain-rules.toml
+bad "Pac-Man's rules on another domain" error "experiment.rules: game rules are Pac-Man's; domain 'gridworld' has none" \
+  --absent domain-rules.db -- run domain-rules.toml --store domain-rules.db
+bad "predictive advising on a sparse acting view" error "reads the acting policy's feature values" -- \
+  teach --domain gridworld --teacher predictive --intention known --acting-policy gw.policy --episodes 1
+bad "an unknown teacher, with the nearest name" error "did you mean 'ask-uncertain'?" -- \
+  teach --teacher ask-uncertian --episodes 1
+
 # Readers leave nothing beside a store they read, and read one in a folder they cannot write to
 # (as root, for whom permissions do not count, as "nobody" through setpriv when it is there).
 cp s.db rest.db
