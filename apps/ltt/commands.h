@@ -24,5 +24,6 @@ void AddReport(CLI::App& app);
 void AddStats(CLI::App& app);
 void AddExport(CLI::App& app);
 void AddMerge(CLI::App& app);
+void AddPlay(CLI::App& app);
 
 }  // namespace ltt::cli

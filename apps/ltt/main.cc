@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   ltt::cli::AddInspect(app);
   ltt::cli::AddReplay(app);
   ltt::cli::AddBench(app);
+  ltt::cli::AddPlay(app);
   // CLI11 would say only "A subcommand is required" for a mistyped command
   if (const auto unknown = ltt::cli::UnknownCommandMessage(app, argc, argv))
     return ltt::cli::ReportUsage(*unknown);
