@@ -190,11 +190,14 @@ TEST(PlayApi, EndedGameIsGone) {
   s.Get("/api/game/" + id + "/state", 404);
 }
 
-TEST(PlayApi, SessionLimitIs503) {
+TEST(PlayApi, SessionLimitIs503UntilAGameIsOver) {
   Server s(TestConfig("none"), true, 2);
-  s.NewGame();
+  const std::string a = s.NewGame();
   s.NewGame();
   EXPECT_FALSE(s.Post("/api/game", json::object(), 503)["error"].get<std::string>().empty());
+  s.Step(a, 100000);  // over and stored: its place goes to the next new game
+  s.NewGame();
+  s.Post("/api/game", json::object(), 503);
 }
 
 TEST(PlayApi, OtherHostNamesAreRefused) {

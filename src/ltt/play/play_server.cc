@@ -111,6 +111,7 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
   const std::size_t threads = static_cast<std::size_t>(2 * options_.table.max_sessions + 8);
   http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   http.set_payload_max_length(options_.max_body);
+  http.set_tcp_nodelay(true);  // a small answer must not wait for the last one's ACK
   http.set_keep_alive_max_count(100000);
   http.set_keep_alive_timeout(5);
   http.set_read_timeout(5);

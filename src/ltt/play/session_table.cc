@@ -24,6 +24,8 @@ std::string SessionTable::NewId() {
 
 std::optional<std::string> SessionTable::Create(const std::string& player) {
   std::lock_guard lock(mutex_);
+  if (static_cast<int>(slots_.size()) >= options_.max_sessions)
+    std::erase_if(slots_, [](const auto& entry) { return entry.second->recorded.load(); });
   if (static_cast<int>(slots_.size()) >= options_.max_sessions) return std::nullopt;
   // game k of the server has seed DeriveSeed(--seed, k): the same sequence of games for
   // every run, so players of a study can meet the same ghosts

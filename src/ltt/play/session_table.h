@@ -5,6 +5,7 @@
 // ends (finished or abandoned) goes to the store, once.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -32,7 +33,8 @@ class SessionTable {
   SessionTable(std::shared_ptr<const PlayConfig> config, TableOptions options, StudyStore* store);
   ~SessionTable();  // abandons and stores the games still running
 
-  // A new game; nullopt when the table is full. `player` empty: the configured player.
+  // A new game; nullopt when the table is full of games not over (games that are over make
+  // room: their pages have shown the end). `player` empty: the configured player.
   std::optional<std::string> Create(const std::string& player);
 
   // Runs `f` on the session under its lock (and marks it seen); false for an unknown id.
@@ -57,7 +59,9 @@ class SessionTable {
     std::mutex mutex;
     std::unique_ptr<PlaySession> session;
     Clock::time_point last_seen;
-    bool recorded = false;
+    // set (under the slot's lock) once the game is over and stored; read without that lock
+    // by Create, which holds the table's
+    std::atomic<bool> recorded{false};
   };
   // Stores the game once it is over (call with the slot's lock held).
   void RecordIfOver(Slot& slot);
