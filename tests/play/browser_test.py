@@ -138,9 +138,11 @@ class DevTools:
                       windowsVirtualKeyCode=code, nativeVirtualKeyCode=code)
 
 
-def start_ltt(ltt, policy):
-    cmd = [ltt, "play", "--port", "0", "--manual-step", "--teacher", "early",
-           "--acting-policy", policy, "--budget", "50", "--player", "browser"]
+def start_ltt(ltt, policy, paced=False):
+    cmd = [ltt, "play", "--port", "0", "--teacher", "early", "--acting-policy", policy,
+           "--budget", "50", "--player", "browser"]
+    if not paced:
+        cmd.append("--manual-step")
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = proc.stdout.readline()
     if not line.startswith("ltt play: http://"):
@@ -242,6 +244,20 @@ def main():
             if counts[name] < least:
                 fail("the screenshot has %d pixels of %s, expected at least %d"
                      % (counts[name], name, least))
+
+        # at the server's own pace the page follows the game by polling it
+        paced, paced_url = start_ltt(ltt, policy, paced=True)
+        try:
+            dt.call("Page.navigate", url=paced_url)
+            dt.wait_for("window.lttPlay && window.lttPlay.ready", "the paced page to start")
+            dt.key("ArrowLeft", 37)
+            dt.wait_for("window.lttPlay.state.step >= 25 && window.lttPlay.frames >= 10",
+                        "the paced game to advance on the page by itself")
+            if dt.evaluate("window.lttPlay.state.key") != "LEFT":
+                fail("the paced game did not take the key pressed in the page")
+        finally:
+            paced.send_signal(signal.SIGINT)
+            paced.wait(timeout=20)
         print("PASS: page drew the maze, the score and a hint; screenshot " + screenshot)
         return 0
     finally:
