@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <pthread.h>
 
+#include <atomic>
 #include <cctype>
 #include <csignal>
 #include <filesystem>
@@ -93,13 +94,18 @@ void RunPlay(const PlayOptions& o) {
   fmt::print("Ctrl-C stops the server\n");
   std::cout.flush();
 
-  std::thread waiter([&server, signals] {
-    int signal = 0;
-    sigwait(&signals, &signal);
-    server.Stop();
+  // every signal asks the server to stop (a Ctrl-C before it listens is repeated by the next);
+  // once Run returns, one more signal from here lets the waiter go
+  std::atomic<bool> done{false};
+  std::thread waiter([&server, &done, signals] {
+    while (!done) {
+      int signal = 0;
+      sigwait(&signals, &signal);
+      server.Stop();
+    }
   });
   server.Run();
-  // Run returns once stopped; if it returned by itself, wake the waiter
+  done = true;
   pthread_kill(waiter.native_handle(), SIGTERM);
   waiter.join();
   server.table().AbandonAll("server stopped");

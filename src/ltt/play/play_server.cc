@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <regex>
@@ -108,7 +109,9 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
       impl_(std::make_unique<Impl>()) {
   httplib::Server& http = impl_->http;
   // a kept-alive connection holds a worker thread, and a page keeps one or two open
-  const std::size_t threads = static_cast<std::size_t>(2 * options_.table.max_sessions + 8);
+  // (capped: past a few hundred, more threads cost more than the connections they serve)
+  const std::size_t threads =
+      static_cast<std::size_t>(std::min(2 * options_.table.max_sessions + 8, 256));
   http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   http.set_payload_max_length(options_.max_body);
   http.set_tcp_nodelay(true);  // a small answer must not wait for the last one's ACK
@@ -276,7 +279,7 @@ int PlayServer::Bind() {
 void PlayServer::Run() {
   if (port_ < 0) Bind();
   keeper_ = std::thread([this] { Keep(); });
-  impl_->http.listen_after_bind();
+  if (!stopping_) impl_->http.listen_after_bind();
   stopping_ = true;
   keeper_.join();
 }
@@ -285,7 +288,8 @@ int PlayServer::Start() {
   const int port = Bind();
   background_ = std::thread([this] { Run(); });
   // the server is ready once it listens; Stop() before then would be lost
-  while (!impl_->http.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!impl_->http.is_running() && !stopping_)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   return port;
 }
 
