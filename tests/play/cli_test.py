@@ -155,6 +155,25 @@ def main():
     hinted = [l.split("\t") for l in lines[1:] if l.split("\t")[3] != "-"]
     check(len(hinted) == 3 and all(h[0] in ("0", "1", "2") for h in hinted), "hint rows %r" % hinted[:3])
 
+    # Q-Teaching as a condition: a learned teacher (a tiny one here) in its own store, then
+    # merged with the study's store into one that stats reads
+    teacher = os.path.join(tmp, "q.teacher")
+    r = run(["train-teacher", "--teacher", "qteach-off", "--acting-policy", POLICY,
+             "--sessions", "2", "--horizon", "3", "--budget", "20", "--out", teacher])
+    check(r.returncode == 0, "train-teacher failed: " + r.stderr)
+    q_store = os.path.join(tmp, "qteach.db")
+    play = Play(["--teacher", "qteach-off:policy=" + teacher, "--acting-policy", POLICY,
+                 "--store", q_store, "--player", "carol"])
+    st_q = play.step(play.new_game(), 100000)
+    code, out, err = play.stop()
+    check(code == 0 and "1 stored" in out and st_q["game_over"], "qteach run: %s %s" % (out, err))
+    merged = os.path.join(tmp, "merged.db")
+    r = run(["merge", merged, store, q_store])
+    check(r.returncode == 0, "merge failed: " + r.stderr)
+    r = run(["stats", merged, "--json"])
+    arms = sorted(a["arm"] for a in json.loads(r.stdout)["arms"]) if r.returncode == 0 else []
+    check(arms == ["early", "none", "qteach-off:policy=" + teacher], "merged arms %r" % arms)
+
     print("%d failures" % len(failures))
     return 1 if failures else 0
 

@@ -106,6 +106,31 @@ TEST(PlaySession, FollowedMeansTheKeyWasTheHintWhileItWasShown) {
   EXPECT_EQ(b.hints_followed, 0);
 }
 
+TEST(PlaySession, MistakeCorrectingTakesTheKeyAsTheIntention) {
+  // a player holding one key: every hint corrects the move that key makes in its state
+  PlaySession s(TestConfig("mistake:t=0", 1000), 1, "p");
+  s.SetKey(Move::kUp);
+  for (int i = 0; i < 300 && s.Step(); ++i) {
+  }
+  const GameRecord r = s.TakeRecord();
+  const Game game(Maze::A());
+  int hints = 0;
+  for (const StepRecord& step : r.steps) {
+    if (!step.hint) continue;
+    ++hints;
+    const GameState state = ParseState(game.maze(), step.state);
+    EXPECT_NE(EffectiveMove(game, state, step.key), step.hint) << "step " << step.step;
+  }
+  EXPECT_GT(hints, 0);
+  // the acting policy playing: it never errs by its own values, so it is never corrected
+  auto c = TestConfig("mistake:t=0", 1000);
+  c->agent = ReadPolicy(testing::ActingPolicyPath());
+  PlaySession agent(c, 1, "p");
+  for (int i = 0; i < 300 && agent.Step(); ++i) {
+  }
+  EXPECT_EQ(agent.hints_used(), 0);
+}
+
 TEST(PlaySession, GameEndsAndItsRecordHasEveryStep) {
   PlaySession s(TestConfig("early", 2), 3, "ann");
   int steps = 0;
