@@ -10,9 +10,16 @@ target_link_libraries(ltt_play_load_test PRIVATE ltt_play PkgConfig::HTTPLIB GTe
                       GTest::gtest_main ltt_test_support)
 target_compile_definitions(ltt_play_load_test PRIVATE LTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ltt_configure_target(ltt_play_load_test)
+# Timing is checked only in an optimised build without sanitizers, and the test runs alone
+# (RUN_SERIAL), so that other tests on the same cores do not decide it.
+if(LTT_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(LTT_PLAY_CHECK_PACE 0)
+else()
+  set(LTT_PLAY_CHECK_PACE 1)
+endif()
 add_test(NAME play.load COMMAND ltt_play_load_test)
-set_tests_properties(play.load PROPERTIES LABELS "play;load" TIMEOUT 120
-                     ENVIRONMENT "LTT_PLAY_LOAD_SECONDS=5")
+set_tests_properties(play.load PROPERTIES LABELS "play;load" TIMEOUT 120 RUN_SERIAL TRUE
+                     ENVIRONMENT "LTT_PLAY_LOAD_SECONDS=5;LTT_PLAY_LOAD_CHECK_PACE=${LTT_PLAY_CHECK_PACE}")
 
 find_program(LTT_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(LTT_DEBIAN_PYTHON3)

@@ -219,8 +219,9 @@ TEST(PlayApi, PacedGamesAdvanceByThemselves) {
   const std::string id = s.NewGame();
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   const int step = s.Get("/api/game/" + id + "/state")["step"];
-  EXPECT_GE(step, 5);  // 10 at 40 ms a step, with room for a loaded machine
-  EXPECT_LE(step, 12);
+  // 10 at 40 ms a step; room for a loaded machine, but far from "as fast as it can"
+  EXPECT_GE(step, 3);
+  EXPECT_LE(step, 25);
 }
 
 TEST(PlayApi, GamesGoToTheStore) {

@@ -3,7 +3,8 @@
 // is followed by a new one. Passes when the pace was kept (every tick's work took under half
 // a step, and at most 1 % of ticks ended a whole step late), 99 % of requests were answered
 // within a step, none failed, and the store holds every game and every step.
-// LTT_PLAY_LOAD_SECONDS (default 5) and LTT_PLAY_LOAD_SESSIONS (default 50) size it.
+// LTT_PLAY_LOAD_SECONDS (default 5) and LTT_PLAY_LOAD_SESSIONS (default 50) size it;
+// LTT_PLAY_LOAD_CHECK_PACE=0 (sanitizer builds) checks only that nothing is lost.
 #include <gtest/gtest.h>
 #include <httplib.h>
 
@@ -169,6 +170,8 @@ TEST(PlayLoad, ManyPlayersAtOnceKeepThePaceAndLoseNothing) {
   EXPECT_EQ(static_cast<long>(trials.size()), games_started);
   EXPECT_EQ(stored_steps, pace.steps);
   EXPECT_EQ(summary_steps, pace.steps);
+  // a sanitizer build is several times slower: it checks that nothing is lost, not the pace
+  if (EnvNumber("LTT_PLAY_LOAD_CHECK_PACE", 1) == 0) return;
   // a tick's own work must fit a step with room to spare; a tick the operating system starts
   // late on a loaded machine (other builds on these 2 cores) is allowed once in 100
   EXPECT_LE(pace.late_ticks * 100, pace.ticks);
