@@ -174,6 +174,16 @@ def main():
     arms = sorted(a["arm"] for a in json.loads(r.stdout)["arms"]) if r.returncode == 0 else []
     check(arms == ["early", "none", "qteach-off:policy=" + teacher], "merged arms %r" % arms)
 
+    # an agent plays: keys from the page do not steer it, its own moves score
+    play = Play(["--policy", POLICY, "--teacher", "importance:t=200", "--acting-policy", POLICY])
+    game = play.new_game()
+    keyed = http("POST", play.url + "api/game/" + game + "/key", {"key": "DOWN"})
+    st = play.step(game, 300)
+    play.stop()
+    check(st["agent"] and st["condition"] == "agent/importance:t=200", "agent state %r" % st)
+    check(keyed["key"] != "DOWN", "the page's key steered the agent")
+    check(st["score"] > 300, "the agent scored only %r in 300 steps" % st["score"])
+
     print("%d failures" % len(failures))
     return 1 if failures else 0
 
