@@ -17,7 +17,7 @@ namespace ltt::play {
 
 struct StepRecord {
   int step = 0;
-  std::string state;           // the state string before the step (spec/pacman-engine.md §8)
+  std::string state;           // the state string before the step (ltt/game/state_string.h)
   Move key = Move::kNeutral;   // the player's key (an agent's chosen move)
   Move move = Move::kNeutral;  // the command given to the engine (the hint under obey)
   std::optional<Move> hint;    // the hint given in this state
