@@ -26,5 +26,6 @@ void AddStats(CLI::App& app);
 void AddExport(CLI::App& app);
 void AddMerge(CLI::App& app);
 void AddList(CLI::App& app);
+void AddPlay(CLI::App& app);
 
 }  // namespace ltt::cli
