@@ -10,7 +10,10 @@ packages=(
   libsqlite3-dev sqlite3 libboost-math-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
+  libcpp-httplib-dev
   python3 python3-numpy python3-matplotlib
+  # the browser test of `ltt play`: headless Chromium driven over the DevTools protocol
+  chromium python3-websocket
 )
 
 missing=()

@@ -13,7 +13,7 @@
 #include "ltt/game/ghosts.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/teach/teacher_file.h"
-#include "ltt/teach/teacher_spec.h"
+#include "ltt/registry/teacher_spec.h"
 
 namespace ltt::play {
 
