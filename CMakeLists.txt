@@ -68,6 +68,7 @@ if(LTT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+  add_subdirectory(examples)
 endif()
 
 if(LTT_BUILD_BENCHMARKS)

@@ -22,6 +22,7 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/run/ltt_ru
 stage "clang-format"
 dirs=(src apps tests)
 [ -d fuzz ] && dirs+=(fuzz)
+[ -d examples ] && dirs+=(examples)
 find "${dirs[@]}" \( -name '*.cc' -o -name '*.h' \) -print0 | xargs -0 clang-format --dry-run --Werror
 echo "formatting ok"
 

@@ -1,0 +1,5 @@
+add_executable(ltt_example_new_domain main.cc corridor_environment.cc corridor_domain.cc)
+target_link_libraries(ltt_example_new_domain PRIVATE ltt_registry)
+ltt_configure_target(ltt_example_new_domain)
+add_test(NAME example.new_domain COMMAND ltt_example_new_domain)
+set_tests_properties(example.new_domain PROPERTIES LABELS examples TIMEOUT 60)

@@ -1,0 +1,5 @@
+add_executable(ltt_example_new_student main.cc expected_sarsa.cc)
+target_link_libraries(ltt_example_new_student PRIVATE ltt_registry)
+ltt_configure_target(ltt_example_new_student)
+add_test(NAME example.new_student COMMAND ltt_example_new_student)
+set_tests_properties(example.new_student PROPERTIES LABELS examples TIMEOUT 60)

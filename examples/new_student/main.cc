@@ -1,0 +1,100 @@
+// The new-student example (docs/extending.md): registers Expected Sarsa at run time, checks
+// that it learns the executed (advised) action, trains it alone on the gridworld and checks
+// that it improves, and has it taught on Pac-Man through RunTrial. Exits non-zero on a
+// failure.
+#include <cmath>
+#include <iostream>
+#include <numeric>
+#include <string>
+
+#include "../common/check.h"
+#include "../common/train_acting.h"
+#include "expected_sarsa.h"
+#include "ltt/registry/registry.h"
+#include "ltt/registry/trial.h"
+
+namespace ltt::examples {
+namespace {
+
+// Two actions, a one-hot row each (feature i for action i), no bias: the weights are the
+// Q-values, so what a step learned can be read off them.
+void CheckLearnsTheExecutedAction(Checks& checks) {
+  Observation obs;
+  obs.ResetSparse(2, 2, 1);
+  for (int a = 0; a < 2; ++a) {
+    obs.set_action(a, a);
+    obs.mutable_active(a)[0] = a;
+  }
+  LearnerParams params;
+  params.alpha = 0.5;
+  params.epsilon = 0.0;  // chooses action 0 (the first maximum)
+  auto learner = MakeRegisteredLearner("expected-sarsa", 2, params, ValueForm{false, 0.0});
+  Rng rng(1);
+  learner->StartEpisode(obs, false, rng);
+  learner->Override(1);  // advice: action 1 is executed instead
+  learner->AfterStep(1.0, nullptr, rng);
+  const std::vector<double>& w = learner->q().weights();
+  checks.Expect(w[0] == 0.0 && w[1] == 0.5, "a step updates the executed (advised) action only");
+  learner->StartEpisode(obs, true, rng);
+  learner->AfterStep(1.0, nullptr, rng);
+  checks.Expect(learner->q().weights() == w, "test episodes learn nothing");
+}
+
+double Mean(const std::vector<EpisodeStats>& episodes, std::size_t from, std::size_t count) {
+  double sum = 0.0;
+  for (std::size_t i = from; i < from + count; ++i) sum += episodes[i].score;
+  return sum / static_cast<double>(count);
+}
+
+void CheckLearnsTheGridworld(Checks& checks) {
+  constexpr int kEpisodes = 300, kBlock = 50;
+  TrialConfig c;
+  c.domain = MakeDomain("gridworld");
+  c.student = StudentSpec::Parse("expected-sarsa:table", c.domain.get());
+  c.setup.protocol.episodes = kEpisodes;
+  c.setup.protocol.eval_every = 0;
+  const TeachingTrialResult r = RunTrial(c, 7);
+  const double first = Mean(r.episodes, 0, kBlock);
+  const double last = Mean(r.episodes, kEpisodes - kBlock, kBlock);
+  std::cout << "gridworld, no teacher: mean return of the first " << kBlock << " episodes " << first
+            << ", of the last " << kBlock << " " << last << "\n";
+  checks.Expect(last > first + 20.0, "the gridworld return improves by more than 20");
+}
+
+void CheckTaughtOnPacman(Checks& checks) {
+  constexpr int kBudget = 50;
+  const std::shared_ptr<const Domain> domain = MakeDomain("pacman");
+  const Policy acting = TrainActing(*domain, "custom", 5);
+  TrialConfig c;
+  c.domain = domain;
+  c.student = StudentSpec::Parse("expected-sarsa:custom", domain.get());
+  c.teacher = "early";
+  c.acting = &acting;
+  c.setup.budget = kBudget;
+  c.setup.protocol.episodes = 3;
+  c.setup.protocol.eval_every = 3;
+  c.setup.protocol.eval_games = 1;
+  const TeachingTrialResult r = RunTrial(c, 3);
+  std::cout << "pacman, early advising: advice used " << r.advice_used << " of " << kBudget
+            << ", average score " << r.average_score << "\n";
+  checks.Expect(r.advice_used == kBudget, "early advising spends the whole budget");
+  checks.Expect(!r.diverged && std::isfinite(r.average_score), "the weights stay finite");
+}
+
+}  // namespace
+}  // namespace ltt::examples
+
+int main() {
+  using namespace ltt::examples;
+  Checks checks;
+  try {
+    ltt::RegisterLearner(ExpectedSarsaEntry());
+    CheckLearnsTheExecutedAction(checks);
+    CheckLearnsTheGridworld(checks);
+    CheckTaughtOnPacman(checks);
+  } catch (const std::exception& e) {
+    std::cout << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return checks.Status();
+}
