@@ -8,9 +8,11 @@
 
 #include "../common/check.h"
 #include "../common/train_acting.h"
+#include "allocation_counter.h"
 #include "corridor_domain.h"
 #include "corridor_environment.h"
 #include "ltt/core/error.h"
+#include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/trial.h"
 
@@ -91,6 +93,24 @@ void CheckInvariants(Checks& checks) {
   checks.Expect(ok, "every invariant held at every step of 200 random episodes");
   checks.Expect(deterministic, "an episode is a function of its seed and its actions");
   checks.Expect(reached_goal > 0 && trapped > 0, "random walks end both ways");
+}
+
+// Once an episode has grown the observations to their size, neither the environment nor a
+// student learning on it allocates: every step of a run is on the hot path.
+void CheckNoAllocation(Checks& checks) {
+  const std::shared_ptr<const Domain> domain = MakeDomain("corridor");
+  for (const ViewInfo& view : domain->views()) {
+    auto env = domain->MakeEnvironment({view.name});
+    auto learner = MakeRegisteredLearner("sarsa", view.features, domain->StudentParams("sarsa"),
+                                         domain->StudentValueForm(view.name));
+    Student student(*learner, 0);
+    Rng rng(3);
+    RunEpisode(*env, student, false, 1, rng);
+    const long before = testing::AllocationCount();
+    for (std::uint64_t e = 2; e < 12; ++e) RunEpisode(*env, student, false, e, rng);
+    const long allocated = testing::AllocationCount() - before;  // before building any text
+    checks.Expect(allocated == 0, "learning on view " + view.name + " allocates nothing once warm");
+  }
 }
 
 void CheckEveryTeacher(Checks& checks) {
@@ -174,6 +194,7 @@ int main() {
     ltt::RegisterDomain(CorridorDomainEntry());
     CheckRegistration(checks);
     CheckInvariants(checks);
+    CheckNoAllocation(checks);
     std::cout << "every registered teacher on the corridor:\n";
     CheckEveryTeacher(checks);
   } catch (const std::exception& e) {

@@ -1,4 +1,7 @@
-add_executable(ltt_example_new_student main.cc expected_sarsa.cc)
+# allocation_counter.cc replaces the global operator new, to check a hot path allocates nothing
+add_executable(ltt_example_new_student main.cc expected_sarsa.cc
+               ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cc)
+target_include_directories(ltt_example_new_student PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(ltt_example_new_student PRIVATE ltt_registry)
 ltt_configure_target(ltt_example_new_student)
 add_test(NAME example.new_student COMMAND ltt_example_new_student)

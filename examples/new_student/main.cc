@@ -9,7 +9,9 @@
 
 #include "../common/check.h"
 #include "../common/train_acting.h"
+#include "allocation_counter.h"
 #include "expected_sarsa.h"
+#include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/trial.h"
 
@@ -61,6 +63,23 @@ void CheckLearnsTheGridworld(Checks& checks) {
   checks.Expect(last > first + 20.0, "the gridworld return improves by more than 20");
 }
 
+// A learner's step is on the hot path: once an episode has grown its storage, learning
+// allocates nothing.
+void CheckNoAllocation(Checks& checks) {
+  const std::shared_ptr<const Domain> domain = MakeDomain("gridworld");
+  auto env = domain->MakeEnvironment({"table"});
+  auto learner = MakeRegisteredLearner("expected-sarsa", env->ViewSize(0),
+                                       domain->StudentParams("expected-sarsa"),
+                                       domain->StudentValueForm("table"));
+  Student student(*learner, 0);
+  Rng rng(3);
+  RunEpisode(*env, student, false, 1, rng);
+  const long before = testing::AllocationCount();
+  for (std::uint64_t e = 2; e < 12; ++e) RunEpisode(*env, student, false, e, rng);
+  const long allocated = testing::AllocationCount() - before;  // before building any text
+  checks.Expect(allocated == 0, "learning allocates nothing once warm");
+}
+
 void CheckTaughtOnPacman(Checks& checks) {
   constexpr int kBudget = 50;
   const std::shared_ptr<const Domain> domain = MakeDomain("pacman");
@@ -91,6 +110,7 @@ int main() {
     ltt::RegisterLearner(ExpectedSarsaEntry());
     CheckLearnsTheExecutedAction(checks);
     CheckLearnsTheGridworld(checks);
+    CheckNoAllocation(checks);
     CheckTaughtOnPacman(checks);
   } catch (const std::exception& e) {
     std::cout << "error: " << e.what() << "\n";
