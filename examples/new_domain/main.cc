@@ -113,22 +113,30 @@ void CheckNoAllocation(Checks& checks) {
   }
 }
 
+constexpr int kBudget = 40;
+
+// A short taught trial of a Sarsa student on the corridor's table view.
+TrialConfig ShortTrial(const std::shared_ptr<const Domain>& domain, const Policy& acting,
+                       const std::string& teacher) {
+  TrialConfig c;
+  c.domain = domain;
+  c.student = StudentSpec::Parse("sarsa:table", domain.get());
+  c.teacher = teacher;
+  c.acting = &acting;
+  c.setup.budget = kBudget;
+  c.setup.protocol.episodes = 20;
+  c.setup.protocol.eval_every = 10;
+  c.setup.protocol.eval_games = 2;
+  return c;
+}
+
 void CheckEveryTeacher(Checks& checks) {
-  constexpr int kBudget = 40;
   const std::shared_ptr<const Domain> domain = MakeDomain("corridor:length=8");
   // the acting policy on the dense view, so that the teachers reading features run as well
   const Policy acting = TrainActing(*domain, "position", 5, 20);
   for (const TeacherEntry& t : TeacherEntries()) {
-    TrialConfig c;
-    c.domain = domain;
-    c.student = StudentSpec::Parse("sarsa:table", domain.get());
-    c.teacher = t.name;
-    c.acting = &acting;
-    c.setup.budget = kBudget;
+    TrialConfig c = ShortTrial(domain, acting, t.name);
     c.setup.intention_known = t.needs_intention;
-    c.setup.protocol.episodes = 20;
-    c.setup.protocol.eval_every = 10;
-    c.setup.protocol.eval_games = 2;
     TeacherFile learned;
     if (t.learned) {
       TeacherTrainingConfig tc;
@@ -153,6 +161,11 @@ void CheckEveryTeacher(Checks& checks) {
     if (t.name == "early") ok = ok && r.advice_used == kBudget;
     checks.Expect(ok, t.name + " ran within its budget");
   }
+  // thresholds are in units of the domain's returns; the defaults are Pac-Man's
+  const TeachingTrialResult r = RunTrial(ShortTrial(domain, acting, "importance:t=1"), 3);
+  std::cout << "  importance:t=1: advice " << r.advice_used << "\n";
+  checks.Expect(r.advice_used > 0 && r.advice_used <= kBudget,
+                "importance advises at a threshold in the corridor's units");
 }
 
 void CheckRegistration(Checks& checks) {
