@@ -1,7 +1,7 @@
 // The new-student example (docs/extending.md): registers Expected Sarsa at run time, checks
-// that it learns the executed (advised) action, trains it alone on the gridworld and checks
-// that it improves, and has it taught on Pac-Man through RunTrial. Exits non-zero on a
-// failure.
+// that it learns the executed (advised) action towards the expected target, trains it alone
+// on the gridworld and checks that it improves, and has it taught on Pac-Man through
+// RunTrial. Exits non-zero on a failure.
 #include <cmath>
 #include <iostream>
 #include <numeric>
@@ -40,6 +40,33 @@ void CheckLearnsTheExecutedAction(Checks& checks) {
   learner->StartEpisode(obs, true, rng);
   learner->AfterStep(1.0, nullptr, rng);
   checks.Expect(learner->q().weights() == w, "test episodes learn nothing");
+}
+
+// One step into a state whose values are (2, 4): with epsilon 0.5 the target's expectation
+// is 0.5 * 4 + 0.5 * mean(2, 4) = 3.5, whatever action is explored there next.
+void CheckTargetIsTheExpectation(Checks& checks) {
+  Observation first, next;
+  first.ResetSparse(2, 4, 1);
+  next.ResetSparse(2, 4, 1);
+  for (int a = 0; a < 2; ++a) {
+    first.set_action(a, a);
+    first.mutable_active(a)[0] = a;
+    next.set_action(a, a);
+    next.mutable_active(a)[0] = 2 + a;
+  }
+  LearnerParams params;
+  params.alpha = 0.5;
+  params.epsilon = 0.5;
+  params.gamma = 0.9;
+  auto learner = MakeRegisteredLearner("expected-sarsa", 4, params, ValueForm{false, 0.0});
+  learner->q().SetWeights(0.0, {0.0, 0.0, 2.0, 4.0});
+  Rng rng(2);
+  learner->StartEpisode(first, false, rng);
+  learner->Override(0);
+  learner->AfterStep(1.0, &next, rng);
+  const double expected = 0.5 * (1.0 + 0.9 * 3.5);
+  checks.Expect(std::abs(learner->q().weights()[0] - expected) < 1e-12,
+                "the target is the expectation under the epsilon-greedy policy");
 }
 
 double Mean(const std::vector<EpisodeStats>& episodes, std::size_t from, std::size_t count) {
@@ -109,6 +136,7 @@ int main() {
   try {
     ltt::RegisterLearner(ExpectedSarsaEntry());
     CheckLearnsTheExecutedAction(checks);
+    CheckTargetIsTheExpectation(checks);
     CheckLearnsTheGridworld(checks);
     CheckNoAllocation(checks);
     CheckTaughtOnPacman(checks);
