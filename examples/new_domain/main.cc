@@ -1,10 +1,16 @@
 // The new-domain example (docs/extending.md): registers the corridor at run time, checks
-// the environment's invariants at every step of random episodes, and runs every registered
-// teacher on it through RunTrial, as tests/registry/every_teacher_on_every_domain_test.cc
-// does for the built-in domains. Exits non-zero on a failure.
+// the environment's invariants at every step of random episodes and that learning on it
+// allocates nothing, and runs every registered teacher on it through RunTrial, as
+// tests/registry/every_teacher_on_every_domain_test.cc does for the built-in domains. Exits
+// non-zero on a failure.
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "../common/check.h"
 #include "../common/train_acting.h"

@@ -3,9 +3,11 @@
 // on the gridworld and checks that it improves, and has it taught on Pac-Man through
 // RunTrial. Exits non-zero on a failure.
 #include <cmath>
+#include <cstdint>
 #include <iostream>
-#include <numeric>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "../common/check.h"
 #include "../common/train_acting.h"

@@ -3,6 +3,7 @@
 // that it spends within its pace and never beyond the budget. Exits non-zero on a failure.
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "../common/check.h"
