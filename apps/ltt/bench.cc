@@ -9,14 +9,14 @@
 #include <vector>
 
 #include "commands.h"
-#include "ltt/gridworld/gridworld_student.h"
-#include "ltt/registry/registry.h"
 #include "ltt/core/error.h"
 #include "ltt/game/playout.h"
+#include "ltt/gridworld/gridworld_student.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
 #include "ltt/mountain_car/mountain_car_student.h"
 #include "ltt/pacman/pacman_environment.h"
+#include "ltt/registry/registry.h"
 #include "ltt/teach/advised_student.h"
 #include "ltt/teach/importance_advising.h"
 
@@ -181,7 +181,8 @@ void AddBench(CLI::App& app) {
   cmd->add_option("--seconds", opts->seconds, "Minimum time per workload")
       ->check(CLI::Range(0.01, 3600.0))
       ->capture_default_str();
-  cmd->add_option("--domain", opts->domain, "Only this domain's workloads (" + NameList(DomainNames()) + ")");
+  cmd->add_option("--domain", opts->domain,
+                  "Only this domain's workloads (" + NameList(DomainNames()) + ")");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts] { RunBench(*opts); });
 }

@@ -50,8 +50,8 @@ void RunTrain(TrainOptions o) {
 
   const std::unique_ptr<Environment> env_owner = domain->MakeEnvironment({o.features});
   Environment& env = *env_owner;
-  auto learner =
-      MakeRegisteredLearner(o.learner, env.ViewSize(0), params, domain->StudentValueForm(o.features));
+  auto learner = MakeRegisteredLearner(o.learner, env.ViewSize(0), params,
+                                       domain->StudentValueForm(o.features));
   Student student(*learner, 0);
   const RunSeeds seeds{o.seed};
   Rng rng(seeds.Exploration());

@@ -14,8 +14,8 @@
 #include "ltt/gridworld/gridworld_student.h"
 #include "ltt/gridworld/value_iteration.h"
 #include "ltt/gridworld/visit_counting_environment.h"
-#include "ltt/teach/early_advising.h"
 #include "ltt/registry/teacher_spec.h"
+#include "ltt/teach/early_advising.h"
 #include "ltt/teach/teaching_run.h"
 
 namespace ltt {

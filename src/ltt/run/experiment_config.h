@@ -64,8 +64,8 @@ struct ExperimentConfig {
   std::string scale;  // the scale applied, "" for none
   std::uint64_t seed = 1;
   int trials = 30;
-  std::string rules = "paper";     // Pac-Man's rule set
-  std::string domain = "pacman";   // a domain spec, NAME[:key=value,...] (the registry's)
+  std::string rules = "paper";    // Pac-Man's rule set
+  std::string domain = "pacman";  // a domain spec, NAME[:key=value,...] (the registry's)
   int episodes = 1000, eval_every = 10, eval_games = 30;  // [protocol]
   std::vector<ActingBlock> acting;
   std::vector<TeacherBlock> teachers;

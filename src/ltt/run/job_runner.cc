@@ -4,9 +4,9 @@
 
 #include "ltt/core/distribution.h"
 #include "ltt/core/error.h"
-#include "ltt/registry/registry.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
+#include "ltt/registry/registry.h"
 #include "ltt/registry/trial.h"
 
 namespace ltt {
@@ -43,7 +43,8 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
     p.gamma = a.gamma;
     p.lambda = a.lambda;
     p.beta = a.beta;
-    learner = MakeRegisteredLearner(a.learner, env.ViewSize(0), p, domain->StudentValueForm(a.features));
+    learner =
+        MakeRegisteredLearner(a.learner, env.ViewSize(0), p, domain->StudentValueForm(a.features));
     Student student(*learner, 0);
     const RunSeeds seeds{job.seed};
     Rng rng(seeds.Exploration());
