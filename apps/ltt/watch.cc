@@ -18,9 +18,9 @@
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/pacman/pacman_environment.h"
+#include "ltt/registry/teacher_spec.h"
 #include "ltt/teach/acting_policy.h"
 #include "ltt/teach/learned_teacher.h"
-#include "ltt/registry/teacher_spec.h"
 #include "seed_option.h"
 
 namespace ltt::cli {

@@ -12,8 +12,8 @@
 #include "ltt/game/game.h"
 #include "ltt/game/ghosts.h"
 #include "ltt/learn/policy_file.h"
-#include "ltt/teach/teacher_file.h"
 #include "ltt/registry/teacher_spec.h"
+#include "ltt/teach/teacher_file.h"
 
 namespace ltt::play {
 
