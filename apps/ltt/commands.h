@@ -26,6 +26,7 @@ void AddStats(CLI::App& app);
 void AddExport(CLI::App& app);
 void AddMerge(CLI::App& app);
 void AddList(CLI::App& app);
+void AddPlaythrough(CLI::App& app);
 void AddPlay(CLI::App& app);
 
 }  // namespace ltt::cli

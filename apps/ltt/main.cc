@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   ltt::cli::AddReplay(app);
   ltt::cli::AddBench(app);
   ltt::cli::AddList(app);
+  ltt::cli::AddPlaythrough(app);
   ltt::cli::AddPlay(app);
   // CLI11 would say only "A subcommand is required" for a mistyped command
   if (const auto unknown = ltt::cli::UnknownCommandMessage(app, argc, argv))

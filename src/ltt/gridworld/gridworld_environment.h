@@ -38,6 +38,9 @@ class GridworldEnvironment final : public Environment {
   double Step(int action_id) override;
   double episode_return() const override { return return_; }
   int episode_steps() const override { return steps_; }
+  std::string DescribeState() const override {  // "row,col"
+    return std::to_string(cell_.row) + "," + std::to_string(cell_.col);
+  }
 
   double slip() const { return slip_; }
   GridCell cell() const { return cell_; }

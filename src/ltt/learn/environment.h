@@ -25,6 +25,9 @@ class Environment {
   virtual double Step(int action_id) = 0;
   virtual double episode_return() const = 0;  // the score so far
   virtual int episode_steps() const = 0;
+  // The current state in words, for playthroughs a person reads and tests compare (exact:
+  // numbers in full precision). Empty when the domain does not say.
+  virtual std::string DescribeState() const { return ""; }
 };
 
 }  // namespace ltt

@@ -35,6 +35,7 @@ class SelectedViews final : public Environment {
   double Step(int action_id) override { return inner_->Step(action_id); }
   double episode_return() const override { return inner_->episode_return(); }
   int episode_steps() const override { return inner_->episode_steps(); }
+  std::string DescribeState() const override { return inner_->DescribeState(); }
 
   Environment& inner() { return *inner_; }
 

@@ -1,6 +1,7 @@
 #include "ltt/mountain_car/mountain_car_environment.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "ltt/core/error.h"
 
@@ -61,6 +62,12 @@ double MountainCarEnvironment::Step(int action_id) {
 
 ValueForm MountainCarValueForm(const MountainCarTiling& tiling) {
   return ValueForm{.bias = false, .initial_weight = -250.0 / tiling.tilings};
+}
+
+std::string MountainCarEnvironment::DescribeState() const {
+  char text[96];
+  std::snprintf(text, sizeof text, "x=%.17g v=%.17g", state_.position, state_.velocity);
+  return text;
 }
 
 }  // namespace ltt

@@ -33,6 +33,7 @@ class MountainCarEnvironment final : public Environment {
   double Step(int action_id) override;
   double episode_return() const override { return -static_cast<double>(steps_); }
   int episode_steps() const override { return steps_; }
+  std::string DescribeState() const override;  // "x=... v=..." in full precision
 
   const MountainCarState& state() const { return state_; }
   void set_state(const MountainCarState& s) { state_ = s; }
