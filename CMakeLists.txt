@@ -19,6 +19,27 @@ set(LTT_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefin
 include(cmake/LttTargets.cmake)
 include(GNUInstallDirs)
 
+# `import ltt`: the Python module, built with Debian's pybind11 for Debian's /usr/bin/python3
+# when both are present. Not in sanitizer builds: a sanitized module cannot load into a plain
+# interpreter. The module links the same static libraries as ltt, so they are then compiled
+# position-independent.
+set(LTT_PYTHON_DEFAULT OFF)
+if(NOT LTT_SANITIZE AND NOT LTT_FUZZ AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the ltt module is built for")
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(LTT_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(LTT_BUILD_PYTHON "Build the Python module (import ltt; needs pybind11-dev)" ${LTT_PYTHON_DEFAULT})
+if(LTT_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "LTT_BUILD_PYTHON is ON but pybind11 was not found (Debian: pybind11-dev)")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 # Where the reference data lives when it is present; tests that read it skip without it.
 set(LTT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH
     "Folder of reference recordings used by comparison tests (optional)")
@@ -70,6 +91,11 @@ if(LTT_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
   add_subdirectory(examples)
+endif()
+
+# after enable_testing(), so that its pytest files become ctest tests
+if(LTT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(LTT_BUILD_BENCHMARKS)

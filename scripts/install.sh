@@ -14,6 +14,8 @@ packages=(
   python3 python3-numpy python3-matplotlib
   # the browser test of `ltt play`: headless Chromium driven over the DevTools protocol
   chromium python3-websocket
+  # import ltt: the Python module, its tests, and the deep-RL example's PyTorch
+  pybind11-dev python3-pybind11 python3-pytest python3-torch
 )
 
 missing=()

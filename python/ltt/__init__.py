@@ -1,0 +1,8 @@
+"""ltt: reinforcement-learning teachers that advise students under a budget.
+
+The compiled core lives in ltt._ltt; this package re-exports it. Domains, learners and
+teachers are named as on the command line and in experiment files (see ltt.describe()).
+"""
+
+from ltt._ltt import *  # noqa: F401,F403
+from ltt._ltt import __version__  # noqa: F401

@@ -1,0 +1,8 @@
+// Placeholder: filled in by the binding work of this part.
+#include "bindings.h"
+
+namespace ltt::python {
+
+void BindEnv(pybind11::module_& /*m*/) {}
+
+}  // namespace ltt::python

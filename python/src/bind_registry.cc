@@ -1,0 +1,87 @@
+// The registry from Python: the names of domains, learners and teachers and what each takes,
+// read from the same table the command line and the experiment files use.
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "bindings.h"
+#include "ltt/registry/registry.h"
+
+namespace py = pybind11;
+
+namespace ltt::python {
+namespace {
+
+py::dict DescribeSchema(const ParamSchema& schema) {
+  py::dict out;
+  for (const ParamSpec& spec : schema) {
+    py::dict p;
+    switch (spec.kind) {
+      case ParamSpec::Kind::kNumber:
+      case ParamSpec::Kind::kWhole:
+        p["kind"] = spec.kind == ParamSpec::Kind::kWhole ? "whole" : "number";
+        p["default"] = spec.fallback;
+        p["range"] = py::make_tuple(spec.lo, spec.hi);
+        break;
+      case ParamSpec::Kind::kText:
+        p["kind"] = "text";
+        p["default"] = spec.text_fallback;
+        p["choices"] = spec.choices;
+        break;
+    }
+    p["meaning"] = spec.meaning;
+    out[py::str(spec.key)] = p;
+  }
+  return out;
+}
+
+}  // namespace
+
+void BindRegistry(py::module_& m) {
+  m.def("domains", &DomainNames, "The registered domains' names.");
+  m.def("learners", &LearnerNames, "The registered learning algorithms' names.");
+  m.def("teachers", &TeacherNames, "The registered teachers' names.");
+  m.def("describe", &DescribeRegistry,
+        "Everything registered, with parameters and defaults (what `ltt list` prints).");
+  m.def(
+      "domain_info",
+      [](const std::string& spec) {
+        const auto domain = MakeDomain(spec);
+        py::dict out;
+        out["name"] = domain->name();
+        out["default_view"] = domain->default_view();
+        out["episode_limit"] = domain->episode_limit();
+        py::dict views;
+        for (const ViewInfo& v : domain->views()) {
+          py::dict view;
+          view["features"] = v.features;
+          view["sparse"] = v.sparse;
+          view["summary"] = v.summary;
+          views[py::str(v.name)] = view;
+        }
+        out["views"] = views;
+        const auto name_end = spec.find(':');
+        out["params"] = DescribeSchema(FindDomainEntry(spec.substr(0, name_end), "domain").params);
+        return out;
+      },
+      py::arg("domain"),
+      "A domain's views (features, sparse), episode limit and parameters; DOMAIN may carry "
+      "parameters (\"gridworld:slip=0.1\").");
+  m.def(
+      "teacher_info",
+      [](const std::string& name) {
+        const TeacherEntry& entry = FindTeacherEntry(name, "teacher");
+        py::dict out;
+        out["name"] = entry.name;
+        out["summary"] = entry.summary;
+        out["needs_intention"] = entry.needs_intention;
+        out["learned"] = entry.learned;
+        out["dense_acting"] = entry.dense_acting;
+        out["params"] = DescribeSchema(entry.params);
+        return out;
+      },
+      py::arg("name"), "A teacher's parameters and what it needs from a trial.");
+}
+
+}  // namespace ltt::python
