@@ -23,6 +23,7 @@ stage "clang-format"
 dirs=(src apps tests)
 [ -d fuzz ] && dirs+=(fuzz)
 [ -d examples ] && dirs+=(examples)
+[ -d python ] && dirs+=(python)
 find "${dirs[@]}" \( -name '*.cc' -o -name '*.h' \) -print0 | xargs -0 clang-format --dry-run --Werror
 echo "formatting ok"
 

@@ -31,11 +31,10 @@ std::shared_ptr<const Domain> TeachingDomain(const std::string& flag, const Poli
   return domain;
 }
 
-// Without --student: the paper's low-asymptote student on Pac-Man, Sarsa on the domain's
-// default view elsewhere.
+// Without --student: the domain's default student (on Pac-Man the paper's low-asymptote one).
 std::string DefaultStudent(const Domain& domain, const std::string& given) {
   if (!given.empty()) return given;
-  return domain.name() == "pacman" ? "sarsa:depth" : "sarsa:" + domain.default_view();
+  return domain.default_student();
 }
 
 struct TeachOptions {

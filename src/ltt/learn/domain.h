@@ -45,6 +45,13 @@ class Domain {
     return LearnerParams{};
   }
   virtual ValueForm StudentValueForm(const std::string& /*view*/) const { return {}; }
+  // The student a teaching run trains when none is named (a student spec, student_spec.h).
+  virtual std::string default_student() const { return "sarsa:" + default_view(); }
+  // The learner parameters an acting policy of this algorithm is trained with when an
+  // experiment does not say: by default a student's.
+  virtual LearnerParams ActingParams(const std::string& algorithm) const {
+    return StudentParams(algorithm);
+  }
 
   // Zimmer's teacher is rewarded with the student's progress: what one student step adds,
   // and what the end of a student episode with this score adds, given the mean score of the

@@ -24,6 +24,16 @@ std::unique_ptr<Environment> PacmanDomain::MakeEnvironment(
   return std::make_unique<PacmanEnvironment>(game, std::make_shared<StandardGhosts>(), views);
 }
 
+LearnerParams PacmanDomain::ActingParams(const std::string& /*algorithm*/) const {
+  LearnerParams p;
+  p.alpha = 0.001;
+  p.epsilon = 0.05;
+  p.gamma = 0.999;
+  p.lambda = 0.0;
+  p.beta = 0.0001;
+  return p;
+}
+
 double PacmanDomain::ZimmerEpisodeReward(double score, const double* recent_mean) const {
   return recent_mean ? std::max(0.0, (score - *recent_mean) / 100.0) : 0.0;
 }

@@ -15,6 +15,11 @@ class PacmanDomain final : public Domain {
   const std::vector<ViewInfo>& views() const override { return views_; }
   std::string default_view() const override { return "custom"; }
   int episode_limit() const override { return rules_.level_limit; }
+  // the paper's low-asymptote student
+  std::string default_student() const override { return "sarsa:depth"; }
+  // the paper's acting policies, whatever the algorithm: alpha 0.001, epsilon 0.05,
+  // gamma 0.999, no traces (docs/experiments.md)
+  LearnerParams ActingParams(const std::string& algorithm) const override;
   std::unique_ptr<Environment> MakeEnvironment(
       const std::vector<std::string>& views) const override;
   // The reward of our Zimmer stand-in on Pac-Man: the student's score per step / 100, and

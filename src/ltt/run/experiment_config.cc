@@ -35,21 +35,27 @@ std::vector<std::string> LearnedTeacherNames() {
   return names;
 }
 
-// An acting block's defaults are the paper's acting-policy settings on Pac-Man (see
-// docs/experiments.md); on another domain, its default view and, once the learner is
-// known, the domain's settings for that learner.
-void DomainDefaults(const Domain& domain, ActingBlock& a) {
-  if (domain.name() != "pacman") a.features = domain.default_view();
-}
+// An acting block's defaults are the domain's: its default view and, once the learner is
+// known, the domain's acting settings for that learner (on Pac-Man the paper's, see
+// docs/experiments.md).
+void DomainDefaults(const Domain& domain, ActingBlock& a) { a.features = domain.default_view(); }
 
 void DomainLearnerDefaults(const Domain& domain, ActingBlock& a) {
-  if (domain.name() == "pacman") return;
-  const LearnerParams p = domain.StudentParams(a.learner);
+  const LearnerParams p = domain.ActingParams(a.learner);
   a.alpha = p.alpha;
   a.epsilon = p.epsilon;
   a.gamma = p.gamma;
   a.lambda = p.lambda;
   a.beta = p.beta;
+}
+
+// The parameter `key` of the domain named at the start of `spec`, or null: experiment files
+// give some domain parameters (Pac-Man's rules) as keys of their own.
+const ParamSpec* DomainParam(const std::string& spec, const std::string& key) {
+  const DomainEntry& entry = FindDomainEntry(spec.substr(0, spec.find(':')), "domain");
+  for (const ParamSpec& p : entry.params)
+    if (p.key == key) return &p;
+  return nullptr;
 }
 
 // Reads one table's keys into a struct, checking names, types and ranges.
@@ -266,8 +272,9 @@ std::string HexDigest(const std::string& text) {
 }
 
 std::shared_ptr<const Domain> ExperimentConfig::MakeDomain() const {
-  if (domain == "pacman") return ltt::MakeDomain("pacman:rules=" + rules);
-  return ltt::MakeDomain(domain);
+  if (!DomainParam(domain, "rules")) return ltt::MakeDomain(domain);
+  return ltt::MakeDomain(domain + (domain.find(':') == std::string::npos ? ":" : ",") +
+                         "rules=" + rules);
 }
 
 const ActingBlock* ExperimentConfig::FindActing(const std::string& n) const {
@@ -335,17 +342,19 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Name("name", c.name);
     r.Seed("seed", c.seed);
     r.Int("trials", c.trials, 1, 100000);
-    r.String("rules", c.rules, {"paper", "human-study"});
     r.String("domain", c.domain);
-    r.NoOthers();
     try {
       domain = MakeDomain(c.domain);
     } catch (const Error& e) {
       r.Fail(exp->get("domain"), "domain", e.what());
     }
-    if (domain->name() != "pacman" && exp->contains("rules"))
+    // rules is a parameter of the domain (Pac-Man's) given as a key of its own
+    if (const ParamSpec* rules = DomainParam(c.domain, "rules"))
+      r.String("rules", c.rules, {rules->choices.begin(), rules->choices.end()});
+    else if (exp->contains("rules"))
       r.Fail(exp->get("rules"), "rules",
              "game rules are Pac-Man's; domain '" + c.domain + "' has none");
+    r.NoOthers();
   }
   if (const toml::table* p = root["protocol"].as_table()) {
     Reader r(path, *p, "protocol.");
@@ -414,7 +423,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
   });
   each("teacher", [&](const toml::table& t, const std::string& prefix) {
     TeacherBlock b;
-    if (domain->name() != "pacman") b.student = "sarsa:" + domain->default_view();
+    b.student = domain->default_student();
     Reader r(path, t, prefix);
     r.Required("name");
     r.Required("acting");
@@ -451,7 +460,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
   });
   each("arm", [&](const toml::table& t, const std::string& prefix) {
     ArmBlock a;
-    if (domain->name() != "pacman") a.student = "sarsa:" + domain->default_view();
+    a.student = domain->default_student();
     Reader r(path, t, prefix);
     r.Required("name");
     r.Name("name", a.name);
