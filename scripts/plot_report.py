@@ -238,9 +238,11 @@ def draw_intervals(ax, items, xlabel):
     ax.grid(axis="x", alpha=0.3)
 
 
-MEASURES = [("final", "final evaluation score\n(game points)"),
-            ("average", "average score\n(game points)"),
-            ("auc", "AUC: sum of the curve's points\n(game points x evaluations)")]
+def measures(unit):
+    """The per-trial measures and their axis labels, in the panel's score unit."""
+    return [("final", "final evaluation score\n(" + unit + ")"),
+            ("average", "average score\n(" + unit + ")"),
+            ("auc", "AUC: sum of the curve's points\n(" + unit + " x evaluations)")]
 
 
 def draw_any_experiment(data, plt, save):
@@ -261,6 +263,7 @@ def draw_any_experiment(data, plt, save):
     poi, profiles = rows_of("plot_poi.csv"), rows_of("plot_profiles.csv")
     for panel in panels:
         stem, title, band = panel["stem"], panel["title"], panel["band"]
+        unit = panel.get("unit") or "score"
         kinds = [k for k in panel["figures"].split(";") if k]
         if "curves" in kinds:
             rows = [r for r in curves if r["stem"] == stem]
@@ -268,7 +271,7 @@ def draw_any_experiment(data, plt, save):
             n = len(draw_line_panel(ax, rows, "episodes"))
             ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
             ax.set_xlabel("training episodes")
-            ax.set_ylabel("score (game points)")
+            ax.set_ylabel("score (" + unit + ")")
             ax.set_title("Learning curves: " + title)
             legend(ax, n)
             save(fig, "curves_" + stem,
@@ -293,7 +296,7 @@ def draw_any_experiment(data, plt, save):
             save(fig, "budget_" + stem, "Band: " + band + ".")
         if "scores" in kinds:
             rows = [r for r in scores if r["stem"] == stem]
-            present = [(m, x) for m, x in MEASURES if any(r["measure"] == m for r in rows)]
+            present = [(m, x) for m, x in measures(unit) if any(r["measure"] == m for r in rows)]
             labels = list(dict.fromkeys(r["label"] for r in rows))
             fig, axes = plt.subplots(1, len(present), sharey=True,
                                      figsize=(3.2 * len(present) + 1.5, 0.45 * len(labels) + 2))
@@ -320,7 +323,7 @@ def draw_any_experiment(data, plt, save):
             for ax, stat in zip(axes, stats):
                 items = [(r["label"], number(r["estimate"]), number(r["low"]), number(r["high"]))
                          for r in rows if r["statistic"] == stat]
-                draw_intervals(ax, items, stat + " of the average score\n(game points)")
+                draw_intervals(ax, items, stat + " of the average score\n(" + unit + ")")
             fig.suptitle("Aggregate scores: " + title, fontsize=11)
             save(fig, "aggregate_" + stem,
                  "Bars: 95% stratified-bootstrap intervals over the trials (rliable's method).")
@@ -344,7 +347,7 @@ def draw_any_experiment(data, plt, save):
                 ax.fill_between(x, [number(p["low"]) for p in pts],
                                 [number(p["high"]) for p in pts], color=colour, alpha=0.07,
                                 linewidth=0, step="post")
-            ax.set_xlabel("score threshold τ (game points)")
+            ax.set_xlabel("score threshold τ (" + unit + ")")
             ax.set_ylabel("fraction of trials with average score > τ")
             ax.set_ylim(-0.02, 1.02)
             ax.set_title("Performance profiles: " + title)

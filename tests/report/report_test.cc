@@ -443,6 +443,8 @@ TEST(ReportTest, AnotherExperimentsCurveBandIsTheTIntervalOverTrials) {
   const std::string panels = ReadBytes(dir.File("report/data/plot_panels.csv"));
   EXPECT_NE(panels.find("\"curves;budget;scores;aggregate;poi;profile\""), std::string::npos)
       << panels;
+  // the axes name the domain's score unit (a Pac-Man store: game points)
+  EXPECT_NE(panels.find(",\"game points\"\n"), std::string::npos) << panels;
 }
 
 }  // namespace

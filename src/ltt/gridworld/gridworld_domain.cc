@@ -35,6 +35,7 @@ DomainEntry GridworldDomainEntry() {
   DomainEntry e;
   e.name = "gridworld";
   e.summary = "the paper's 10 x 10 gridworld: reach the goal, keep away from the damaging cell";
+  e.score_unit = "return: +100 goal, -100 damage, -1 a step";
   e.params = {ParamSpec::Number("slip", 0.1, 0, 1,
                                 "the chance a move is replaced by a uniformly random one")};
   e.make = [](const ParamValues& p) { return std::make_unique<GridworldDomain>(p.Number("slip")); };

@@ -80,6 +80,9 @@ namespace ltt {
 struct DomainEntry {
   std::string name;
   std::string summary;
+  // what an episode's score counts, for axis labels ("game points"); "return" when the
+  // domain does not say
+  std::string score_unit = "return";
   ParamSchema params;
   std::function<std::unique_ptr<Domain>(const ParamValues& params)> make;
 };

@@ -49,6 +49,7 @@ DomainEntry MountainCarDomainEntry() {
   DomainEntry e;
   e.name = "mountain-car";
   e.summary = "Mountain Car as Zimmer, Viappiani & Weng (2014) ran it, tile-coded";
+  e.score_unit = "return: -1 a step";
   e.params = {ParamSpec::Whole("tiling_seed", 1, 0, 1e15,
                                "the seed of the tilings' random offsets (a policy is only valid "
                                "with its own)")};

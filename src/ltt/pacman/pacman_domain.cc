@@ -46,6 +46,7 @@ DomainEntry PacmanDomainEntry() {
   DomainEntry e;
   e.name = "pacman";
   e.summary = "Ms. Pac-Man, maze A, the standard ghosts (the paper's domain)";
+  e.score_unit = "game points";
   e.params = {ParamSpec::Text("rules", "paper", {"paper", "human-study"},
                               "the rule set: the paper's, or the human-study fork")};
   e.make = [](const ParamValues& p) {

@@ -11,4 +11,4 @@ ltt_library(ltt_report
           teacher_selection_section.cc advice_distribution_section.cc perf_claims.cc
           figure_script.cc plot_data.cc generic_section.cc
           ${CMAKE_CURRENT_BINARY_DIR}/plot_script_text.cc
-  DEPS ltt_store ltt_stats ltt_run_stats tomlplusplus::tomlplusplus fmt::fmt)
+  DEPS ltt_registry ltt_store ltt_stats ltt_run_stats tomlplusplus::tomlplusplus fmt::fmt)

@@ -13,6 +13,7 @@
 
 #include "ltt/core/error.h"
 #include "ltt/core/text_file.h"
+#include "ltt/registry/registry.h"
 #include "ltt/stats/aggregate.h"
 #include "ltt/stats/bootstrap.h"
 #include "ltt/stats/score_matrix.h"
@@ -22,6 +23,16 @@ namespace {
 
 constexpr const char* kCurveHeader = "episodes,mean_score,sd_score";
 constexpr int kProfileThresholds = 81;
+
+// What the stored experiment's scores count, from its domain's registry entry (a domain
+// no longer registered: plain "score").
+std::string ScoreUnit(const StoreData& d) {
+  const std::string spec = d.config["experiment"]["domain"].value_or(std::string("pacman"));
+  const std::string name = spec.substr(0, spec.find(':'));
+  for (const DomainEntry& e : DomainEntries())
+    if (e.name == name) return e.score_unit;
+  return "score";
+}
 // Budget use is drawn at most this many episodes per line: enough for a smooth line, and a
 // long run (100,000 episodes) does not make a CSV of millions of rows.
 constexpr std::size_t kMaxBudgetPoints = 1000;
@@ -66,7 +77,7 @@ PlotStats ComputePlotStats(const std::string& store_path) {
 
 PlotData::PlotData(ReportWriter& w)
     : w_(w),
-      panels_(w.Csv("plot_panels.csv", "stem,title,experiment,panel,trials,band,figures")),
+      panels_(w.Csv("plot_panels.csv", "stem,title,experiment,panel,trials,band,figures,unit")),
       curves_(w.Csv("plot_curves.csv", "stem,label,episodes,mean,low,high")),
       budget_(w.Csv("plot_budget.csv", "stem,label,episode,mean,low,high")),
       scores_(w.Csv("plot_scores.csv", "stem,label,measure,mean,low,high")),
@@ -92,7 +103,7 @@ void PlotData::AddPanel(const PlotPanel& p, int trials, const std::string& band)
   std::string kinds;
   for (const auto& k : p.kinds) kinds += (kinds.empty() ? "" : ";") + k;
   panels_ << Q(p.stem) << "," << Q(p.title) << "," << Q(p.experiment) << "," << Q(p.panel) << ","
-          << trials << "," << Q(band) << "," << Q(kinds) << "\n";
+          << trials << "," << Q(band) << "," << Q(kinds) << "," << Q(p.unit) << "\n";
 }
 
 std::vector<PlotPanel> PlotData::AddStore(const StoreData& d, const PlotStats& stats) {
@@ -102,6 +113,7 @@ std::vector<PlotPanel> PlotData::AddStore(const StoreData& d, const PlotStats& s
     p.experiment = d.name;
     p.panel = ps.panel;
     p.title = d.name + ", panel " + ps.panel;
+    p.unit = ScoreUnit(d);
     bool renamed = false;
     p.stem = Stem(d.name + "_" + ps.panel, &renamed);
     // two stores of one experiment: the title says which file each figure is of

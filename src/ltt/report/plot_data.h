@@ -31,6 +31,7 @@ struct PlotPanel {
   std::string stem;   // unique file-name part ("every4-vs-qteach_default")
   std::string title;  // "every4-vs-qteach, panel default"
   std::string experiment, panel;
+  std::string unit = "score";         // what the scores count: the domain's score unit
   std::vector<std::string> kinds;     // the figures drawn for it (of kPlotKinds)
   std::vector<std::string> captions;  // one per kind, what the figure shows
 };
