@@ -1,6 +1,6 @@
 # import ltt: the compiled core (ltt._ltt) and the Python package around it, assembled in
 # BUILD/python/ltt so that PYTHONPATH=BUILD/python finds it; `cmake --install` puts the same
-# package in PREFIX/lib/python3/dist-packages.
+# package in PREFIX/lib/python3.X/dist-packages.
 set(LTT_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/ltt)
 
 pybind11_add_module(_ltt
@@ -29,8 +29,12 @@ endforeach()
 add_custom_target(ltt_python_package ALL DEPENDS ${LTT_PYTHON_COPIES})
 add_dependencies(_ltt ltt_python_package)
 
-install(TARGETS _ltt LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/ltt)
-install(FILES ${LTT_PYTHON_SOURCES} DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/ltt)
+# where Debian's Python looks for packages under a prefix (for /usr/local it searches
+# /usr/local/lib/python3.X/dist-packages)
+set(LTT_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the ltt package, relative to the prefix")
+install(TARGETS _ltt LIBRARY DESTINATION ${LTT_PYTHON_INSTALL_DIR}/ltt)
+install(FILES ${LTT_PYTHON_SOURCES} DESTINATION ${LTT_PYTHON_INSTALL_DIR}/ltt)
 
 # pytest, one ctest entry per test file so that ctest runs them side by side
 if(LTT_BUILD_TESTS)
