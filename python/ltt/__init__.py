@@ -6,3 +6,5 @@ teachers are named as on the command line and in experiment files (see ltt.descr
 
 from ltt._ltt import *  # noqa: F401,F403
 from ltt._ltt import __version__  # noqa: F401
+from ltt._trial import run_trial  # noqa: F401
+from ltt._store import load_store  # noqa: F401

@@ -55,35 +55,55 @@ std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& p
 }
 
 TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const ProgressFn& progress) {
+  return RunTrial(c, seed, TrialParts{}, progress);
+}
+
+TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const TrialParts& parts,
+                             const ProgressFn& progress) {
   const std::shared_ptr<const Domain> domain = OrPacman(c.domain);
   CheckView(*domain, c.student);
-  const TeacherSpec spec = ParseTeacherSpec(c.teacher);
-  const bool advising = spec.name != "none";
-  if (advising && !c.acting) throw Error("teacher '" + c.teacher + "' needs an acting policy");
+  // a ready teacher stands for itself: the spec is parsed only when the teacher is made here
+  const TeacherSpec spec = parts.teacher ? TeacherSpec{} : ParseTeacherSpec(c.teacher);
+  const std::string teacher_name = parts.teacher ? parts.teacher->name() : c.teacher;
+  const bool advising = parts.teacher != nullptr || spec.name != "none";
+  const bool needs_intention =
+      parts.teacher ? parts.teacher->needs_intention() : spec.needs_intention();
+  if (advising && !c.acting) throw Error("teacher '" + teacher_name + "' needs an acting policy");
   if (c.setup.budget < 0)
     throw Error("budget " + std::to_string(c.setup.budget) + ": expected >= 0");
-  if (spec.needs_intention() && !c.setup.intention_known)
-    throw Error("teacher '" + c.teacher +
+  if (needs_intention && !c.setup.intention_known)
+    throw Error("teacher '" + teacher_name +
                 "' needs the student's intended action: set intention = known");
   // recording the gaps needs the acting policy even when no advice is given
   const bool gaps = c.setup.gaps != nullptr;
   if (gaps && !c.acting) throw Error("recording the gaps needs an acting policy");
   const Policy* acting_policy = advising || gaps ? c.acting : nullptr;
-  if (acting_policy && spec.entry->dense_acting && ActingView(*domain, *acting_policy).sparse)
+  if (acting_policy && spec.entry && spec.entry->dense_acting &&
+      ActingView(*domain, *acting_policy).sparse)
     throw Error("teacher '" + c.teacher + "' reads the acting policy's feature values, and " +
                 domain->name() + "'s view '" + acting_policy->features +
                 "' is sparse: use a teacher that reads only Q-values");
   std::unique_ptr<Environment> env =
       domain->MakeEnvironment(Views(c.student.features, acting_policy));
-  auto learner = MakeRegisteredLearner(c.student.algorithm, env->ViewSize(0), c.student.params,
-                                       c.student.form);
+  std::unique_ptr<Learner> made;
+  if (!parts.student)
+    made = MakeRegisteredLearner(c.student.algorithm, env->ViewSize(0), c.student.params,
+                                 c.student.form);
+  Learner& learner = parts.student ? *parts.student : *made;
+  // a learner whose values come from elsewhere (a Python student's) has no linear weights
+  if (learner.q().size() != 0 && learner.q().size() != env->ViewSize(0))
+    throw Error("student '" + c.student.text + "': " + std::to_string(learner.q().size()) +
+                " weights, view " + c.student.features + " of " + domain->name() + " has " +
+                std::to_string(env->ViewSize(0)));
   const RunSeeds seeds{seed};
   if (!acting_policy)
-    return RunTeachingTrial(*env, *learner, 0, nullptr, nullptr, c.setup, seeds, progress);
+    return RunTeachingTrial(*env, learner, 0, nullptr, nullptr, c.setup, seeds, progress);
   ActingPolicy acting = MakeActing(*domain, *acting_policy, *env);
   acting.set_learning(c.update_acting);
   if (!advising)
-    return RunTeachingTrial(*env, *learner, 0, &acting, nullptr, c.setup, seeds, progress);
+    return RunTeachingTrial(*env, learner, 0, &acting, nullptr, c.setup, seeds, progress);
+  if (parts.teacher)
+    return RunTeachingTrial(*env, learner, 0, &acting, parts.teacher, c.setup, seeds, progress);
   std::unique_ptr<Teacher> teacher = MakeTeacher(spec, c.learned);
   if (auto* learned = dynamic_cast<LearnedTeacher*>(teacher.get())) {
     if (learned->config().acting_state &&
@@ -94,7 +114,7 @@ TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const Pro
                   std::to_string(env->ViewSize(acting.view())));
     learned->set_domain(domain.get());
   }
-  return RunTeachingTrial(*env, *learner, 0, &acting, teacher.get(), c.setup, seeds, progress);
+  return RunTeachingTrial(*env, learner, 0, &acting, teacher.get(), c.setup, seeds, progress);
 }
 
 TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t seed,

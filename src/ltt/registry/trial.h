@@ -29,6 +29,18 @@ struct TrialConfig {
 TeachingTrialResult RunTrial(const TrialConfig& config, std::uint64_t seed,
                              const ProgressFn& progress = {});
 
+// A student or teacher made by the caller rather than by name: a program's own objects (the
+// Python module's learners and teachers). Null members are made from the config as above.
+// A ready student learns in place and looks through config.student.features; a ready
+// teacher replaces config.teacher and says itself whether it needs the intention.
+struct TrialParts {
+  Learner* student = nullptr;
+  Teacher* teacher = nullptr;
+};
+
+TeachingTrialResult RunTrial(const TrialConfig& config, std::uint64_t seed, const TrialParts& parts,
+                             const ProgressFn& progress = {});
+
 struct TeacherTrainingConfig {
   std::shared_ptr<const Domain> domain;  // null: Pac-Man with the paper's rules
   StudentSpec student;
