@@ -149,8 +149,14 @@ std::shared_ptr<LearnerHandle> TrainLearner(const std::string& domain_spec, py::
     h->view = spec.features;
     h->learner = MakeRegisteredLearner(spec.algorithm, domain->FindView(h->view)->features,
                                        spec.params, spec.form);
-  } else {
+  } else if (py::isinstance<LearnerHandle>(student)) {
     h = student.cast<std::shared_ptr<LearnerHandle>>();
+    if (h->domain->name() != MakeDomain(domain_spec)->name())
+      throw Error("train: a learner for " + h->domain->name() + ", asked to train on " +
+                  domain_spec);
+  } else {
+    throw Error("train: expected a student spec text (\"q:table\") or an ltt.Learner, got " +
+                py::repr(student).cast<std::string>());
   }
   if (episodes < 0) throw Error("episodes " + std::to_string(episodes) + ": expected >= 0");
   {

@@ -63,6 +63,10 @@ def test_train_learns_and_round_trips_through_a_policy_file(tmp_path):
     loaded = ltt.load_policy(path)
     assert loaded.domain == "gridworld" and loaded.episodes == 50 and loaded.seed == 3
     assert np.array_equal(loaded.weights, learner.weights)
+    with pytest.raises(ValueError, match="gridworld"):
+        ltt.train("pacman", learner, episodes=1)
+    with pytest.raises(ValueError, match="spec text"):
+        ltt.train("pacman", 3, episodes=1)
 
 
 def test_train_matches_the_command_line(tmp_path):
@@ -91,3 +95,13 @@ def test_a_learner_as_student_learns_in_place():
     assert np.array_equal(r["episodes"], fresh["episodes"])
     with pytest.raises(ValueError, match="gridworld"):
         ltt.run_trial(domain="pacman", student=student, protocol=dict(episodes=1))
+
+
+def test_a_mountain_car_acting_policy_without_the_cli(tmp_path):
+    acting = ltt.train("mountain-car", "sarsa:tiles", episodes=5, seed=1)
+    assert acting.domain == "mountain-car" and acting.view == "tiles"
+    acting.save(tmp_path / "car.policy")
+    r = ltt.run_trial(domain="mountain-car", student="sarsa:tiles", teacher="early",
+                      acting_policy=tmp_path / "car.policy", budget=50,
+                      protocol=dict(episodes=2, eval_every=0))
+    assert r["advice_used"] == 50
