@@ -3,10 +3,12 @@
 // Arithmetic order is part of the contract: replays of the reference match bit for bit.
 //
 // Rows may also be binary sparse (FeatureRow::active): Q = b + the sum of the active
-// weights. Tile-coded domains have thousands of weights of which a few dozen have a trace,
-// so once a sparse row is traced the traces are kept as a list of the indices touched this
-// episode, and decay and update visit only those (exactly what the full loop computes, as
-// the other traces are zero).
+// weights. Tile-coded domains have thousands of weights of which a few hundred have a trace
+// in an episode, so once a sparse row is traced each weight traced this episode gets a slot:
+// its weight and trace move into two packed arrays, and decay and update run over those
+// arrays alone, contiguously (exactly what the full loop computes, as the other traces are
+// zero, and each weight sees the same operations in the same order). Clearing the traces
+// puts the weights back.
 #pragma once
 
 #include <span>
@@ -28,7 +30,8 @@ class LinearQ {
   explicit LinearQ(int num_features = 0, ValueForm form = {})
       : w_(static_cast<std::size_t>(num_features), form.initial_weight),
         e_(static_cast<std::size_t>(num_features), 0.0),
-        use_bias_(form.bias) {}
+        use_bias_(form.bias),
+        slot_(static_cast<std::size_t>(num_features), -1) {}
 
   int size() const { return static_cast<int>(w_.size()); }
   double Value(std::span<const double> f) const {
@@ -38,7 +41,7 @@ class LinearQ {
   }
   double Value(std::span<const int> active) const {
     double q = bias_;
-    for (int i : active) q += w_[static_cast<std::size_t>(i)];
+    for (int i : active) q += weight(i);
     return q;
   }
   double Value(const FeatureRow& row) const {
@@ -47,7 +50,9 @@ class LinearQ {
   // w += u e
   void Update(double u) {
     if (tracked_) {
-      for (int i : touched_) w_[static_cast<std::size_t>(i)] += u * e_[static_cast<std::size_t>(i)];
+      double* __restrict w = slot_w_.data();
+      const double* __restrict e = slot_e_.data();
+      for (std::size_t s = 0; s < slots_; ++s) w[s] += u * e[s];
     } else {
       for (std::size_t i = 0; i < w_.size(); ++i) w_[i] += u * e_[i];
     }
@@ -56,10 +61,11 @@ class LinearQ {
   // w += u e, then e *= k, in one pass over the traces (what Update then DecayTraces give)
   void UpdateThenDecay(double u, double k) {
     if (tracked_) {
-      for (int i : touched_) {
-        const auto j = static_cast<std::size_t>(i);
-        w_[j] += u * e_[j];
-        e_[j] *= k;
+      double* __restrict w = slot_w_.data();
+      double* __restrict e = slot_e_.data();
+      for (std::size_t s = 0; s < slots_; ++s) {
+        w[s] += u * e[s];
+        e[s] *= k;
       }
     } else {
       for (std::size_t i = 0; i < w_.size(); ++i) {
@@ -73,7 +79,8 @@ class LinearQ {
   // e *= k
   void DecayTraces(double k) {
     if (tracked_) {
-      for (int i : touched_) e_[static_cast<std::size_t>(i)] *= k;
+      double* __restrict e = slot_e_.data();
+      for (std::size_t s = 0; s < slots_; ++s) e[s] *= k;
     } else {
       for (double& e : e_) e *= k;
     }
@@ -84,7 +91,16 @@ class LinearQ {
     for (std::size_t i = 0; i < e_.size(); ++i) e_[i] += f[i];
     bias_trace_ += 1.0;
   }
-  void AddTraces(std::span<const int> active);
+  void AddTraces(std::span<const int> active) {
+    if (!tracked_) StartTracking();
+    for (int i : active) {
+      const auto k = static_cast<std::size_t>(i);
+      int s = slot_[k];
+      if (s < 0) s = TakeSlot(i);
+      slot_e_[static_cast<std::size_t>(s)] += 1.0;
+    }
+    bias_trace_ += 1.0;
+  }
   void AddTraces(const FeatureRow& row) {
     if (row.sparse)
       AddTraces(row.active);
@@ -95,16 +111,21 @@ class LinearQ {
 
   bool has_bias() const { return use_bias_; }
   double bias() const { return bias_; }
-  const std::vector<double>& weights() const { return w_; }
+  // Every weight (a traced weight's current value is copied back from its slot first).
+  const std::vector<double>& weights() const {
+    SyncWeights();
+    return w_;
+  }
   void SetWeights(double bias, std::vector<double> weights) {
     bias_ = use_bias_ ? bias : 0.0;
     w_ = std::move(weights);
     e_.assign(w_.size(), 0.0);
     bias_trace_ = 0.0;
-    ForgetTouched();
+    ForgetSlots();
   }
   // Every weight, the bias first (the order of the reference weight dumps).
   std::vector<double> AllWeights() const {
+    SyncWeights();
     std::vector<double> all{bias_};
     all.insert(all.end(), w_.begin(), w_.end());
     return all;
@@ -112,15 +133,36 @@ class LinearQ {
   bool AllFinite() const;
 
  private:
-  void ForgetTouched();
+  // the weight of feature i, wherever it lives now
+  double weight(int i) const {
+    const auto k = static_cast<std::size_t>(i);
+    const int s = slot_[k];
+    // pick the array and the index, then load once: which features have slots is data, so
+    // a branch here would be mispredicted often
+    const double* from = s < 0 ? w_.data() : slot_w_.data();
+    const std::size_t at = s < 0 ? k : static_cast<std::size_t>(s);
+    return from[at];
+  }
+  void StartTracking();
+  int TakeSlot(int i);
+  void SyncWeights() const;
+  void ForgetSlots();
 
-  std::vector<double> w_, e_;
+  // w_ holds every weight not in a slot; it is brought up to date for readers by
+  // SyncWeights, which only copies slot values back (so a const LinearQ shared between
+  // threads, never traced, is never written)
+  mutable std::vector<double> w_;
+  std::vector<double> e_;  // the traces of the dense rows (all zero while tracking)
   double bias_ = 0.0, bias_trace_ = 0.0;
   bool use_bias_ = true;
-  // sparse traces: the indices with a trace this episode, each once (marked in touched_mark_)
+  // sparse traces: slot s holds the weight and trace of feature slot_feature_[s];
+  // slot_[i] is feature i's slot or -1 (sized with the weights, the slots when tracking
+  // starts)
   bool tracked_ = false;
-  std::vector<int> touched_;
-  std::vector<char> touched_mark_;
+  std::size_t slots_ = 0;
+  std::vector<int> slot_;
+  std::vector<int> slot_feature_;
+  std::vector<double> slot_w_, slot_e_;
 };
 
 }  // namespace ltt
