@@ -2,8 +2,9 @@
 // registry, so a new teacher or domain is covered the moment its registry line is added.
 // Each pair gets a short trained acting policy, a learned teacher trained for two sessions
 // where the teacher is learned, and one short trial; the budget must be respected and the
-// results finite. A teacher that reads the acting policy's feature values must refuse a
-// sparse view with an error that says so.
+// results finite. Predictive Advising, which learns from the acting policy's rows, runs on
+// the sparse views too (Mountain Car's tiles, the gridworld's table). A teacher whose entry
+// says it reads dense feature values must refuse a sparse view with an error that says so.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,7 +36,7 @@ Policy TrainActing(const Domain& domain, std::uint64_t seed) {
 }
 
 TEST(EveryTeacherOnEveryDomainTest, RunsOrRefusesClearly) {
-  int ran = 0, refused = 0;
+  int ran = 0, refused = 0, predictive_ran = 0;
   for (const DomainEntry& d : DomainEntries()) {
     const std::shared_ptr<const Domain> domain = MakeDomain(d.name);
     const Policy acting = TrainActing(*domain, 5);
@@ -89,11 +90,13 @@ TEST(EveryTeacherOnEveryDomainTest, RunsOrRefusesClearly) {
       }
       EXPECT_EQ(r.episodes.size(), 3u);
       EXPECT_TRUE(std::isfinite(r.average_score));
+      if (t.name == "predictive") ++predictive_ran;
       ++ran;
     }
   }
   EXPECT_EQ(ran + refused, static_cast<int>(DomainEntries().size() * TeacherEntries().size()));
   EXPECT_GE(ran, static_cast<int>(TeacherEntries().size()));  // all of them on Pac-Man at least
+  EXPECT_EQ(predictive_ran, static_cast<int>(DomainEntries().size()));
 }
 
 TEST(EveryTeacherOnEveryDomainTest, AnIntentionTeacherWithoutTheIntentionIsRefused) {
