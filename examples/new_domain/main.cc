@@ -184,7 +184,8 @@ void CheckRegistration(Checks& checks) {
     checks.Expect(std::string(e.what()).find("length=2") != std::string::npos,
                   "corridor:length=2 is refused");
   }
-  // a teacher that reads the acting policy's features refuses the sparse view, clearly
+  // Predictive Advising learns from the acting policy's rows, sparse ones too: it runs on
+  // the table view and stays within its budget
   const std::shared_ptr<const Domain> domain = MakeDomain("corridor");
   const Policy sparse_acting = TrainActing(*domain, "table", 5);
   TrialConfig c;
@@ -193,14 +194,12 @@ void CheckRegistration(Checks& checks) {
   c.teacher = "predictive";
   c.acting = &sparse_acting;
   c.setup.intention_known = true;  // predictive compares with the announced move
-  try {
-    RunTrial(c, 1);
-    checks.Expect(false, "predictive refuses a sparse acting view");
-  } catch (const Error& e) {
-    std::cout << "  predictive on the table view: " << e.what() << "\n";
-    checks.Expect(std::string(e.what()).find("sparse") != std::string::npos,
-                  "predictive refuses a sparse acting view");
-  }
+  c.setup.budget = 40;
+  c.setup.protocol.episodes = 3;
+  const TeachingTrialResult r = RunTrial(c, 1);
+  std::cout << "  predictive on the table view: advice " << r.advice_used << "\n";
+  checks.Expect(r.advice_used >= 0 && r.advice_used <= 40,
+                "predictive runs on a sparse acting view within its budget");
 }
 
 }  // namespace

@@ -724,8 +724,6 @@ bad "an experiment on an unknown domain" error "domain-chess.toml:4: experiment.
 sed 's/^seed = 1$/seed = 1\ndomain = "gridworld"\nrules = "paper"/' exp.toml >domain-rules.toml
 bad "Pac-Man's rules on another domain" error "experiment.rules: game rules are Pac-Man's; domain 'gridworld' has none" \
   --absent domain-rules.db -- run domain-rules.toml --store domain-rules.db
-bad "predictive advising on a sparse acting view" error "reads the acting policy's feature values" -- \
-  teach --domain gridworld --teacher predictive --intention known --acting-policy gw.policy --episodes 1
 bad "an unknown teacher, with the nearest name" error "did you mean 'ask-uncertain'?" -- \
   teach --teacher ask-uncertian --episodes 1
 
