@@ -11,6 +11,7 @@ pybind11_add_module(_ltt
   src/bind_learning.cc
   src/bind_store.cc)
 target_link_libraries(_ltt PRIVATE ltt_registry ltt_run ltt_store ltt_core fmt::fmt)
+target_link_libraries(_ltt PRIVATE ltt_vec)
 ltt_configure_target(_ltt)
 set_target_properties(_ltt PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LTT_PYTHON_PACKAGE_DIR})
 target_compile_definitions(_ltt PRIVATE LTT_VERSION="${PROJECT_VERSION}")

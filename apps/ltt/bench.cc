@@ -1,4 +1,5 @@
-// ltt bench: steps per second of named workloads on one thread.
+// ltt bench: steps per second of named workloads, on one thread unless --threads says more
+// for the workloads that can use them (vec-random).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include "ltt/registry/registry.h"
 #include "ltt/teach/advised_student.h"
 #include "ltt/teach/importance_advising.h"
+#include "ltt/vec/vector_environment.h"
 
 namespace ltt::cli {
 namespace {
@@ -27,6 +29,7 @@ struct BenchOptions {
   std::vector<std::string> workloads;
   std::string domain;  // empty: every domain
   double seconds = 1.0;
+  int threads = 1;  // for vec-random
   bool json = false;
 };
 
@@ -50,7 +53,7 @@ struct Workload {
   std::string domain = "pacman";
 };
 
-std::vector<Workload> AllWorkloads() {
+std::vector<Workload> AllWorkloads(int threads) {
   std::vector<Workload> all;
   all.push_back(
       {"engine", "standard ghosts, uniformly random legal Pac-Man moves", [](double seconds) {
@@ -136,11 +139,20 @@ std::vector<Workload> AllWorkloads() {
                    });
                  },
                  "gridworld"});
+  // the vector environment under a uniformly random legal action per environment: what
+  // python/bench_vec.py times through Python beside this same loop
+  all.push_back({"vec-random",
+                 "64 Pac-Man environments, custom features, random legal actions (--threads)",
+                 [threads](double seconds) {
+                   VectorEnvironment vec(MakeDomain("pacman"), "custom", 64, threads, 1);
+                   Rng rng(1);
+                   return RandomPolicyStepsPerSecond(vec, rng, seconds);
+                 }});
   return all;
 }
 
 void RunBench(const BenchOptions& o) {
-  const auto all = AllWorkloads();
+  const auto all = AllWorkloads(o.threads);
   std::vector<const Workload*> chosen;
   if (!o.domain.empty() &&
       std::none_of(all.begin(), all.end(), [&](const Workload& w) { return w.domain == o.domain; }))
@@ -175,11 +187,14 @@ void RunBench(const BenchOptions& o) {
 
 void AddBench(CLI::App& app) {
   auto opts = std::make_shared<BenchOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("bench", "Time named workloads (steps per second, one thread)");
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Time named workloads (steps per second, one thread unless --threads)");
   cmd->add_option("workloads", opts->workloads, "Workloads to run (default: all)");
   cmd->add_option("--seconds", opts->seconds, "Minimum time per workload")
       ->check(CLI::Range(0.01, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--threads", opts->threads, "Worker threads of vec-random")
+      ->check(CLI::Range(1, 64))
       ->capture_default_str();
   cmd->add_option("--domain", opts->domain,
                   "Only this domain's workloads (" + NameList(DomainNames()) + ")");

@@ -1,8 +1,210 @@
-// Placeholder: filled in by the binding work of this part.
+// ltt.make: one environment of any registered domain, shaped like a Gymnasium environment
+// (reset -> obs, info; step -> obs, reward, terminated, truncated, info) without depending on
+// Gymnasium. An observation is the feature rows of the legal actions, as the learners see
+// them; the action is the environment's action id, one of info["legal_actions"].
+//
+// Seeds: episode k after reset(seed=s) is seeded with EpisodeSeed(s, k), the same function a
+// vector environment uses, so ltt.make(seed=vec.env_seed(i)) plays environment i of a vector
+// environment. make's seed (default 1) starts the sequence that reset() without a seed
+// continues; nothing depends on the clock.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "bindings.h"
+#include "ltt/core/error.h"
+#include "ltt/registry/registry.h"
+#include "ltt/vec/vector_environment.h"
+
+namespace py = pybind11;
 
 namespace ltt::python {
+namespace {
 
-void BindEnv(pybind11::module_& /*m*/) {}
+// "gridworld" and {slip: 0.1} -> "gridworld:slip=0.1", checked by the registry.
+std::shared_ptr<const Domain> DomainOf(const std::string& name, const py::kwargs& params) {
+  std::string spec = name;
+  char sep = name.find(':') == std::string::npos ? ':' : ',';
+  for (const auto& [key, value] : params) {
+    spec += sep + py::str(key).cast<std::string>() + "=" + py::str(value).cast<std::string>();
+    sep = ',';
+  }
+  return MakeDomain(spec);
+}
+
+class Env {
+ public:
+  Env(const std::string& domain, const std::optional<std::string>& view,
+      std::optional<std::uint64_t> seed, const std::optional<std::string>& state,
+      const py::kwargs& params)
+      : domain_(DomainOf(domain, params)),
+        view_(view ? *view : domain_->default_view()),
+        info_(FindViewOrThrow(*domain_, view_)),
+        env_(domain_->MakeEnvironment({view_})),
+        root_(seed ? *seed : 1) {
+    if (state) LoadState(*state);
+  }
+
+  py::tuple Reset(std::optional<std::uint64_t> seed) {
+    if (seed) {
+      root_ = *seed;
+      next_episode_ = 0;
+    }
+    env_->Reset(EpisodeSeed(root_, next_episode_++));
+    started_ = true;
+    return Current();
+  }
+
+  // A state string starts an episode in that state; it counts as the next episode of the
+  // seed sequence, whose seed then drives the randomness to come.
+  void LoadState(const std::string& text) {
+    env_->LoadState(text, EpisodeSeed(root_, next_episode_));
+    ++next_episode_;
+    started_ = true;
+  }
+
+  py::tuple Step(int action) {
+    if (!started_) throw Error("step before the first reset(): call reset()");
+    if (env_->terminal()) throw Error("the episode is over: call reset()");
+    Observe();
+    if (obs_.IndexOf(action) < 0)
+      throw Error("action " + std::to_string(action) + " is not legal here (legal: " + LegalList() +
+                  ")");
+    const double reward = env_->Step(action);
+    const bool over = env_->terminal();
+    const bool truncated = over && env_->truncated();
+    py::array_t<float> obs = Obs();
+    return py::make_tuple(obs, reward, over && !truncated, truncated, Info());
+  }
+
+  py::tuple Current() {
+    py::array_t<float> obs = Obs();  // observes the state Info() then reads
+    return py::make_tuple(obs, Info());
+  }
+
+  const Domain& domain() const { return *domain_; }
+  const std::string& view() const { return view_; }
+  const ViewInfo& info() const { return info_; }
+  Environment& env() { return *env_; }
+  bool started() const { return started_; }
+
+  std::vector<std::string> FeatureNames() const {
+    std::vector<std::string> names;
+    for (int i = 0; i < info_.features; ++i) names.push_back(env_->FeatureName(0, i));
+    return names;
+  }
+
+ private:
+  void Observe() { env_->Observe(0, obs_); }
+
+  std::string LegalList() const {
+    std::string out;
+    for (int i = 0; i < obs_.num_actions(); ++i)
+      out += (out.empty() ? "" : ", ") + std::to_string(obs_.action(i));
+    return out;
+  }
+
+  // the legal actions' rows, dense float32; a sparse view's rows one-hot
+  py::array_t<float> Obs() {
+    Observe();
+    const auto rows = static_cast<py::ssize_t>(obs_.num_actions());
+    const auto cols = static_cast<py::ssize_t>(info_.features);
+    py::array_t<float> out({rows, cols});
+    float* data = out.mutable_data();
+    std::memset(data, 0, sizeof(float) * static_cast<std::size_t>(rows * cols));
+    for (int r = 0; r < obs_.num_actions(); ++r) {
+      float* row = data + static_cast<std::size_t>(r) * static_cast<std::size_t>(cols);
+      if (obs_.sparse()) {
+        for (int index : obs_.active(r)) row[index] = 1.0f;
+      } else {
+        const std::span<const double> values = obs_.features(r);
+        for (std::size_t f = 0; f < values.size(); ++f) row[f] = static_cast<float>(values[f]);
+      }
+    }
+    return out;
+  }
+
+  py::dict Info() {
+    // Obs() has just observed the current state
+    py::dict info;
+    std::vector<int> legal;
+    py::array_t<bool> mask(kMaxActions);
+    bool* m = mask.mutable_data();
+    std::fill(m, m + kMaxActions, false);
+    for (int i = 0; i < obs_.num_actions(); ++i) {
+      legal.push_back(obs_.action(i));
+      m[obs_.action(i)] = true;
+    }
+    info["legal_actions"] = legal;
+    info["action_mask"] = mask;
+    info["score"] = env_->episode_return();
+    info["steps"] = env_->episode_steps();
+    if (obs_.sparse()) {
+      const auto k = static_cast<py::ssize_t>(obs_.active_per_row());
+      py::array_t<std::int32_t> active({static_cast<py::ssize_t>(obs_.num_actions()), k});
+      std::int32_t* a = active.mutable_data();
+      for (int r = 0; r < obs_.num_actions(); ++r)
+        for (int index : obs_.active(r)) *a++ = index;
+      info["active"] = active;
+    }
+    return info;
+  }
+
+  std::shared_ptr<const Domain> domain_;
+  std::string view_;
+  ViewInfo info_;
+  std::unique_ptr<Environment> env_;
+  Observation obs_;
+  std::uint64_t root_;
+  std::uint64_t next_episode_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace
+
+void BindEnv(py::module_& m) {
+  py::class_<Env>(m, "Env",
+                  "One environment of a registered domain, Gymnasium-shaped (see ltt.make).")
+      .def("reset", &Env::Reset, py::arg("seed") = py::none(),
+           "Starts an episode -> (obs, info). With a seed, episode 0 of that seed's sequence; "
+           "without, the next episode of the current sequence.")
+      .def("step", &Env::Step, py::arg("action"),
+           "Takes the action with this id -> (obs, reward, terminated, truncated, info).")
+      .def("observe", &Env::Current, "The current (obs, info) without stepping.")
+      .def(
+          "state_string", [](Env& e) { return e.env().SaveState(); },
+          "The current state as one line that ltt.make(..., state=S) or load_state restores.")
+      .def("load_state", &Env::LoadState, py::arg("state"),
+           "Starts an episode in the state of a state string (the next episode's seed drives "
+           "what follows).")
+      .def(
+          "describe", [](Env& e) { return e.env().DescribeState(); },
+          "The current state in words (empty where the domain does not say).")
+      .def_property_readonly("action_space_n", [](const Env&) { return kMaxActions; })
+      .def_property_readonly("num_features", [](const Env& e) { return e.info().features; })
+      .def_property_readonly("feature_names", &Env::FeatureNames)
+      .def_property_readonly("sparse", [](const Env& e) { return e.info().sparse; })
+      .def_property_readonly("domain", [](const Env& e) { return e.domain().name(); })
+      .def_property_readonly("view", [](const Env& e) { return e.view(); })
+      .def_property_readonly("episode_limit",
+                             [](const Env& e) { return e.domain().episode_limit(); });
+  m.def(
+      "make",
+      [](const std::string& domain, const std::optional<std::string>& features,
+         std::optional<std::uint64_t> seed, const std::optional<std::string>& state,
+         const py::kwargs& params) {
+        return std::make_unique<Env>(domain, features, seed, state, params);
+      },
+      py::arg("domain"), py::arg("features") = py::none(), py::arg("seed") = py::none(),
+      py::arg("state") = py::none(),
+      "An environment of a registered domain: make('gridworld', slip=0.2), features names "
+      "the view (default: the domain's), seed starts the episode seeds (default 1), state "
+      "starts in a state string (then reset() is not needed).");
+}
 
 }  // namespace ltt::python

@@ -1,5 +1,5 @@
 ltt_test(ltt_gridworld_test
-  SOURCES gridworld_test.cc value_iteration_test.cc gridworld_teaching_test.cc
+  SOURCES gridworld_test.cc gridworld_state_test.cc value_iteration_test.cc gridworld_teaching_test.cc
   DEPS ltt_gridworld_study)
 # its own binary: it replaces the global operator new to count allocations
 ltt_test(ltt_gridworld_learning_test

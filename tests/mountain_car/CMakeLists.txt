@@ -1,5 +1,5 @@
 ltt_test(ltt_mountain_car_test
-  SOURCES mountain_car_test.cc tile_coding_test.cc
+  SOURCES mountain_car_test.cc mountain_car_state_test.cc tile_coding_test.cc
   DEPS ltt_mountain_car)
 # its own binary: it replaces the global operator new to count allocations
 ltt_test(ltt_mountain_car_learning_test

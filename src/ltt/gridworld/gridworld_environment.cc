@@ -5,6 +5,7 @@
 
 #include "ltt/core/check.h"
 #include "ltt/core/error.h"
+#include "ltt/learn/state_text.h"
 
 namespace ltt {
 namespace {
@@ -82,6 +83,45 @@ double GridworldEnvironment::Step(int action_id) {
   const double reward = ArrivalReward(cell_);
   return_ += reward;
   return reward;
+}
+
+std::string GridworldEnvironment::FeatureName(int view, int i) const {
+  static constexpr const char* kActions[] = {"up", "right", "down", "left"};
+  static constexpr const char* kCoords[kCoordsPerAction] = {"row", "col", "goal", "damage", "bias"};
+  LTT_CHECK(i >= 0 && i < ViewSize(view));
+  if (view == kTableView) {
+    const GridCell c = CellAt(i / L::kNumActions);
+    return "r" + std::to_string(c.row) + "c" + std::to_string(c.col) + "." +
+           kActions[i % L::kNumActions];
+  }
+  return std::string(kActions[i / kCoordsPerAction]) + "." + kCoords[i % kCoordsPerAction];
+}
+
+bool GridworldEnvironment::truncated() const {
+  return steps_ >= L::kMaxSteps && !IsTerminalCell(cell_);
+}
+
+std::string GridworldEnvironment::SaveState() const {
+  return "row=" + std::to_string(cell_.row) + " col=" + std::to_string(cell_.col) +
+         " steps=" + std::to_string(steps_) + " return=" + ShortestNumber(return_);
+}
+
+void GridworldEnvironment::LoadState(std::string_view text, std::uint64_t episode_seed) {
+  static constexpr const char* kKeys[] = {"row", "col", "steps", "return"};
+  const StateText fields(text, kKeys, "gridworld state");
+  const GridCell cell{static_cast<int>(fields.Whole(0, 0, L::kRows - 1)),
+                      static_cast<int>(fields.Whole(1, 0, L::kCols - 1))};
+  if (IsWall(cell))
+    throw Error("gridworld state '" + Shorten(text) + "': (" + std::to_string(cell.row) + ", " +
+                std::to_string(cell.col) + ") is a wall: expected an open cell");
+  const long steps = fields.Whole(2, 0, L::kMaxSteps);
+  // a return is -1 per step plus at most one end reward, so no state has more than these
+  const double bound = L::kGoalReward + static_cast<double>(L::kMaxSteps);
+  const double ret = fields.Number(3, -bound, bound);
+  Reset(episode_seed);
+  cell_ = cell;
+  steps_ = static_cast<int>(steps);
+  return_ = ret;
 }
 
 }  // namespace ltt

@@ -41,6 +41,13 @@ class GridworldEnvironment final : public Environment {
   std::string DescribeState() const override {  // "row,col"
     return std::to_string(cell_.row) + "," + std::to_string(cell_.col);
   }
+  bool truncated() const override;
+  // "r3c7.up" (table: the cell and the action) and "up.goal" (coords: the action's block).
+  std::string FeatureName(int view, int i) const override;
+  // "row=9 col=0 steps=0 return=0": the cell, the steps taken and the return so far; the slip
+  // draws after a load come from the seed given.
+  std::string SaveState() const override;
+  void LoadState(std::string_view text, std::uint64_t episode_seed) override;
 
   double slip() const { return slip_; }
   GridCell cell() const { return cell_; }

@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
+#include "ltt/core/error.h"
 #include "ltt/learn/observation.h"
 
 namespace ltt {
@@ -28,6 +30,25 @@ class Environment {
   // The current state in words, for playthroughs a person reads and tests compare (exact:
   // numbers in full precision). Empty when the domain does not say.
   virtual std::string DescribeState() const { return ""; }
+  // A short name of feature i of `view`, for people reading features (and Python's
+  // feature_names): "f3" unless the domain names its own.
+  virtual std::string FeatureName(int /*view*/, int i) const { return "f" + std::to_string(i); }
+
+  // True when the episode has ended by its step limit rather than in a terminal state of the
+  // task (Gymnasium's truncation): terminal() holds in both cases, and the training loop stops
+  // either way, but a learner bootstrapping on the last state would want to tell them apart.
+  virtual bool truncated() const { return false; }
+
+  // The current state as one line of text that LoadState restores exactly: what the task is
+  // in (positions, clocks, score so far), not the random numbers still to come, which after a
+  // load flow from the seed given, as after Reset. A saved state lets a person or a test
+  // start an episode anywhere, e.g. one step before the limit.
+  virtual std::string SaveState() const { throw Error("this environment does not save states"); }
+  // Starts an episode in the state of `text` (from SaveState); throws ltt::Error naming the
+  // bad field, its value and what was expected, and then leaves the environment unchanged.
+  virtual void LoadState(std::string_view /*text*/, std::uint64_t /*episode_seed*/) {
+    throw Error("this environment does not load states");
+  }
 };
 
 }  // namespace ltt

@@ -36,6 +36,14 @@ class SelectedViews final : public Environment {
   double episode_return() const override { return inner_->episode_return(); }
   int episode_steps() const override { return inner_->episode_steps(); }
   std::string DescribeState() const override { return inner_->DescribeState(); }
+  std::string FeatureName(int view, int i) const override {
+    return inner_->FeatureName(Inner(view), i);
+  }
+  bool truncated() const override { return inner_->truncated(); }
+  std::string SaveState() const override { return inner_->SaveState(); }
+  void LoadState(std::string_view text, std::uint64_t episode_seed) override {
+    inner_->LoadState(text, episode_seed);
+  }
 
   Environment& inner() { return *inner_; }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "ltt/core/error.h"
+#include "ltt/learn/state_text.h"
 
 namespace ltt {
 namespace {
@@ -58,6 +59,27 @@ double MountainCarEnvironment::Step(int action_id) {
   state_ = MountainCarStep(state_, action_id);
   ++steps_;
   return -1.0;
+}
+
+bool MountainCarEnvironment::truncated() const {
+  return steps_ >= MountainCarLimits::kMaxSteps && !AtGoal(state_);
+}
+
+std::string MountainCarEnvironment::SaveState() const {
+  return "x=" + ShortestNumber(state_.position) + " v=" + ShortestNumber(state_.velocity) +
+         " steps=" + std::to_string(steps_);
+}
+
+void MountainCarEnvironment::LoadState(std::string_view text, std::uint64_t /*episode_seed*/) {
+  using L = MountainCarLimits;
+  static constexpr const char* kKeys[] = {"x", "v", "steps"};
+  const StateText fields(text, kKeys, "mountain-car state");
+  // the ranges the dynamics keep the car in, so that a loaded state is one an episode reaches
+  const double x = fields.Number(0, L::kMinPosition, L::kMaxPosition);
+  const double v = fields.Number(1, -L::kMaxSpeed, L::kMaxSpeed);
+  const long steps = fields.Whole(2, 0, L::kMaxSteps);
+  state_ = {x, v};
+  steps_ = static_cast<int>(steps);
 }
 
 ValueForm MountainCarValueForm(const MountainCarTiling& tiling) {

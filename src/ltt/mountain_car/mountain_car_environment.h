@@ -34,6 +34,10 @@ class MountainCarEnvironment final : public Environment {
   double episode_return() const override { return -static_cast<double>(steps_); }
   int episode_steps() const override { return steps_; }
   std::string DescribeState() const override;  // "x=... v=..." in full precision
+  bool truncated() const override;
+  // "x=-0.5 v=0 steps=0": position, velocity and the steps taken, numbers exact.
+  std::string SaveState() const override;
+  void LoadState(std::string_view text, std::uint64_t episode_seed) override;
 
   const MountainCarState& state() const { return state_; }
   void set_state(const MountainCarState& s) { state_ = s; }

@@ -1,6 +1,7 @@
 #include "ltt/pacman/pacman_environment.h"
 
 #include "ltt/core/error.h"
+#include "ltt/game/state_string.h"
 
 namespace ltt {
 
@@ -43,6 +44,12 @@ void PacmanEnvironment::Observe(int view, Observation& out) {
   out.Reset(legal.size(), features.size());
   for (int i = 0; i < legal.size(); ++i) out.set_action(i, Index(legal[i]));
   features.ExtractAll(state_, legal, out.mutable_rows());
+}
+
+std::string PacmanEnvironment::SaveState() const { return FormatState(game_->maze(), state_); }
+
+void PacmanEnvironment::LoadState(std::string_view text, std::uint64_t episode_seed) {
+  ResetTo(ParseState(game_->maze(), text), episode_seed);
 }
 
 double PacmanEnvironment::Step(int action_id) {

@@ -27,6 +27,15 @@ class PacmanEnvironment final : public Environment {
   double Step(int action_id) override;
   double episode_return() const override { return state_.score; }
   int episode_steps() const override { return state_.total_time; }
+  std::string FeatureName(int view, int i) const override {
+    return views_[static_cast<std::size_t>(view)]->FeatureName(i);
+  }
+  // cut off by the level's time limit, neither caught nor the maze cleared
+  bool truncated() const override { return state_.game_over && last_.time_limit && !last_.caught; }
+  // The reference framework's 28-field state string (spec/pacman-engine.md §8); the engine's
+  // and the ghosts' random numbers after a load come from the seed given.
+  std::string SaveState() const override;
+  void LoadState(std::string_view text, std::uint64_t episode_seed) override;
 
   // For replays and tools: start from a given state, step with given ghost commands.
   void ResetTo(const GameState& state, std::uint64_t episode_seed);
