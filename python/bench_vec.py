@@ -6,8 +6,11 @@ one process.
 
 Both loops extract the features of every legal action at every step (the observation) and
 pick one legal action per environment; Python picks them with numpy, vectorised over the
-environments, C++ with ltt::Rng. "ratio" is Python's steps/s over C++'s; "2 threads" is the
-2-thread steps/s over the 1-thread steps/s of the same loop.
+environments, C++ with ltt::Rng. "ratio" is Python's steps/s over C++'s; "in step" the share
+of the Python loop's time spent inside step(); "2 threads" is the 2-thread steps/s over the
+1-thread steps/s of the same loop. Each figure is the best of --repeat measurements, taken in
+turn with the other loop's, so that a burst of other work on the machine slows one
+measurement rather than one side.
 """
 
 import argparse
@@ -53,18 +56,24 @@ def main():
     parser.add_argument("--domain", default="pacman")
     parser.add_argument("--features", default=None, help="the view (default: the domain's)")
     parser.add_argument("--sizes", default="64,256")
+    parser.add_argument("--repeat", type=int, default=3, help="measurements per figure (best)")
     args = parser.parse_args()
     print(f"{args.domain} ({args.features or 'default view'}), uniformly random legal actions, "
-          f"{args.seconds:g} s per measurement")
+          f"best of {args.repeat} x {args.seconds:g} s")
     header = (f"{'n':>5} {'threads':>7} {'C++ steps/s':>13} {'Python steps/s':>15} "
               f"{'ratio':>6} {'in step':>8} {'2 threads C++':>14} {'2 threads Py':>13}")
     print(header)
     for n in (int(s) for s in args.sizes.split(",")):
         row = {}
         for threads in (1, 2):
-            cpp = ltt._ltt.bench_vec_cpp(args.domain, n, threads, args.seconds, args.features)
-            py, in_step = python_steps_per_second(args.domain, n, threads, args.seconds,
-                                                  args.features)
+            cpp, py, in_step = 0.0, 0.0, 0.0
+            for _ in range(args.repeat):
+                cpp = max(cpp, ltt._ltt.bench_vec_cpp(args.domain, n, threads, args.seconds,
+                                                      args.features))
+                sps, share = python_steps_per_second(args.domain, n, threads, args.seconds,
+                                                     args.features)
+                if sps > py:
+                    py, in_step = sps, share
             row[threads] = (cpp, py)
             speedup = ""
             if threads == 2:
