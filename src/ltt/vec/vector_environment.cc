@@ -19,12 +19,6 @@ int CheckedThreads(int n, int threads) {
   return threads;
 }
 
-// Arrives without waiting for the others.
-void Arrive(std::barrier<>& barrier) {
-  auto token = barrier.arrive();
-  (void)token;
-}
-
 }  // namespace
 
 const ViewInfo& FindViewOrThrow(const Domain& domain, const std::string& view) {
@@ -42,8 +36,7 @@ VectorEnvironment::VectorEnvironment(std::shared_ptr<const Domain> domain, const
       n_(n),
       threads_(CheckedThreads(n, threads)),
       seed_(seed),
-      start_(threads_),
-      done_barrier_(threads_) {
+      sync_(threads_ - 1) {
   const ViewInfo& info = FindViewOrThrow(*domain_, view);
   features_ = info.features;
   sparse_ = info.sparse;
@@ -73,7 +66,7 @@ VectorEnvironment::VectorEnvironment(std::shared_ptr<const Domain> domain, const
 
 VectorEnvironment::~VectorEnvironment() {
   stop_ = true;
-  if (!workers_.empty()) Arrive(start_);
+  if (!workers_.empty()) sync_.Start();
   for (std::thread& t : workers_) t.join();
 }
 
@@ -106,25 +99,25 @@ void VectorEnvironment::Step(std::span<const std::int64_t> actions) {
   Run(/*reset=*/false);
 }
 
-// Each side waits once per round: the calling thread only arrives at the start (the workers
-// wait there for the job) and waits at the end; the workers only arrive at the end and go
-// back to wait for the next job. On a busy machine a late worker then delays nobody at the
-// start, only the end of the round it has to do its slice in.
+// The calling thread starts the round without waiting (the workers wait there for the job),
+// does slice 0 and waits at the end; a worker only reports its slice done and goes back to
+// wait for the next job. A late worker then delays only the end of the round.
 void VectorEnvironment::Run(bool reset) {
   reset_ = reset;
-  if (!workers_.empty()) Arrive(start_);
+  if (!workers_.empty()) sync_.Start();
   Work(0);
-  if (!workers_.empty()) done_barrier_.arrive_and_wait();
+  if (!workers_.empty()) sync_.WaitDone();
   for (std::exception_ptr& e : errors_)
     if (e) std::rethrow_exception(std::exchange(e, nullptr));
 }
 
 void VectorEnvironment::WorkerLoop(int slice) {
+  std::uint64_t seen = 0;
   for (;;) {
-    start_.arrive_and_wait();
+    seen = sync_.WaitStart(seen);
     if (stop_) return;
     Work(slice);
-    Arrive(done_barrier_);
+    sync_.Finish();
   }
 }
 

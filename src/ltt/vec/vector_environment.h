@@ -14,7 +14,6 @@
 // 0, neither flag set, score 0 and steps 0.
 #pragma once
 
-#include <barrier>
 #include <cstdint>
 #include <exception>
 #include <memory>
@@ -26,6 +25,7 @@
 #include "ltt/core/rng.h"
 #include "ltt/learn/domain.h"
 #include "ltt/learn/observation.h"
+#include "ltt/vec/round_sync.h"
 
 namespace ltt {
 
@@ -103,12 +103,12 @@ class VectorEnvironment {
   std::vector<std::int32_t> steps_;
   std::vector<std::int64_t> episode_;
 
-  // the job of the current round, read by the workers between the two barriers
+  // the job of the current round, written before sync_.Start and read by the workers
   const std::int64_t* actions_ = nullptr;
   bool reset_ = false;
   bool stop_ = false;
   std::vector<std::exception_ptr> errors_;  // one per slice
-  std::barrier<> start_, done_barrier_;
+  RoundSync sync_;
   std::vector<std::thread> workers_;
 };
 
