@@ -26,17 +26,6 @@ namespace py = pybind11;
 namespace ltt::python {
 namespace {
 
-// "gridworld" and {slip: 0.1} -> "gridworld:slip=0.1", checked by the registry.
-std::shared_ptr<const Domain> DomainOf(const std::string& name, const py::kwargs& params) {
-  std::string spec = name;
-  char sep = name.find(':') == std::string::npos ? ':' : ',';
-  for (const auto& [key, value] : params) {
-    spec += sep + py::str(key).cast<std::string>() + "=" + py::str(value).cast<std::string>();
-    sep = ',';
-  }
-  return MakeDomain(spec);
-}
-
 class Env {
  public:
   Env(const std::string& domain, const std::optional<std::string>& view,

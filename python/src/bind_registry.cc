@@ -38,6 +38,16 @@ py::dict DescribeSchema(const ParamSchema& schema) {
 
 }  // namespace
 
+std::shared_ptr<const Domain> DomainOf(const std::string& name, const py::kwargs& params) {
+  std::string spec = name;
+  char sep = name.find(':') == std::string::npos ? ':' : ',';
+  for (const auto& [key, value] : params) {
+    spec += sep + py::str(key).cast<std::string>() + "=" + py::str(value).cast<std::string>();
+    sep = ',';
+  }
+  return MakeDomain(spec);
+}
+
 void BindRegistry(py::module_& m) {
   m.def("domains", &DomainNames, "The registered domains' names.");
   m.def("learners", &LearnerNames, "The registered learning algorithms' names.");

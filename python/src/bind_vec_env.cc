@@ -20,16 +20,6 @@ namespace py = pybind11;
 namespace ltt::python {
 namespace {
 
-std::shared_ptr<const Domain> DomainOf(const std::string& name, const py::kwargs& params) {
-  std::string spec = name;
-  char sep = name.find(':') == std::string::npos ? ':' : ',';
-  for (const auto& [key, value] : params) {
-    spec += sep + py::str(key).cast<std::string>() + "=" + py::str(value).cast<std::string>();
-    sep = ',';
-  }
-  return MakeDomain(spec);
-}
-
 class VecEnv {
  public:
   VecEnv(const std::string& domain, int n, int threads, std::uint64_t seed,

@@ -5,7 +5,16 @@
 
 #include <pybind11/pybind11.h>
 
+#include <memory>
+#include <string>
+
+#include "ltt/learn/domain.h"
+
 namespace ltt::python {
+
+// A domain from its name and keyword parameters: ("gridworld", slip=0.1) is the registry's
+// "gridworld:slip=0.1", checked there, so errors read as on the command line.
+std::shared_ptr<const Domain> DomainOf(const std::string& name, const pybind11::kwargs& params);
 
 void BindRegistry(pybind11::module_& m);  // domains, learners, teachers, their parameters
 void BindEnv(pybind11::module_& m);       // ltt.make: one Gymnasium-shaped environment
