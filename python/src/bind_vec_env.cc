@@ -57,8 +57,17 @@ class VecEnv {
     return py::make_tuple(obs_, info_);
   }
 
-  py::tuple Step(
-      const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions) {
+  py::tuple Step(const py::object& given_ids) {
+    // any sequence of ids (a list, an array), but integers: a float array would be
+    // truncated to ids without a word
+    const py::array given = py::array::ensure(given_ids);
+    if (!given) throw Error("step: actions: expected an integer array, one id per environment");
+    const char kind = given.dtype().kind();
+    if (kind != 'i' && kind != 'u')
+      throw Error("step: actions of dtype " + py::str(given.dtype()).cast<std::string>() +
+                  ": expected integer action ids");
+    const auto actions =
+        py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(given);
     if (actions.ndim() != 1 || actions.shape(0) != core_->size())
       throw Error("step: actions of shape " + Shape(actions) + ": expected (" +
                   std::to_string(core_->size()) + ",), one action id per environment");

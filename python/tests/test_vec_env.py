@@ -132,9 +132,13 @@ def test_illegal_actions_and_bad_shapes_raise_value_error():
         vec.step(np.array([7, 1, 1, 1]))
     with pytest.raises(ValueError, match=r"expected \(4,\)"):
         vec.step(np.array([1, 1, 1]))
+    with pytest.raises(ValueError, match=r"dtype float64: expected integer action ids"):
+        vec.step(np.array([1.0, 1.0, 1.0, 1.0]))
     # nothing moved: the first legal step still starts from step 0
     _, _, _, _, info = vec.step(np.array([1, 1, 1, 1], dtype=np.int32))
     assert info["steps"].tolist() == [1, 1, 1, 1]
+    _, _, _, _, info = vec.step([1, 1, 1, 1])  # a list of ids is an integer array too
+    assert info["steps"].tolist() == [2, 2, 2, 2]
 
 
 def test_bad_arguments_raise_value_error():
