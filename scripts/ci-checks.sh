@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The checks CI runs after the test suite: every test under AddressSanitizer and
-# UndefinedBehaviorSanitizer, the runner's tests under ThreadSanitizer, the formatting check
+# UndefinedBehaviorSanitizer, the runner's and the vector environment's tests under ThreadSanitizer, the formatting check
 # and a brief run of every fuzzer. Each stage builds in its own folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,10 +14,12 @@ cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs"
 
-stage "ThreadSanitizer: the runner's tests"
+stage "ThreadSanitizer: the runner's and the vector environment's tests"
 cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLTT_SANITIZE=thread -DLTT_WITH_MPI=OFF >/dev/null
-cmake --build build-tsan -j "$jobs" --target ltt ltt_run_test
+cmake --build build-tsan -j "$jobs" --target ltt ltt_run_test ltt_vec_test
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/run/ltt_run_test
+# the vector environment's worker threads hand rounds over through atomics (round_sync.h)
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/vec/ltt_vec_test
 
 stage "clang-format"
 dirs=(src apps tests)
