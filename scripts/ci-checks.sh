@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The checks CI runs after the test suite: every test under AddressSanitizer and
-# UndefinedBehaviorSanitizer, the runner's and the vector environment's tests under ThreadSanitizer, the formatting check
-# and a brief run of every fuzzer. Each stage builds in its own folder.
+# UndefinedBehaviorSanitizer, the runner's and the vector environment's tests under
+# ThreadSanitizer, the formatting check and a brief run of every fuzzer. Each stage builds in
+# its own folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
