@@ -37,11 +37,14 @@ void CheckLearnsTheExecutedAction(Checks& checks) {
   learner->StartEpisode(obs, false, rng);
   learner->Override(1);  // advice: action 1 is executed instead
   learner->AfterStep(1.0, nullptr, rng);
-  const std::vector<double>& w = learner->q().weights();
+  const auto weights = learner->q().weights();
+  const std::vector<double> w(weights.begin(), weights.end());  // a copy, compared below
   checks.Expect(w[0] == 0.0 && w[1] == 0.5, "a step updates the executed (advised) action only");
   learner->StartEpisode(obs, true, rng);
   learner->AfterStep(1.0, nullptr, rng);
-  checks.Expect(learner->q().weights() == w, "test episodes learn nothing");
+  const auto after = learner->q().weights();
+  checks.Expect(std::vector<double>(after.begin(), after.end()) == w,
+                "test episodes learn nothing");
 }
 
 // One step into a state whose values are (2, 4): with epsilon 0.5 the target's expectation

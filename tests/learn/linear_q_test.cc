@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ltt/core/error.h"
+#include "ltt/core/rng.h"
 
 namespace ltt {
 namespace {
@@ -54,6 +55,42 @@ TEST(LinearQTest, SparseRowsComputeWhatDenseOnesDo) {
   }
 }
 
+// Long random episodes over few features: episodes in which every feature ends up traced (the trace slots all taken), weights read in the middle of an
+// episode. The sparse learner must still compute exactly what the dense one does.
+TEST(LinearQTest, RandomSparseRowsMatchDenseBitForBit) {
+  constexpr int kFeatures = 11;
+  LinearQ dense(kFeatures, ValueForm{false, -2.0}), sparse(kFeatures, ValueForm{false, -2.0});
+  Rng rng(7);
+  for (int episode = 0; episode < 5; ++episode) {
+    dense.ClearTraces();
+    sparse.ClearTraces();
+    const int steps = 1 + static_cast<int>(rng.Below(40));
+    for (int t = 0; t < steps; ++t) {
+      // three distinct features in index order, the order in which the dense sum adds them
+      std::vector<double> f(kFeatures, 0.0);
+      for (int j = 0; j < 3;) {
+        const auto i = static_cast<std::size_t>(rng.Below(kFeatures));
+        if (f[i] == 0.0) f[i] = 1.0, ++j;
+      }
+      std::vector<int> active;
+      for (int i = 0; i < kFeatures; ++i)
+        if (f[static_cast<std::size_t>(i)] == 1.0) active.push_back(i);
+      ASSERT_EQ(sparse.Value(std::span<const int>(active)), dense.Value(f));
+      dense.AddTraces(f);
+      sparse.AddTraces(std::span<const int>(active));
+      const double u = rng.Uniform() - 0.5;
+      dense.UpdateThenDecay(u, 0.9);
+      sparse.UpdateThenDecay(u, 0.9);
+      if (t % 7 == 3) {
+        ASSERT_EQ(sparse.AllWeights(), dense.AllWeights()) << "episode " << episode;
+      }
+    }
+    dense.Update(0.25);
+    sparse.Update(0.25);
+    EXPECT_EQ(sparse.AllWeights(), dense.AllWeights()) << "episode " << episode;
+  }
+}
+
 TEST(LinearQTest, UpdateThenDecayIsUpdateFollowedByDecay) {
   for (const bool sparse : {false, true}) {
     LinearQ one(3), two(3);
@@ -100,7 +137,8 @@ TEST(LinearQTest, AValueFormWithoutBiasStartsEveryWeightTheSame) {
   q.AddTraces(std::span<const int>(active));
   q.Update(1.0);
   EXPECT_EQ(q.bias(), 0.0);  // the bias never learns
-  EXPECT_EQ(q.weights(), (std::vector<double>{-2.5, -1.5, -2.5, -1.5}));
+  EXPECT_EQ(std::vector<double>(q.weights().begin(), q.weights().end()),
+            (std::vector<double>{-2.5, -1.5, -2.5, -1.5}));
 }
 
 }  // namespace

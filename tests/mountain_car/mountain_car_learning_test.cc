@@ -1,6 +1,6 @@
 // Zimmer's student (gradient Sarsa(lambda) over the tile coding, epsilon 0.05, alpha 0.08
 // split over 8 tilings, lambda 0.9, gamma 1, Q starting at -250) learns to climb out, and
-// its learning loop allocates nothing once warm.
+// its learning loop allocates nothing once warm, and what it learns is pinned bit for bit.
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
@@ -43,6 +43,30 @@ TEST(MountainCarLearningTest, SarsaLearnsToClimbOut) {
   EXPECT_EQ(r.curve.front().mean_score, -500.0);  // untrained: optimism never reaches the goal
   EXPECT_GT(r.curve.back().mean_score, -200.0);   // the best policies take about 100 steps
   EXPECT_TRUE(learner->q().AllFinite());
+}
+
+// What 300 training episodes from seed 21 leave behind, recorded before the learner's trace
+// slots were made branch-free and its loops vectorised: any change to the arithmetic of
+// Zimmer's student (its order, its rounding, a lost or doubled trace) moves these numbers.
+TEST(MountainCarLearningTest, WhatItLearnsIsPinnedBitForBit) {
+  MountainCarEnvironment env;
+  auto learner = MakeMountainCarStudent(env);
+  Student student(*learner, 0);
+  Rng rng(21);
+  long steps = 0;
+  for (std::uint64_t e = 0; e < 300; ++e) steps += RunEpisode(env, student, false, e, rng).length;
+  double sum = 0.0, weighted = 0.0;
+  long moved = 0;  // weights no longer at their start, -250 / 8
+  const auto w = learner->q().weights();
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    sum += w[i];
+    weighted += w[i] * static_cast<double>(i % 97);
+    moved += w[i] != -31.25;
+  }
+  EXPECT_EQ(steps, 79271);
+  EXPECT_EQ(sum, -0x1.99f9e059c336dp+17);
+  EXPECT_EQ(weighted, -0x1.32cabb8ff3992p+23);
+  EXPECT_EQ(moved, 4159);
 }
 
 TEST(MountainCarLearningTest, LearningAllocatesNothingOnceWarm) {

@@ -47,7 +47,8 @@ TEST(TeacherFileTest, RoundTrip) {
   EXPECT_EQ(back.mean_session_episodes, 25.5);
   EXPECT_EQ(FormatTeacherFile(back), FormatTeacherFile(f));
   const LearnedTeacher t = back.MakeTeacher();
-  EXPECT_EQ(t.q_learner().q().weights(), f.weights);
+  const auto weights = t.q_learner().q().weights();
+  EXPECT_EQ(std::vector<double>(weights.begin(), weights.end()), f.weights);
 }
 
 TEST(TeacherFileTest, TeachingStateOptionsRoundTripAndOlderFilesLoad) {

@@ -94,7 +94,8 @@ Policy Policy::FromLearner(const Learner& learner, const std::string& features) 
   p.params = learner.params();
   p.rho = learner.rho();
   p.bias = learner.q().bias();
-  p.weights = learner.q().weights();
+  const auto weights = learner.q().weights();
+  p.weights.assign(weights.begin(), weights.end());
   return p;
 }
 

@@ -5,6 +5,7 @@
 
 #include "ltt/core/check.h"
 #include "ltt/core/rng.h"
+#include "ltt/core/vector_clones.h"
 
 namespace ltt {
 
@@ -26,12 +27,23 @@ void TileCoder::Encode(double x, double y, std::span<int> out) const {
   LTT_DCHECK(static_cast<int>(out.size()) == tilings_);
   x = std::clamp(x, box_.x_min, box_.x_max);
   y = std::clamp(y, box_.y_min, box_.y_max);
-  const int side = tiles_ + 1;
-  for (int t = 0; t < tilings_; ++t) {
+  EncodeTilings(x - box_.x_min, y - box_.y_min, out.data());
+}
+
+// the tilings are independent, so this loop runs a vector's width of them at once
+LTT_VECTOR_CLONES
+void TileCoder::EncodeTilings(double dx, double dy, int* __restrict out) const {
+  // members read once into locals: `out` could otherwise alias them, which stops the
+  // compiler from vectorising
+  const int tilings = tilings_, tiles = tiles_, side = tiles_ + 1;
+  const double cell_x = cell_x_, cell_y = cell_y_;
+  const double* __restrict offset_x = offset_x_.data();
+  const double* __restrict offset_y = offset_y_.data();
+  for (int t = 0; t < tilings; ++t) {
     const auto k = static_cast<std::size_t>(t);
     // the grid is shifted left/down by its offset, so cell 0 starts before the box does
-    const int ix = std::min(static_cast<int>((x - box_.x_min + offset_x_[k]) / cell_x_), tiles_);
-    const int iy = std::min(static_cast<int>((y - box_.y_min + offset_y_[k]) / cell_y_), tiles_);
+    const int ix = std::min(static_cast<int>((dx + offset_x[k]) / cell_x), tiles);
+    const int iy = std::min(static_cast<int>((dy + offset_y[k]) / cell_y), tiles);
     out[k] = t * side * side + ix * side + iy;
   }
 }

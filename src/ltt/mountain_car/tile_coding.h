@@ -28,6 +28,9 @@ class TileCoder {
   void Encode(double x, double y, std::span<int> out) const;
 
  private:
+  // Encode's loop over the tilings, from the point's distance to the box's lower corner
+  void EncodeTilings(double dx, double dy, int* __restrict out) const;
+
   Box box_;
   int tilings_, tiles_;
   double cell_x_, cell_y_;

@@ -52,7 +52,8 @@ void LearnedTeacher::SetTraining(bool training, double epsilon) {
   p.epsilon = training ? epsilon : 0.0;
   // the learner keeps its weights; only the exploration rate changes
   QLambda fresh(config_.num_weights(), p);
-  fresh.q().SetWeights(learner_.q().bias(), learner_.q().weights());
+  const auto weights = learner_.q().weights();
+  fresh.q().SetWeights(learner_.q().bias(), {weights.begin(), weights.end()});
   learner_ = std::move(fresh);
 }
 

@@ -46,7 +46,8 @@ TeacherFile TeacherFile::FromTeacher(const LearnedTeacher& teacher,
   f.config = teacher.config();
   f.acting_features = acting_features;
   f.bias = teacher.q_learner().q().bias();
-  f.weights = teacher.q_learner().q().weights();
+  const auto weights = teacher.q_learner().q().weights();
+  f.weights.assign(weights.begin(), weights.end());
   return f;
 }
 
