@@ -1,4 +1,6 @@
+# Every *_test.cc here joins the registry's test binary: a new registry entry's own tests are
+# its own file, with nothing to add to this list.
+file(GLOB LTT_REGISTRY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 ltt_test(ltt_registry_test
-  SOURCES registry_test.cc every_teacher_on_every_domain_test.cc param_schema_test.cc
-          ask_uncertain_test.cc
+  SOURCES ${LTT_REGISTRY_TESTS}
   DEPS ltt_registry)

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "ltt/core/error.h"
+#include "ltt/learn/make_learner.h"
 #include "ltt/registry/student_spec.h"
 #include "ltt/registry/teacher_spec.h"
 
@@ -51,6 +52,30 @@ TEST(RegistryTest, TheListNamesEverythingRegistered) {
   for (const auto& n : TeacherNames()) EXPECT_NE(list.find("  " + n + ": "), std::string::npos);
   for (const auto& n : LearnerNames()) EXPECT_NE(list.find("  " + n + ": "), std::string::npos);
   EXPECT_NE(list.find("view tiles (6936 sparse features"), std::string::npos);
+}
+
+// A learning algorithm's entry is the one place of its name, factory and defaults: what
+// MakeLearner builds, LearnerParams::Defaults returns and `ltt list` prints.
+TEST(RegistryTest, LearnerEntriesCarryTheirFactoryAndDefaults) {
+  EXPECT_EQ(LearnerNames(), (std::vector<std::string>{"sarsa", "q", "r"}));
+  EXPECT_EQ(LearnerParams::Defaults("sarsa").lambda, 0.9);
+  EXPECT_EQ(LearnerParams::Defaults("q").lambda, 0.7);
+  EXPECT_EQ(LearnerParams::Defaults("r").lambda, 0.0);
+  for (const LearnerEntry& l : LearnerEntries()) {
+    EXPECT_FALSE(l.summary.empty()) << l.name;
+    const auto learner = MakeLearner(l.name, 3, l.defaults);
+    EXPECT_EQ(learner->algorithm(), l.name);
+    EXPECT_EQ(learner->params().lambda, l.defaults.lambda) << l.name;
+  }
+  EXPECT_NE(DescribeRegistry().find("  q: Watkins Q(lambda), linear: traces cut after "
+                                    "exploratory moves\n      defaults alpha=0.001 "
+                                    "epsilon=0.05 gamma=0.999 lambda=0.7 beta=0.0001\n"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf([] { MakeLearner("sarsaa", 3, LearnerParams{}); }),
+            "learner: unknown learner 'sarsaa' (expected one of sarsa, q or r); did you mean "
+            "'sarsa'?");
+  EXPECT_EQ(ErrorOf([] { LearnerParams::Defaults("td"); }),
+            "learner: unknown learner 'td' (expected one of sarsa, q or r)");
 }
 
 TEST(RegistryTest, BadDomainsNameTheKnownOnes) {

@@ -1,4 +1,6 @@
+# Every source here is part of the layer: a new learning algorithm is its own files plus its
+# line in src/ltt/registry/registry.def, with nothing to add to this list.
+file(GLOB LTT_LEARN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 ltt_library(ltt_learn
-  SOURCES linear_q.cc learner.cc sarsa.cc q_lambda.cc r_learning.cc make_learner.cc
-          training.cc policy_file.cc state_text.cc
+  SOURCES ${LTT_LEARN_SOURCES}
   DEPS ltt_core ltt_features)

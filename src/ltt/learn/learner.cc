@@ -3,21 +3,12 @@
 #include <cmath>
 
 #include "ltt/core/error.h"
+#include "ltt/learn/learner_entry.h"
 
 namespace ltt {
 
 LearnerParams LearnerParams::Defaults(const std::string& algorithm) {
-  LearnerParams p;
-  if (algorithm == "sarsa") {
-    p.lambda = 0.9;
-  } else if (algorithm == "q") {
-    p.lambda = 0.7;
-  } else if (algorithm == "r") {
-    p.lambda = 0.0;
-  } else {
-    throw Error("learner '" + algorithm + "': expected 'sarsa', 'q' or 'r'");
-  }
-  return p;
+  return FindLearnerEntry(algorithm, "learner").defaults;
 }
 
 void LearnerParams::Validate() const {

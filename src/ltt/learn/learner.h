@@ -29,7 +29,8 @@ struct LearnerParams {
   double beta = 0.0001;            // step size of the average reward (R-learning)
   bool rho_on_greedy_only = true;  // R-learning adapts rho only after greedy actions
 
-  // Defaults of the reference code for "sarsa", "q" or "r".
+  // The parameters a registered algorithm starts from (the reference code's for "sarsa",
+  // "q" and "r"); throws naming the known algorithms for any other name.
   static LearnerParams Defaults(const std::string& algorithm);
   // Throws ltt::Error naming the first parameter out of range.
   void Validate() const;

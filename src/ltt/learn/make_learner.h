@@ -1,4 +1,5 @@
-// Builds a learner by algorithm name: "sarsa", "q" (Watkins Q(lambda)) or "r" (R-learning).
+// Builds a learner by algorithm name, any of LearnerEntries(): the built-in "sarsa", "q"
+// (Watkins Q(lambda)) and "r" (R-learning), or one registered at run time.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,9 @@
 #include "ltt/learn/q_lambda.h"
 
+#include <memory>
+
+#include "ltt/learn/learner_entry.h"
+
 namespace ltt {
 
 void QLambda::AfterStep(double reward, const Observation* next, Rng& rng) {
@@ -17,6 +21,16 @@ void QLambda::AfterStep(double reward, const Observation* next, Rng& rng) {
     delta += gamma * q_values_[static_cast<std::size_t>(best_)];
   }
   if (!test_) q_.Update(params_.alpha * delta);
+}
+
+LearnerEntry QLambdaEntry() {
+  LearnerParams defaults;
+  defaults.lambda = 0.7;
+  return {"q", "Watkins Q(lambda), linear: traces cut after exploratory moves",
+          [](int num_features, const LearnerParams& params, ValueForm form) {
+            return std::make_unique<QLambda>(num_features, params, form);
+          },
+          defaults};
 }
 
 }  // namespace ltt

@@ -1,5 +1,9 @@
 #include "ltt/learn/r_learning.h"
 
+#include <memory>
+
+#include "ltt/learn/learner_entry.h"
+
 namespace ltt {
 
 void RLearning::AfterStep(double reward, const Observation* next, Rng& rng) {
@@ -30,6 +34,16 @@ void RLearning::AfterStep(double reward, const Observation* next, Rng& rng) {
 
 double RLearning::TdError(double reward, double q_sa, double next_max, bool terminal) const {
   return reward - rho_ + (terminal ? 0.0 : next_max) - q_sa;
+}
+
+LearnerEntry RLearningEntry() {
+  LearnerParams defaults;
+  defaults.lambda = 0.0;
+  return {"r", "R-learning: average-reward, rho adapted after greedy moves",
+          [](int num_features, const LearnerParams& params, ValueForm form) {
+            return std::make_unique<RLearning>(num_features, params, form);
+          },
+          defaults};
 }
 
 }  // namespace ltt

@@ -1,5 +1,9 @@
 #include "ltt/learn/sarsa.h"
 
+#include <memory>
+
+#include "ltt/learn/learner_entry.h"
+
 namespace ltt {
 
 void Sarsa::StartEpisode(const Observation& first, bool test, Rng& rng) {
@@ -26,6 +30,16 @@ void Sarsa::AfterStep(double reward, const Observation* next, Rng& rng) {
     q_.Update(alpha * delta1_);  // terminal: no bootstrap
   else
     pending_ = true;
+}
+
+LearnerEntry SarsaEntry() {
+  LearnerParams defaults;
+  defaults.lambda = 0.9;
+  return {"sarsa", "Sarsa(lambda), linear, accumulating traces",
+          [](int num_features, const LearnerParams& params, ValueForm form) {
+            return std::make_unique<Sarsa>(num_features, params, form);
+          },
+          defaults};
 }
 
 }  // namespace ltt

@@ -1,5 +1,6 @@
+# Every source here is part of the layer: a new teacher is its own files plus its line in
+# src/ltt/registry/registry.def, with nothing to add to this list.
+file(GLOB LTT_TEACH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 ltt_library(ltt_teach
-  SOURCES acting_policy.cc advised_student.cc learned_teacher.cc learned_teacher_entries.cc
-          predictive_advising.cc early_advising.cc every_n_steps.cc importance_advising.cc
-          teacher_file.cc teaching_run.cc ask_uncertain.cc
+  SOURCES ${LTT_TEACH_SOURCES}
   DEPS ltt_learn)
