@@ -4,3 +4,12 @@ file(GLOB LTT_REGISTRY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tes
 ltt_test(ltt_registry_test
   SOURCES ${LTT_REGISTRY_TESTS}
   DEPS ltt_registry)
+
+# the two teachers added to prove the registry stay their own files plus a registry line each
+find_program(LTT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(LTT_PYTHON3)
+  add_test(NAME registry.teachers_self_contained
+           COMMAND ${LTT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_self_contained.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(registry.teachers_self_contained PROPERTIES LABELS unit TIMEOUT 30)
+endif()
