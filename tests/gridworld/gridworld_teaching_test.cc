@@ -198,6 +198,29 @@ TEST(GridworldTeachingTest, VisitsCountTheTrainingDecisions) {
   EXPECT_GT(counted.visits()[static_cast<std::size_t>(CellIndex(L::kStart))], 0);
 }
 
+// The counting decorator is the gridworld in every other respect: its states save and load,
+// and an episode it loads is counted by the same seed rule as one it resets.
+TEST(GridworldTeachingTest, TheCountingEnvironmentPassesTheRestThrough) {
+  GridworldEnvironment env;
+  VisitCountingEnvironment counted(env);
+  counted.CountOnlySeeds({7});
+  counted.Reset(7);
+  counted.Step(1);
+  const std::string state = counted.SaveState();
+  EXPECT_EQ(state, env.SaveState());
+  EXPECT_EQ(counted.DescribeState(), env.DescribeState());
+  EXPECT_EQ(counted.FeatureName(0, 3), env.FeatureName(0, 3));
+  EXPECT_EQ(counted.truncated(), env.truncated());
+  const long before = Sum(counted.visits());
+  counted.LoadState(state, 8);  // not a counted seed
+  counted.Step(1);
+  EXPECT_EQ(Sum(counted.visits()), before);
+  counted.LoadState(state, 7);
+  EXPECT_EQ(counted.SaveState(), state);
+  counted.Step(1);
+  EXPECT_EQ(Sum(counted.visits()), before + 1);
+}
+
 // The returns of the three ways an episode ends never overlap.
 TEST(GridworldTeachingTest, DamageIsToldByTheReturn) {
   GridworldEnvironment env;

@@ -55,8 +55,9 @@ TEST(LinearQTest, SparseRowsComputeWhatDenseOnesDo) {
   }
 }
 
-// Long random episodes over few features: episodes in which every feature ends up traced (the trace slots all taken), weights read in the middle of an
-// episode. The sparse learner must still compute exactly what the dense one does.
+// Long random episodes over few features: episodes in which every feature ends up traced
+// (the trace slots all taken), weights read in the middle of an episode. The sparse learner
+// must still compute exactly what the dense one does.
 TEST(LinearQTest, RandomSparseRowsMatchDenseBitForBit) {
   constexpr int kFeatures = 11;
   LinearQ dense(kFeatures, ValueForm{false, -2.0}), sparse(kFeatures, ValueForm{false, -2.0});

@@ -38,6 +38,16 @@ class VisitCountingEnvironment final : public Environment {
   }
   double episode_return() const override { return env_.episode_return(); }
   int episode_steps() const override { return env_.episode_steps(); }
+  // the rest of the environment passes through unchanged (a loaded state starts an episode
+  // like Reset, so it is counted by the same rule)
+  bool truncated() const override { return env_.truncated(); }
+  std::string DescribeState() const override { return env_.DescribeState(); }
+  std::string FeatureName(int view, int i) const override { return env_.FeatureName(view, i); }
+  std::string SaveState() const override { return env_.SaveState(); }
+  void LoadState(std::string_view text, std::uint64_t episode_seed) override {
+    env_.LoadState(text, episode_seed);
+    counting_ = !filter_ || only_.count(episode_seed) > 0;
+  }
 
   const AdviceCounts& visits() const { return visits_; }
 

@@ -36,6 +36,8 @@ const LearnerEntry& FindLearnerEntry(const std::string& name, const std::string&
   return FindEntry(LearnerEntries(), name, owner, "learner");
 }
 
-void RegisterLearner(LearnerEntry entry) { AddEntry(MutableLearners(), std::move(entry), "learner"); }
+void RegisterLearner(LearnerEntry entry) {
+  AddEntry(MutableLearners(), std::move(entry), "learner");
+}
 
 }  // namespace ltt

@@ -9,8 +9,7 @@
 namespace ltt {
 
 LTT_VECTOR_CLONES
-void LinearQ::AddScaled(double* __restrict w, const double* __restrict e, std::size_t n,
-                        double u) {
+void LinearQ::AddScaled(double* __restrict w, const double* __restrict e, std::size_t n, double u) {
   for (std::size_t s = 0; s < n; ++s) w[s] += u * e[s];
 }
 

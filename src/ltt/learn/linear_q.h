@@ -137,8 +137,7 @@ class LinearQ {
   // The trace loops, compiled for the widest vector unit the machine has (each lane does
   // the same operations as the scalar loop, unfused, so results are the same on every
   // machine).
-  static void AddScaled(double* __restrict w, const double* __restrict e, std::size_t n,
-                        double u);
+  static void AddScaled(double* __restrict w, const double* __restrict e, std::size_t n, double u);
   static void AddScaledThenScale(double* __restrict w, double* __restrict e, std::size_t n,
                                  double u, double k);
   static void Scale(double* __restrict e, std::size_t n, double k);

@@ -30,8 +30,8 @@ const TeacherEntry& FindTeacherEntry(const std::string& name, const std::string&
 
 // Adds an entry at run time, after the built-in ones of registry.def: how a program built
 // on ltt (an example, a study of one's own) brings its own teacher or domain (and, with
-// RegisterLearner, learner) without editing ltt. Throws when the name is taken. Not thread-safe: register before any
-// run starts.
+// RegisterLearner, learner) without editing ltt. Throws when the name is taken. Not
+// thread-safe: register before any run starts.
 void RegisterDomain(DomainEntry entry);
 void RegisterTeacher(TeacherEntry entry);
 
