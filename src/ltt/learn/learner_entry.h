@@ -26,6 +26,19 @@ struct LearnerEntry {
   LearnerParams defaults = {};
 };
 
+// The entry of a learner class built as T(num_features, params, form), whose defaults are
+// LearnerParams' own but for its trace decay.
+template <typename T>
+LearnerEntry LinearLearnerEntry(std::string name, std::string summary, double lambda) {
+  LearnerParams defaults;
+  defaults.lambda = lambda;
+  return {std::move(name), std::move(summary),
+          [](int num_features, const LearnerParams& params, ValueForm form) {
+            return std::make_unique<T>(num_features, params, form);
+          },
+          defaults};
+}
+
 // The built-in algorithms of registry.def, then those registered at run time.
 const std::vector<LearnerEntry>& LearnerEntries();
 std::vector<std::string> LearnerNames();

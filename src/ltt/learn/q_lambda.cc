@@ -1,7 +1,5 @@
 #include "ltt/learn/q_lambda.h"
 
-#include <memory>
-
 #include "ltt/learn/learner_entry.h"
 
 namespace ltt {
@@ -24,13 +22,8 @@ void QLambda::AfterStep(double reward, const Observation* next, Rng& rng) {
 }
 
 LearnerEntry QLambdaEntry() {
-  LearnerParams defaults;
-  defaults.lambda = 0.7;
-  return {"q", "Watkins Q(lambda), linear: traces cut after exploratory moves",
-          [](int num_features, const LearnerParams& params, ValueForm form) {
-            return std::make_unique<QLambda>(num_features, params, form);
-          },
-          defaults};
+  return LinearLearnerEntry<QLambda>(
+      "q", "Watkins Q(lambda), linear: traces cut after exploratory moves", 0.7);
 }
 
 }  // namespace ltt

@@ -1,7 +1,5 @@
 #include "ltt/learn/r_learning.h"
 
-#include <memory>
-
 #include "ltt/learn/learner_entry.h"
 
 namespace ltt {
@@ -37,13 +35,8 @@ double RLearning::TdError(double reward, double q_sa, double next_max, bool term
 }
 
 LearnerEntry RLearningEntry() {
-  LearnerParams defaults;
-  defaults.lambda = 0.0;
-  return {"r", "R-learning: average-reward, rho adapted after greedy moves",
-          [](int num_features, const LearnerParams& params, ValueForm form) {
-            return std::make_unique<RLearning>(num_features, params, form);
-          },
-          defaults};
+  return LinearLearnerEntry<RLearning>(
+      "r", "R-learning: average-reward, rho adapted after greedy moves", 0.0);
 }
 
 }  // namespace ltt

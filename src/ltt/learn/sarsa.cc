@@ -1,7 +1,5 @@
 #include "ltt/learn/sarsa.h"
 
-#include <memory>
-
 #include "ltt/learn/learner_entry.h"
 
 namespace ltt {
@@ -33,13 +31,7 @@ void Sarsa::AfterStep(double reward, const Observation* next, Rng& rng) {
 }
 
 LearnerEntry SarsaEntry() {
-  LearnerParams defaults;
-  defaults.lambda = 0.9;
-  return {"sarsa", "Sarsa(lambda), linear, accumulating traces",
-          [](int num_features, const LearnerParams& params, ValueForm form) {
-            return std::make_unique<Sarsa>(num_features, params, form);
-          },
-          defaults};
+  return LinearLearnerEntry<Sarsa>("sarsa", "Sarsa(lambda), linear, accumulating traces", 0.9);
 }
 
 }  // namespace ltt
