@@ -101,7 +101,7 @@ awk 'f == 0 && /^weights / { print; getline; print; getline; print "inf"; f = 1;
   good.teacher >inf.teacher
 sed 's/^budget 10$/budget 0/' good.teacher >budget-zero.teacher
 sed 's/^acting-features custom$/acting-features depth/' good.teacher >mismatched.teacher
-sed 's/^acting-size 7$/acting-size 16/' good.teacher >size16.teacher
+sed 's/^acting-size 7$/acting-size 5000/' good.teacher >size5000.teacher
 grep -q '^inf$' inf.teacher || { echo "fixture: inf.teacher has no inf weight"; exit 1; }
 
 cat >exp.toml <<'EOF'
@@ -430,8 +430,8 @@ bad "teacher file with budget 0" error "budget '0'" -- \
   teach --teacher qteach-off:policy=budget-zero.teacher --acting-policy "$P" --episodes 1
 bad "acting-size against acting-features" error "does not match acting-features depth" -- \
   teach --teacher qteach-off:policy=mismatched.teacher --acting-policy "$P" --episodes 1
-bad "acting-size too large" error "acting features 16" -- \
-  teach --teacher qteach-off:policy=size16.teacher --acting-policy "$P" --episodes 1
+bad "acting-size too large" error "acting features 5000: expected 1..4096" -- \
+  teach --teacher qteach-off:policy=size5000.teacher --acting-policy "$P" --episodes 1
 
 # --- experiment files ---------------------------------------------------------------------------
 bad "missing experiment" error "missing.toml: no such experiment file" -- run missing.toml --dry-run

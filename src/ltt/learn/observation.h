@@ -19,8 +19,8 @@ namespace ltt {
 
 // Actions per state: the learners keep their cached Q-values in arrays of this size.
 inline constexpr int kMaxActions = 4;
-// The dense features a policy file, a learned teacher's state or the inline arrays of a
-// teacher hold; sparse views may have any number of features.
+// The most features of a Pac-Man feature set (what its policy files check); other domains'
+// dense views and all sparse views may have any number of features.
 inline constexpr int kMaxFeatures = 32;
 
 // One action's features, dense or sparse; what LinearQ evaluates and traces.

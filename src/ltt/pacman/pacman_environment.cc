@@ -12,7 +12,9 @@ PacmanEnvironment::PacmanEnvironment(std::shared_ptr<const Game> game,
   for (const std::string& name : views) {
     views_.push_back(MakeFeatureSet(name, game_->maze_ptr()));
     if (views_.back()->size() > kMaxFeatures)
-      throw Error("feature set '" + name + "' is larger than an observation holds");
+      throw Error("feature set '" + name + "': " + std::to_string(views_.back()->size()) +
+                  " features, more than a Pac-Man policy file holds (" +
+                  std::to_string(kMaxFeatures) + ")");
   }
   state_ = game_->NewGame();
 }

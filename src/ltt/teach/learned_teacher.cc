@@ -32,19 +32,29 @@ void LearnedTeacherConfig::Validate() const {
   if (!(gap_scale >= 0.0) || !std::isfinite(gap_scale))
     throw Error("teacher gap scale " + std::to_string(gap_scale) +
                 ": expected 0 (no gap feature) or a positive number");
-  if (acting_state && (acting_features < 1 || num_weights() > kMaxFeatures))
+  if (acting_state && (acting_features < 1 || acting_features > kMaxActingFeatures))
     throw Error("acting features " + std::to_string(acting_features) + ": expected 1.." +
-                std::to_string(kMaxFeatures / 2 - 5));
+                std::to_string(kMaxActingFeatures));
   if ((kind == TeacherKind::kQTeachOn || kind == TeacherKind::kZimmer) && !intention_known)
     throw Error(TeacherKindName(kind) +
                 " needs the student's intended action: use intention known");
   params.Validate();
 }
 
-LearnedTeacher::LearnedTeacher(const LearnedTeacherConfig& config)
-    : config_(config), learner_(config.num_weights(), config.params) {
-  config_.Validate();
+namespace {
+
+// checked before any storage is sized from it
+const LearnedTeacherConfig& Validated(const LearnedTeacherConfig& config) {
+  config.Validate();
+  return config;
 }
+
+}  // namespace
+
+LearnedTeacher::LearnedTeacher(const LearnedTeacherConfig& config)
+    : config_(Validated(config)),
+      state_(static_cast<std::size_t>(config_.state_size()), 0.0),
+      learner_(config_.num_weights(), config_.params) {}
 
 void LearnedTeacher::SetTraining(bool training, double epsilon) {
   training_ = training;
@@ -69,7 +79,8 @@ void LearnedTeacher::BuildTeachingObservation(const AdviceContext& c) {
   const int block = n + 1;
   teaching_obs_.Reset(2, 2 * block);
   // x: f1, f2, f3, (f4), phi_Sigma(s, a*)
-  std::array<double, kMaxFeatures> x{};
+  std::vector<double>& x = state_;
+  std::fill(x.begin(), x.end(), 0.0);
   std::size_t k = 0;
   x[k++] = advised_last_ ? 1.0 : 0.0;
   if (config_.budget_feature) x[k++] = static_cast<double>(c.budget_left) / config_.budget;

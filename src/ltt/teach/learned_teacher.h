@@ -19,6 +19,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "ltt/learn/domain.h"
 #include "ltt/learn/q_lambda.h"
@@ -30,12 +31,16 @@ enum class TeacherKind { kQTeachOff, kQTeachOn, kZimmer };
 TeacherKind ParseTeacherKind(const std::string& name);  // qteach-off, qteach-on, zimmer
 std::string TeacherKindName(TeacherKind kind);
 
+// The most acting features a teaching state takes: any dense view (Pac-Man's 16 depth
+// features, the gridworld's 20 coordinates); sparse views leave phi_Sigma out.
+inline constexpr int kMaxActingFeatures = 4096;
+
 struct LearnedTeacherConfig {
   TeacherKind kind = TeacherKind::kQTeachOff;
   bool intention_known = false;  // adds f4
   int budget = 1000;             // B, normaliser of f2
   int horizon = 500;             // H, normaliser of f3 (Zimmer: episodes per session)
-  int acting_features = 7;       // size of phi_Sigma
+  int acting_features = 7;       // size of phi_Sigma (a dense view's, up to kMaxActingFeatures)
   LearnerParams params = Defaults();
   // Beyond the paper's teaching state (each off by default, so the paper's state is kept):
   // gap_scale > 0 adds the acting policy's importance gap / gap_scale as a feature, so a
@@ -104,6 +109,7 @@ class LearnedTeacher final : public Teacher {
   void BuildTeachingObservation(const AdviceContext& c);
 
   LearnedTeacherConfig config_;
+  std::vector<double> state_;  // x, sized once to state_size()
   QLambda learner_;
   bool training_ = false;
   bool started_ = false, ended_ = false;
