@@ -1,9 +1,8 @@
 // LTT_VECTOR_CLONES before a function definition: g++ on x86-64 compiles the function once
 // per vector width (AVX-512, AVX2 and the baseline) and the loader picks the widest the
 // machine has, so a portable binary still runs a hot loop at full width. Under clang (which
-// builds the fuzzers), under ThreadSanitizer (whose instrumented programs crash when the
-// loader runs a clone's chooser before the sanitizer's runtime is up) and on other machines
-// it is one portable function.
+// builds the fuzzers), under ThreadSanitizer (a test binary built with the clones crashed
+// at start-up, before its first test) and on other machines it is one portable function.
 //
 // Results do not depend on the choice: the project is compiled with -ffp-contract=off, so no
 // clone fuses a multiply and an add, and every vector lane rounds exactly as the scalar code.
