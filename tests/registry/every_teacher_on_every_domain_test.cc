@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "acting_policy_for_tests.h"
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
@@ -19,20 +20,7 @@ namespace ltt {
 namespace {
 
 Policy TrainActing(const Domain& domain, std::uint64_t seed) {
-  const std::string view = domain.default_view();
-  auto env = domain.MakeEnvironment({view});
-  auto learner =
-      MakeLearner("q", env->ViewSize(0), domain.StudentParams("q"), domain.StudentValueForm(view));
-  Student student(*learner, 0);
-  const RunSeeds seeds{seed};
-  Rng rng(seeds.Exploration());
-  TrainingProtocol protocol;
-  protocol.episodes = 3;
-  protocol.eval_every = 0;
-  Train(*env, student, protocol, seeds, rng);
-  Policy p = Policy::FromLearner(*learner, view);
-  p.domain = domain.name();
-  return p;
+  return testing::TrainActingPolicy(domain, domain.default_view(), seed, 3);
 }
 
 TEST(EveryTeacherOnEveryDomainTest, RunsOrRefusesClearly) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "acting_policy_for_tests.h"
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
@@ -18,29 +19,13 @@
 namespace ltt {
 namespace {
 
-Policy TrainActingOn(const Domain& domain, const std::string& view) {
-  auto env = domain.MakeEnvironment({view});
-  auto learner =
-      MakeLearner("q", env->ViewSize(0), domain.StudentParams("q"), domain.StudentValueForm(view));
-  Student student(*learner, 0);
-  const RunSeeds seeds{4};
-  Rng rng(seeds.Exploration());
-  TrainingProtocol protocol;
-  protocol.episodes = 2;
-  protocol.eval_every = 0;
-  Train(*env, student, protocol, seeds, rng);
-  Policy p = Policy::FromLearner(*learner, view);
-  p.domain = domain.name();
-  return p;
-}
-
 TEST(LearnedTeachersOnDenseViewsTest, EveryDenseViewFitsTheTeachingState) {
   int ran = 0, widest = 0;
   for (const DomainEntry& d : DomainEntries()) {
     const std::shared_ptr<const Domain> domain = MakeDomain(d.name);
     for (const ViewInfo& view : domain->views()) {
       if (view.sparse) continue;
-      const Policy acting = TrainActingOn(*domain, view.name);
+      const Policy acting = testing::TrainActingPolicy(*domain, view.name, 4, 2);
       for (const TeacherEntry& t : TeacherEntries()) {
         if (!t.learned) continue;
         SCOPED_TRACE(d.name + " / " + view.name + " / " + t.name);
