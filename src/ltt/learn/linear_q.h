@@ -111,7 +111,9 @@ class LinearQ {
 
   bool has_bias() const { return use_bias_; }
   double bias() const { return bias_; }
-  // Every weight (a traced weight's current value is copied back from its slot first).
+  // Every weight (a traced weight's current value is copied back from its slot first). The
+  // view is valid until the next call that learns: copy it to keep it (the first sparse
+  // trace of a fresh learner grows the storage).
   std::span<const double> weights() const {
     SyncWeights();
     return {store_.data(), n_};
