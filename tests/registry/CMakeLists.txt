@@ -13,3 +13,6 @@ if(LTT_PYTHON3)
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(registry.teachers_self_contained PROPERTIES LABELS unit TIMEOUT 30)
 endif()
+
+# the short-trained acting policy of the worked examples serves these tests too
+target_include_directories(ltt_registry_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)

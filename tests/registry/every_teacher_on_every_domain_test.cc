@@ -9,18 +9,18 @@
 
 #include <cmath>
 
-#include "acting_policy_for_tests.h"
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/trial.h"
+#include "train_acting.h"
 
 namespace ltt {
 namespace {
 
 Policy TrainActing(const Domain& domain, std::uint64_t seed) {
-  return testing::TrainActingPolicy(domain, domain.default_view(), seed, 3);
+  return examples::TrainActing(domain, domain.default_view(), seed, 3);
 }
 
 TEST(EveryTeacherOnEveryDomainTest, RunsOrRefusesClearly) {

@@ -8,13 +8,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "acting_policy_for_tests.h"
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/trial.h"
 #include "ltt/teach/teacher_file.h"
+#include "train_acting.h"
 
 namespace ltt {
 namespace {
@@ -25,7 +25,7 @@ TEST(LearnedTeachersOnDenseViewsTest, EveryDenseViewFitsTheTeachingState) {
     const std::shared_ptr<const Domain> domain = MakeDomain(d.name);
     for (const ViewInfo& view : domain->views()) {
       if (view.sparse) continue;
-      const Policy acting = testing::TrainActingPolicy(*domain, view.name, 4, 2);
+      const Policy acting = examples::TrainActing(*domain, view.name, 4, 2);
       for (const TeacherEntry& t : TeacherEntries()) {
         if (!t.learned) continue;
         SCOPED_TRACE(d.name + " / " + view.name + " / " + t.name);
