@@ -40,9 +40,11 @@ if(LTT_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
-# Where the reference data lives when it is present; tests that read it skip without it.
-set(LTT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH
-    "Folder of reference recordings used by comparison tests (optional)")
+# The reference recordings ship in tests/data/reference, so every clone checks fidelity.
+# The reference framework's own files (its maze file) are not ours to ship: the one test
+# that reads them skips when this folder is absent.
+set(LTT_FRAMEWORK_DIR "${CMAKE_SOURCE_DIR}/../shared/reference/ms-pacman-vs-ghosts" CACHE PATH
+    "Folder of the reference framework's own files (optional: the maze comparison skips without it)")
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The checks CI runs after the test suite: every test under AddressSanitizer and
-# UndefinedBehaviorSanitizer, the runner's and the vector environment's tests under
+# The checks CI runs after the test suite: the unit tests under AddressSanitizer and
+# UndefinedBehaviorSanitizer (the end-to-end suites, cli, play and python, run in Release
+# only: at -O0 under ASan they cost more than the rest of CI together), the runner's and the vector environment's tests under
 # ThreadSanitizer, the formatting check and a brief run of every fuzzer. Each stage builds in
 # its own folder.
 set -euo pipefail
@@ -9,11 +10,12 @@ jobs="$(nproc)"
 
 stage() { echo; echo "=== $* ($(date +%T))"; }
 
-stage "AddressSanitizer + UndefinedBehaviorSanitizer: all tests"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLTT_SANITIZE=address,undefined -DLTT_WITH_MPI=OFF >/dev/null
+stage "AddressSanitizer + UndefinedBehaviorSanitizer: the unit tests"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLTT_SANITIZE=address,undefined \
+  -DLTT_WITH_MPI=OFF -DLTT_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+  ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -L unit
 
 stage "ThreadSanitizer: the runner's and the vector environment's tests"
 cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLTT_SANITIZE=thread -DLTT_WITH_MPI=OFF >/dev/null

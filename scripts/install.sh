@@ -16,6 +16,8 @@ packages=(
   chromium python3-websocket
   # import ltt: the Python module, its tests, and the deep-RL example's PyTorch
   pybind11-dev python3-pybind11 python3-pytest python3-torch
+  # CI's checks: the formatting check and the fuzzers (clang's libFuzzer)
+  clang-format clang-14 libclang-rt-14-dev
 )
 
 missing=()

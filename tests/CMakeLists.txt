@@ -2,7 +2,8 @@ add_library(ltt_test_support STATIC support/reference.cc support/temp_dir.cc)
 target_include_directories(ltt_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ltt_test_support PUBLIC GTest::gtest ltt_core)
 target_compile_definitions(ltt_test_support PRIVATE
-  LTT_REFERENCE_DIR_DEFAULT="${LTT_REFERENCE_DIR}")
+  LTT_REFERENCE_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/data/reference"
+  LTT_FRAMEWORK_DIR_DEFAULT="${LTT_FRAMEWORK_DIR}")
 ltt_configure_target(ltt_test_support)
 
 add_subdirectory(core)

@@ -135,14 +135,12 @@ void CheckCases(const std::vector<StateCase>& cases) {
 }
 
 TEST(FeatureReferenceTest, EveryStateOfTheFullFile) {
-  LTT_REQUIRE_REFERENCE();
   const auto cases = ReadFull();
   ASSERT_GT(cases.size(), 250u);
   CheckCases(cases);
 }
 
 TEST(FeatureReferenceTest, EveryCommentedState) {
-  LTT_REQUIRE_REFERENCE();
   const auto cases = ReadCommented();
   ASSERT_EQ(cases.size(), 9u);
   CheckCases(cases);

@@ -9,7 +9,6 @@ namespace ltt {
 namespace {
 
 TEST(EngineReplayTest, EveryReferenceStepMatches) {
-  LTT_REQUIRE_REFERENCE();
   const Game game(Maze::A());
   const auto runs = ReadEngineTrajectories(testing::ReferenceFile("engine-trajectories.txt"));
   ASSERT_EQ(runs.size(), 3u);
@@ -24,7 +23,6 @@ TEST(EngineReplayTest, EveryReferenceStepMatches) {
 }
 
 TEST(EngineReplayTest, ADeliberateMismatchIsReported) {
-  LTT_REQUIRE_REFERENCE();
   const Game game(Maze::A());
   auto runs = ReadEngineTrajectories(testing::ReferenceFile("engine-trajectories.txt"));
   runs[0].steps[4].pacman = Opposite(runs[0].steps[4].pacman);

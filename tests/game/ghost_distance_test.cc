@@ -28,7 +28,6 @@ std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
 }
 
 TEST(GhostDistanceTest, EveryReferenceQuery) {
-  LTT_REQUIRE_REFERENCE();
   const Maze& maze = *Maze::A();
   const auto rows = ReadCsv(testing::ReferenceFile("ghost-distances-maze-a.csv"));
   ASSERT_EQ(rows.size(), 3155u);
@@ -45,7 +44,6 @@ TEST(GhostDistanceTest, EveryReferenceQuery) {
 }
 
 TEST(GhostDistanceTest, JunctionTableMatchesReference) {
-  LTT_REQUIRE_REFERENCE();
   const Maze& maze = *Maze::A();
   const auto rows = ReadCsv(testing::ReferenceFile("junction-paths-maze-a.csv"));
   ASSERT_EQ(rows.size(), 4560u);

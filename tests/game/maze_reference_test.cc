@@ -11,8 +11,8 @@ namespace ltt {
 namespace {
 
 TEST(MazeReferenceTest, IdenticalToReferenceGraph) {
-  LTT_REQUIRE_REFERENCE();
-  std::ifstream in(testing::ReferenceFile("ms-pacman-vs-ghosts/a.txt"));
+  LTT_REQUIRE_FRAMEWORK();
+  std::ifstream in(testing::FrameworkFile("a.txt"));
   ASSERT_TRUE(in);
   const Maze& maze = *Maze::A();
   std::string line;

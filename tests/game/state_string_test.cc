@@ -43,7 +43,6 @@ TEST(StateStringTest, RoundTripAlongRandomGames) {
 }
 
 TEST(StateStringTest, RoundTripOfEveryReferenceState) {
-  LTT_REQUIRE_REFERENCE();
   const Maze& maze = *Maze::A();
   std::ifstream in(testing::ReferenceFile("feature-vectors-full.txt"));
   ASSERT_TRUE(in);

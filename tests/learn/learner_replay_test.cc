@@ -21,12 +21,10 @@ void Replay(const std::string& file, long expected_steps) {
 }
 
 TEST(LearnerReplayTest, SarsaCustom) {
-  LTT_REQUIRE_REFERENCE();
   Replay("sarsa-custom.txt", 1075);
 }
 
 TEST(LearnerReplayTest, QLambdaCustom) {
-  LTT_REQUIRE_REFERENCE();
   Replay("qlambda-custom.txt", 890);
 }
 

@@ -77,7 +77,6 @@ TEST(PolicyFileTest, PlainReferenceFormat) {
 }
 
 TEST(PolicyFileTest, ReferenceTeacherPolicies) {
-  LTT_REQUIRE_REFERENCE();
   EXPECT_EQ(ReadPolicy(testing::ReferenceFile("teacher-policies/customQ.txt")).features, "custom");
   EXPECT_EQ(ReadPolicy(testing::ReferenceFile("teacher-policies/customS.txt")).features, "custom");
   EXPECT_EQ(ReadPolicy(testing::ReferenceFile("teacher-policies/depthQ.txt")).features, "depth");

@@ -1,5 +1,6 @@
-// Where the reference recordings are, if present. Tests that compare against them call
-// LTT_REQUIRE_REFERENCE() first, so they skip cleanly on a checkout without shared/.
+// Where the reference recordings are. They ship with the project (tests/data/reference), so
+// the comparison tests run in every clone. The reference framework's own files are not
+// shipped: tests that need them call LTT_REQUIRE_FRAMEWORK() first and skip without them.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,15 +10,20 @@
 
 namespace ltt::testing {
 
-// The reference folder, or an empty path when it is absent.
+// The recordings' folder: LTT_REFERENCE_DIR when set, else the project's own copy.
 std::filesystem::path ReferenceDir();
-// A file below the reference folder (which must exist: use after LTT_REQUIRE_REFERENCE).
+// A file below the recordings' folder.
 std::string ReferenceFile(const std::string& relative);
+
+// The reference framework's own files (its maze file), or an empty path when absent.
+std::filesystem::path FrameworkDir();
+// A file below the framework's folder (use after LTT_REQUIRE_FRAMEWORK).
+std::string FrameworkFile(const std::string& relative);
 
 }  // namespace ltt::testing
 
-#define LTT_REQUIRE_REFERENCE()                                                     \
-  do {                                                                              \
-    if (::ltt::testing::ReferenceDir().empty())                                     \
-      GTEST_SKIP() << "reference data not found (set LTT_REFERENCE_DIR to use it)"; \
+#define LTT_REQUIRE_FRAMEWORK()                                                              \
+  do {                                                                                       \
+    if (::ltt::testing::FrameworkDir().empty())                                              \
+      GTEST_SKIP() << "the reference framework's files are not here (set LTT_FRAMEWORK_DIR)"; \
   } while (false)
