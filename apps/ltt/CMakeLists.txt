@@ -1,5 +1,5 @@
 add_executable(ltt main.cc progress.cc simulate.cc inspect.cc replay.cc bench.cc train.cc
-               evaluate.cc watch.cc teach.cc gaps.cc run.cc report.cc plot.cc
+               evaluate.cc watch.cc teach.cc gaps.cc optimal_teacher.cc run.cc report.cc plot.cc
                stats.cc export.cc merge.cc list.cc play.cc playthrough.cc usage_errors.cc)
 target_link_libraries(ltt PRIVATE ltt_game ltt_features ltt_learn ltt_pacman ltt_mountain_car ltt_gridworld ltt_teach ltt_registry ltt_vec ltt_run ltt_report ltt_run_stats ltt_play ltt_store ltt_core fmt::fmt CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -19,6 +19,8 @@ void AddWatch(CLI::App& app);
 void AddTeach(CLI::App& app);
 void AddGaps(CLI::App& app);
 void AddTrainTeacher(CLI::App& app);
+void AddOptimalTeacher(CLI::App& app);
+void AddTeachingTask(CLI::App& app);
 void AddRun(CLI::App& app);
 void AddReport(CLI::App& app);
 void AddPlot(CLI::App& app);

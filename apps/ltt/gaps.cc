@@ -14,12 +14,14 @@
 #include "commands.h"
 #include "ltt/core/distribution.h"
 #include "ltt/core/error.h"
+#include "ltt/core/text_file.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
 #include "ltt/registry/teacher_spec.h"
 #include "ltt/registry/trial.h"
+#include "ltt/teach/gap_file.h"
 #include "seed_option.h"
 
 namespace ltt::cli {
@@ -28,6 +30,7 @@ namespace {
 struct GapsOptions {
   std::string acting_policy, student = "sarsa:depth", teacher = "none", intention = "unknown";
   std::string over = "25,50,100,200";
+  std::string write;  // a gap file of every recorded gap, when set
   int budget = 1000, episodes = 20;
   std::uint64_t seed = 1;
   bool json = false;
@@ -72,6 +75,7 @@ void RunGaps(const GapsOptions& o) {
                 ": --student self plays the acting policy's own games, "
                 "which no teacher advises");
   const Policy policy = ReadPolicy(o.acting_policy);
+  if (!o.write.empty()) CheckWritable(o.write, "gap file");
   std::vector<double> gaps;
   double mean_score = 0.0;
   int advice = 0;
@@ -99,6 +103,7 @@ void RunGaps(const GapsOptions& o) {
     mean_score = r.mean_training_score;
     advice = r.advice_used;
   }
+  if (!o.write.empty()) WriteGapFile(o.write, gaps);
   const Distribution d = Describe(gaps, kProbabilities, thresholds);
   if (o.json) {
     nlohmann::json j = {{"acting_policy", o.acting_policy},
@@ -174,6 +179,9 @@ void AddGaps(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Root seed")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--over", o->over, "Thresholds t for the share of states with gap > t")
       ->capture_default_str();
+  cmd->add_option("--write", o->write,
+                  "Also write every gap, one per line, to this gap file (for ltt "
+                  "optimal-teacher and ltt teaching-task)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] { RunGaps(*o); });
 }

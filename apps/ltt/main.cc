@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
   ltt::cli::AddTeach(app);
   ltt::cli::AddTrainTeacher(app);
   ltt::cli::AddGaps(app);
+  ltt::cli::AddOptimalTeacher(app);
+  ltt::cli::AddTeachingTask(app);
   ltt::cli::AddRun(app);
   ltt::cli::AddReport(app);
   ltt::cli::AddPlot(app);

@@ -2,6 +2,7 @@
 // ltt train-teacher: train a learned teacher (Q-Teaching or Zimmer) and save it.
 #include <fmt/core.h>
 
+#include <charconv>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -109,8 +110,15 @@ struct TrainTeacherOptions {
   std::string domain;
   std::string teacher = "qteach-off", student, acting_policy, intention = "unknown", out;
   int sessions = 500, budget = 1000, horizon = 500, span = 1000;
+  TeacherSelection selection;  // 5 candidates, 3 validation students each
   double epsilon = 0.5;
-  LearnedTeacherConfig options;  // learner parameters and teaching-state options
+  // learner parameters and teaching-state options: each the teacher kind's default
+  // (DefaultTeachingConfig) unless its flag is given
+  LearnedTeacherConfig options;
+  std::string value_form = "afterstate";
+  std::string gap_feature = "auto";
+  bool shared_value = false;
+  const CLI::App* command = nullptr;
   std::uint64_t seed = 1;
   bool json = false;
 };
@@ -129,24 +137,49 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   c.setup.zimmer_span = o.span;
   c.setup.intention_known = o.intention == "known";
   c.setup.epsilon_start = o.epsilon;
-  c.options = o.options;
+  c.options = DefaultTeachingConfig(ParseTeacherKind(o.teacher));
+  const auto given = [&](const char* flag) { return o.command->count(flag) > 0; };
+  if (given("--teacher-alpha")) c.options.params.alpha = o.options.params.alpha;
+  if (given("--teacher-gamma")) c.options.params.gamma = o.options.params.gamma;
+  if (given("--teacher-lambda")) c.options.params.lambda = o.options.params.lambda;
+  if (given("--budget-tiles")) c.options.budget_tiles = o.options.budget_tiles;
+  if (given("--no-acting-state")) c.options.acting_state = o.options.acting_state;
+  if (given("--no-budget-feature")) c.options.budget_feature = o.options.budget_feature;
+  if (given("--value-form")) c.options.value_form = ParseTeachingValueForm(o.value_form);
+  if (o.shared_value) c.options.value_form = TeachingValueForm::kShared;
+  if (given("--gap-feature"))
+    c.options.gap_scale = o.gap_feature == "auto" ? kAutoGapScale : std::stod(o.gap_feature);
+  // the afterstate form needs tiles: a user who chose it with --budget-tiles 0 is told so
+  // by the configuration check; one who chose another form keeps the paper's linear f2
+  if (!given("--budget-tiles") && !c.options.afterstate()) c.options.budget_tiles = 0;
   CheckWritable(o.out, "teacher file");
-  Progress progress("train-teacher", o.sessions);
+  Progress progress("train-teacher", o.sessions * o.selection.candidates);
   const auto start = std::chrono::steady_clock::now();
-  TeacherFile file = TrainLearnedTeacher(c, o.seed, [&](int done) { progress.Update(done); });
+  TeacherFile file =
+      TrainSelectedTeacher(c, o.selection, o.seed, [&](int done) { progress.Update(done); });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const LearnedTeacherConfig& used = file.config;
   file.command = fmt::format(
       "ltt train-teacher{} --teacher {} --intention {} --student {} --acting-policy {} "
-      "--sessions {} --budget {} --horizon {} --span {} --seed {}",
+      "--sessions {} --budget {} --horizon {} --span {} --seed {} --value-form {} "
+      "--budget-tiles {} --gap-feature {} --teacher-alpha {} --teacher-gamma {} "
+      "--teacher-lambda {} --teachers {} --validation-trials {} --validation-episodes {}{}{}",
       o.domain.empty() ? "" : " --domain " + o.domain, o.teacher, o.intention, o.student,
-      o.acting_policy, o.sessions, o.budget, o.horizon, o.span, o.seed);
+      o.acting_policy, o.sessions, o.budget, o.horizon, o.span, o.seed,
+      TeachingValueFormName(used.value_form), used.budget_tiles, ExactNumber(used.gap_scale),
+      ExactNumber(used.params.alpha), ExactNumber(used.params.gamma),
+      ExactNumber(used.params.lambda), o.selection.candidates, o.selection.validation_trials,
+      o.selection.protocol.episodes, used.acting_state ? "" : " --no-acting-state",
+      used.budget_feature ? "" : " --no-budget-feature");
   WriteTeacherFile(o.out, file);
   if (o.json) {
     std::cout << nlohmann::json({{"teacher", o.teacher},
                                  {"sessions", o.sessions},
                                  {"mean_session_episodes", file.mean_session_episodes},
                                  {"mean_budget_finish", file.mean_budget_finish},
+                                 {"validation_scores", file.validation_scores},
+                                 {"chosen", file.chosen},
                                  {"seconds", seconds},
                                  {"out", o.out}})
                      .dump(2)
@@ -158,6 +191,14 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   fmt::print("session time    {:.1f} student episodes per session\n", file.mean_session_episodes);
   fmt::print("budget finish   episode {:.1f} on average (training sessions)\n",
              file.mean_budget_finish);
+  if (!file.validation_scores.empty()) {
+    std::string scores;
+    for (const double v : file.validation_scores) scores += fmt::format(" {:.1f}", v);
+    fmt::print("validation      {} candidates:{} (mean training score of {} students each); "
+               "kept candidate {}\n",
+               file.validation_scores.size(), scores, o.selection.validation_trials,
+               file.chosen);
+  }
   fmt::print("teacher written to {}\n", o.out);
 }
 
@@ -201,10 +242,28 @@ void AddTeach(CLI::App& app) {
   cmd->callback([o] { RunTeach(*o); });
 }
 
+// --gap-feature: "auto" or a plain decimal number in 0..1e9
+static CLI::Validator GapFeatureValue() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text == "auto") return "";
+        double v = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        if (text.empty() || ec != std::errc() || ptr != end || !(v >= 0 && v <= 1e9))
+          return "expected auto or a number in 0..1e9, got '" + text + "'";
+        return "";
+      },
+      "auto|SCALE");
+}
+
 void AddTrainTeacher(CLI::App& app) {
   auto o = std::make_shared<TrainTeacherOptions>();
+  o->options = DefaultTeachingConfig(TeacherKind::kQTeachOff);
+  o->options.gap_scale = 0;  // shown as --gap-feature's own default, "auto"
   CLI::App* cmd = app.add_subcommand("train-teacher",
                                      "Train a learned teacher (Q-Teaching or Zimmer) and save it");
+  o->command = cmd;
   std::vector<std::string> learned;
   for (const TeacherEntry& t : TeacherEntries())
     if (t.learned) learned.push_back(t.name);
@@ -233,32 +292,53 @@ void AddTrainTeacher(CLI::App& app) {
   cmd->add_option("--span", o->span, "Zimmer: student episodes per session")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
+  cmd->add_option("--teachers", o->selection.candidates,
+                  "Teachers trained, each from its own seed; the best by validation is kept "
+                  "and every candidate's validation score is written to the file")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--validation-trials", o->selection.validation_trials,
+                  "Students each candidate teacher teaches for validation (seeds no evaluation "
+                  "uses; score: their mean training-episode score)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--validation-episodes", o->selection.protocol.episodes,
+                  "Training episodes of each validation student")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
   cmd->add_option("--epsilon", o->epsilon, "Initial teaching exploration (decays linearly to 0)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_option("--teacher-alpha", o->options.params.alpha, "Teacher's learning rate")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  cmd->add_option("--teacher-alpha", o->options.params.alpha,
+                  "Teacher's learning rate (default: Q-Teaching 0.01, Zimmer 0.002)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--teacher-gamma", o->options.params.gamma,
-                  "Teacher's discount per student decision")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+                  "Teacher's discount per student decision (default: Q-Teaching 0.9999, "
+                  "Zimmer 0.999)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--teacher-lambda", o->options.params.lambda, "Teacher's trace decay")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_option("--gap-feature", o->options.gap_scale,
-                  "Add the acting policy's importance gap / SCALE to the teaching state "
-                  "(0: the paper's state, no gap feature)")
-      ->check(CLI::Range(0.0, 1e9))
-      ->capture_default_str();
+  cmd->add_option("--gap-feature", o->gap_feature,
+                  "Add the acting policy's importance gap / SCALE to the teaching state: "
+                  "auto (SCALE = the mean gap over an unadvised student's first episodes), "
+                  "a number, or 0 (no gap feature) (default: Q-Teaching auto, Zimmer 0)")
+      ->check(GapFeatureValue());
   cmd->add_flag("!--no-acting-state", o->options.acting_state,
                 "Leave the acting policy's features out of the teaching state");
   cmd->add_flag("!--no-budget-feature", o->options.budget_feature,
                 "Leave the budget left (f2) out of the teaching state");
-  cmd->add_flag(
-      "--shared-value", o->options.shared_value,
-      "Q_T(advise) = V + A, Q_T(no-advise) = V: one shared value block and an advise-only "
-      "block, instead of an independent block per teaching action");
+  cmd->add_option("--budget-tiles", o->options.budget_tiles,
+                  "Tiles over b / B: the afterstate value's, or f2 as K + 1 hat functions "
+                  "(0: one linear f2, the paper's) (default: Q-Teaching 16, Zimmer 0)")
+      ->check(CLI::Range(0, kMaxBudgetTiles));
+  cmd->add_option("--value-form", o->value_form,
+                  "Q_T's form: afterstate (Q_T = r_T + gamma W(b', x), W tiled over the "
+                  "budget; Q-Teaching only), separate (a linear block per teaching action, "
+                  "the paper's reading) or shared (Q_T(advise) = V + A, Q_T(no-advise) = V) "
+                  "(default: Q-Teaching afterstate, Zimmer separate)")
+      ->check(CLI::IsMember({"afterstate", "separate", "shared"}));
+  cmd->add_flag("--shared-value", o->shared_value, "The same as --value-form shared");
   cmd->add_option("--seed", o->seed, "Root seed")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--out", o->out, "Teacher file to write")->required();
   cmd->add_flag("--json", o->json, "Print one JSON object");

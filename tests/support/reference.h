@@ -22,8 +22,8 @@ std::string FrameworkFile(const std::string& relative);
 
 }  // namespace ltt::testing
 
-#define LTT_REQUIRE_FRAMEWORK()                                                              \
-  do {                                                                                       \
-    if (::ltt::testing::FrameworkDir().empty())                                              \
+#define LTT_REQUIRE_FRAMEWORK()                                                               \
+  do {                                                                                        \
+    if (::ltt::testing::FrameworkDir().empty())                                               \
       GTEST_SKIP() << "the reference framework's files are not here (set LTT_FRAMEWORK_DIR)"; \
   } while (false)

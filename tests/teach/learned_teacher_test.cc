@@ -144,7 +144,7 @@ TEST(LearnedTeacherTest, SharedValueGivesBothActionsTheValueBlock) {
   // no-advise V = 2 and advise V + A = 7
   for (const bool shared : {false, true}) {
     LearnedTeacherConfig c;
-    c.shared_value = shared;
+    c.value_form = shared ? TeachingValueForm::kShared : TeachingValueForm::kSeparate;
     LearnedTeacher t(c);
     std::vector<double> w(static_cast<std::size_t>(c.num_weights()), 0.0);
     const int block = c.state_size() + 1;

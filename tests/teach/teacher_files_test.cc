@@ -56,7 +56,7 @@ TEST(TeacherFileTest, TeachingStateOptionsRoundTripAndOlderFilesLoad) {
   f.config.gap_scale = 150.0;
   f.config.acting_state = false;
   f.config.budget_feature = false;
-  f.config.shared_value = true;
+  f.config.value_form = TeachingValueForm::kShared;
   f.mean_budget_finish = 4.25;
   f.weights.assign(static_cast<std::size_t>(f.config.num_weights()), 0.5);
   const std::string text = FormatTeacherFile(f);
@@ -66,7 +66,7 @@ TEST(TeacherFileTest, TeachingStateOptionsRoundTripAndOlderFilesLoad) {
   EXPECT_EQ(back.config.gap_scale, 150.0);
   EXPECT_FALSE(back.config.acting_state);
   EXPECT_FALSE(back.config.budget_feature);
-  EXPECT_TRUE(back.config.shared_value);
+  EXPECT_EQ(back.config.value_form, TeachingValueForm::kShared);
   EXPECT_NE(text.find("budget-feature no\n"), std::string::npos);
   EXPECT_NE(text.find("value-form shared\n"), std::string::npos);
   EXPECT_EQ(back.mean_budget_finish, 4.25);
@@ -82,7 +82,7 @@ TEST(TeacherFileTest, TeachingStateOptionsRoundTripAndOlderFilesLoad) {
   EXPECT_EQ(loaded.config.gap_scale, 0.0);
   EXPECT_TRUE(loaded.config.acting_state);
   EXPECT_TRUE(loaded.config.budget_feature);
-  EXPECT_FALSE(loaded.config.shared_value);
+  EXPECT_EQ(loaded.config.value_form, TeachingValueForm::kSeparate);
   EXPECT_NE(
       ErrorOf(replace_in(text, "acting-state no", "acting-state maybe")).find("expected yes or no"),
       std::string::npos);

@@ -1,5 +1,7 @@
 #include "ltt/registry/trial.h"
 
+#include <algorithm>
+
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/pacman/pacman_domain.h"
@@ -134,10 +136,25 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
   // a sparse view's thousands of binary features do not fit a teaching state: the teacher
   // then sees the run (budget, episode, advice) and, when asked, the gap
   if (acting_view.sparse) tc.acting_state = false;
-  LearnedTeacher teacher(tc);
-  teacher.set_domain(domain.get());
   const StudentSpec student = c.student;
   const int size = env->ViewSize(0);
+  if (tc.gap_scale == kAutoGapScale) {
+    // the gap feature's scale: the mean gap over the first episodes of a student learning
+    // without advice, so the feature is about 1 whatever the acting policy's Q-scale
+    std::vector<double> gaps;
+    TeachingSetup probe;
+    probe.protocol.episodes = kGapScaleEpisodes;
+    probe.protocol.eval_every = 0;
+    probe.gaps = &gaps;
+    std::unique_ptr<Learner> learner =
+        MakeRegisteredLearner(student.algorithm, size, student.params, student.form);
+    RunTeachingTrial(*env, *learner, 0, &acting, nullptr, probe, RunSeeds{DeriveSeed(seed, 0, 23)});
+    double sum = 0.0;
+    for (const double g : gaps) sum += g;
+    tc.gap_scale = gaps.empty() || sum <= 0 ? 1.0 : sum / static_cast<double>(gaps.size());
+  }
+  LearnedTeacher teacher(tc);
+  teacher.set_domain(domain.get());
   const TeacherTrainingResult r = TrainTeacher(
       *env,
       [&] { return MakeRegisteredLearner(student.algorithm, size, student.params, student.form); },
@@ -149,6 +166,49 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
   file.mean_session_episodes = r.mean_session_episodes;
   file.mean_budget_finish = r.mean_budget_finish;
   return file;
+}
+
+TeacherFile TrainSelectedTeacher(const TeacherTrainingConfig& c, const TeacherSelection& selection,
+                                 std::uint64_t seed, const ProgressFn& progress) {
+  if (selection.candidates < 1 || selection.candidates > 1000)
+    throw Error("teacher candidates " + std::to_string(selection.candidates) +
+                ": expected 1..1000");
+  if (selection.candidates == 1) return TrainLearnedTeacher(c, seed, progress);
+  if (selection.validation_trials < 1 || selection.validation_trials > 1000)
+    throw Error("validation trials " + std::to_string(selection.validation_trials) +
+                ": expected 1..1000");
+  std::vector<TeacherFile> files;
+  files.reserve(static_cast<std::size_t>(selection.candidates));
+  std::vector<double> scores;
+  for (int k = 0; k < selection.candidates; ++k) {
+    // candidate 0 is the teacher a single training with this seed gives
+    const std::uint64_t candidate_seed = k == 0 ? seed : DeriveSeed(seed, static_cast<std::uint64_t>(k), 61);
+    const ProgressFn each = progress ? ProgressFn([&, k](int done) {
+      progress(k * c.setup.sessions + done);
+    })
+                                     : ProgressFn{};
+    files.push_back(TrainLearnedTeacher(c, candidate_seed, each));
+    TrialConfig trial;
+    trial.domain = c.domain;
+    trial.student = c.student;
+    trial.teacher = TeacherKindName(files.back().config.kind);
+    trial.acting = c.acting;
+    trial.learned = &files.back();
+    trial.setup.budget = c.setup.budget;
+    trial.setup.intention_known = c.setup.intention_known;
+    trial.setup.protocol = selection.protocol;
+    trial.setup.protocol.eval_every = 0;
+    double total = 0.0;
+    for (int t = 0; t < selection.validation_trials; ++t)
+      total += RunTrial(trial, DeriveSeed(seed, static_cast<std::uint64_t>(k * 1000 + t), 62))
+                   .mean_training_score;
+    scores.push_back(total / selection.validation_trials);
+  }
+  const auto best = std::max_element(scores.begin(), scores.end()) - scores.begin();
+  TeacherFile chosen = files[static_cast<std::size_t>(best)];
+  chosen.validation_scores = scores;
+  chosen.chosen = static_cast<int>(best);
+  return chosen;
 }
 
 }  // namespace ltt

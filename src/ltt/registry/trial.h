@@ -57,6 +57,20 @@ struct TeacherTrainingConfig {
 TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& config, std::uint64_t seed,
                                 const ProgressFn& progress = {});
 
+// Several teachers, each trained from its own seed, the best kept by a validation run: each
+// candidate teaches `validation_trials` students (the protocol's training episodes, no
+// evaluation games) on seeds of a stream no evaluation uses, scored by their mean
+// training-episode score. Every candidate's score is kept in the file, so the spread shows.
+struct TeacherSelection {
+  int candidates = 5;
+  int validation_trials = 3;
+  TrainingProtocol protocol;  // the validation students' training (episodes; no evaluation)
+};
+
+TeacherFile TrainSelectedTeacher(const TeacherTrainingConfig& config,
+                                 const TeacherSelection& selection, std::uint64_t seed,
+                                 const ProgressFn& progress = {});
+
 // A learner for a policy file: its algorithm, its parameters, the domain's value form, its
 // weights. Throws when the policy's view is not the domain's or its size differs.
 std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& policy);

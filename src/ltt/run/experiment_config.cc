@@ -14,6 +14,7 @@
 #include "ltt/registry/registry.h"
 #include "ltt/registry/student_spec.h"
 #include "ltt/registry/teacher_spec.h"
+#include "ltt/teach/learned_teacher.h"
 
 namespace ltt {
 namespace {
@@ -59,6 +60,20 @@ const ParamSpec* DomainParam(const std::string& spec, const std::string& key) {
 }
 
 // Reads one table's keys into a struct, checking names, types and ranges.
+// A [[teacher]] block starts from its kind's training defaults (DefaultTeachingConfig), the
+// same as ltt train-teacher's.
+void ApplyKindDefaults(TeacherBlock& b) {
+  const LearnedTeacherConfig d = DefaultTeachingConfig(ParseTeacherKind(b.kind));
+  b.alpha = d.params.alpha;
+  b.gamma = d.params.gamma;
+  b.lambda = d.params.lambda;
+  b.gap_feature = d.gap_scale;
+  b.acting_state = d.acting_state;
+  b.budget_feature = d.budget_feature;
+  b.value_form = TeachingValueFormName(d.value_form);
+  b.budget_tiles = d.budget_tiles;
+}
+
 class Reader {
  public:
   Reader(const std::string& file, const toml::table& table, std::string prefix)
@@ -145,6 +160,18 @@ class Reader {
       Fail(n, key, m.str());
     }
     out = v;
+  }
+  // a number in lo..hi, or the string "auto" (then `automatic`)
+  void DoubleOrAuto(const char* key, double& out, double lo, double hi, double automatic) {
+    const toml::node* n = table_.get(key);
+    if (n && n->is_string()) {
+      seen_.insert(key);
+      if (*n->value<std::string>() != "auto")
+        Fail(n, key, "'" + Shorten(*n->value<std::string>()) + "': expected a number or \"auto\"");
+      out = automatic;
+      return;
+    }
+    Double(key, out, lo, hi);
   }
   void Bool(const char* key, bool& out) {
     seen_.insert(key);
@@ -430,6 +457,7 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Name("name", b.name);
     unique(r, t, "teacher", b.name);
     r.String("kind", b.kind, AsSet(LearnedTeacherNames()));
+    ApplyKindDefaults(b);
     r.String("intention", b.intention, {"known", "unknown"});
     r.String("student", b.student);
     r.String("acting", b.acting);
@@ -441,10 +469,13 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Double("alpha", b.alpha, 0, 1);
     r.Double("gamma", b.gamma, 0, 1);
     r.Double("lambda", b.lambda, 0, 1);
-    r.Double("gap_feature", b.gap_feature, 0, 1e9);
+    r.DoubleOrAuto("gap_feature", b.gap_feature, 0, 1e9, kAutoGapScale);
     r.Bool("acting_state", b.acting_state);
     r.Bool("budget_feature", b.budget_feature);
-    r.String("value_form", b.value_form, {"separate", "shared"});
+    r.String("value_form", b.value_form, {"separate", "shared", "afterstate"});
+    r.Int("budget_tiles", b.budget_tiles, 0, kMaxBudgetTiles);
+    r.Int("candidates", b.candidates, 1, 1000);
+    r.Int("validation_trials", b.validation_trials, 1, 1000);
     r.NoOthers();
     try {
       StudentSpec::Parse(b.student, domain.get());

@@ -38,12 +38,16 @@ struct TeacherBlock {  // [[teacher]]: a learned teacher trained before the arms
   std::string acting;  // an [[acting]] name (instance 0, or the selected one)
   int sessions = 500, horizon = 500, span = 1000, budget = 1000;
   double epsilon = 0.5;
-  // the teacher's own learner (Watkins Q(lambda) over advise / no-advise)
+  // the teacher's own learner; every field below starts from the kind's training defaults
+  // (DefaultTeachingConfig, applied when the block is read)
   double alpha = 0.002, gamma = 0.999, lambda = 0.9;
-  double gap_feature = 0.0;             // > 0: the importance gap / this joins the teaching state
-  bool acting_state = true;             // the acting policy's features of a* in the teaching state
-  bool budget_feature = true;           // the budget left in the teaching state (the paper's f2)
+  double gap_feature = 0.0;    // > 0: the importance gap / this joins the teaching state; "auto"
+  bool acting_state = true;    // the acting policy's features of a* in the teaching state
+  bool budget_feature = true;  // the budget left in the teaching state (the paper's f2)
   std::string value_form = "separate";  // separate | shared (Q(advise) = V + A)
+  int budget_tiles = 0;                 // > 0: f2 as that many + 1 hat functions over b / B
+  int candidates = 5;         // teachers trained, the best by validation kept
+  int validation_trials = 3;  // validation students per candidate (the protocol's episodes)
 };
 
 struct ArmBlock {  // [[arm]]: one condition, run for every trial index

@@ -157,8 +157,13 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
   training.options.gap_scale = t.gap_feature;
   training.options.acting_state = t.acting_state;
   training.options.budget_feature = t.budget_feature;
-  training.options.shared_value = t.value_form == "shared";
-  TeacherFile file = TrainLearnedTeacher(training, job.seed);
+  training.options.value_form = ParseTeachingValueForm(t.value_form);
+  training.options.budget_tiles = t.budget_tiles;
+  TeacherSelection selection;
+  selection.candidates = t.candidates;
+  selection.validation_trials = t.validation_trials;
+  selection.protocol.episodes = c.episodes;
+  TeacherFile file = TrainSelectedTeacher(training, selection, job.seed);
   file.command = "experiment " + c.name + ", [[teacher]] " + t.name;
   JobOutput out;
   out.record.summary = {{"kind", "teacher"},

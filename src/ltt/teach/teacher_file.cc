@@ -35,7 +35,7 @@ int WholeNumber(const std::string& source, int line, const std::string& key, con
 
 LearnedTeacher TeacherFile::MakeTeacher() const {
   LearnedTeacher teacher(config);
-  teacher.q_learner().q().SetWeights(bias, weights);
+  teacher.SetWeights(bias, weights);
   teacher.SetTraining(false, 0.0);
   return teacher;
 }
@@ -45,8 +45,8 @@ TeacherFile TeacherFile::FromTeacher(const LearnedTeacher& teacher,
   TeacherFile f;
   f.config = teacher.config();
   f.acting_features = acting_features;
-  f.bias = teacher.q_learner().q().bias();
-  const auto weights = teacher.q_learner().q().weights();
+  f.bias = teacher.bias();
+  const auto weights = teacher.weights();
   f.weights.assign(weights.begin(), weights.end());
   return f;
 }
@@ -113,10 +113,17 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       if (v != "yes" && v != "no")
         Fail(source, line, "budget-feature '" + v + "': expected yes or no");
       f.config.budget_feature = v == "yes";
+    } else if (key == "budget-tiles") {
+      f.config.budget_tiles = WholeNumber(source, line, key, v, 0);
+      if (f.config.budget_tiles > kMaxBudgetTiles)
+        Fail(source, line,
+             "budget-tiles " + v + ": expected 0.." + std::to_string(kMaxBudgetTiles));
     } else if (key == "value-form") {
-      if (v != "shared" && v != "separate")
-        Fail(source, line, "value-form '" + v + "': expected shared or separate");
-      f.config.shared_value = v == "shared";
+      try {
+        f.config.value_form = ParseTeachingValueForm(v);
+      } catch (const Error& e) {
+        Fail(source, line, e.what());
+      }
     } else if (key == "sessions") {
       f.sessions = WholeNumber(source, line, key, v, 0);
     } else if (key == "seed") {
@@ -131,6 +138,14 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       f.mean_session_episodes = Number(source, line, key, v);
     } else if (key == "budget-finish") {
       f.mean_budget_finish = Number(source, line, key, v);
+    } else if (key == "validation") {
+      std::istringstream scores(v);
+      for (std::string part; scores >> part;)
+        f.validation_scores.push_back(Number(source, line, key, part));
+      if (f.validation_scores.empty() || f.validation_scores.size() > 1000)
+        Fail(source, line, "validation: expected 1 to 1000 scores");
+    } else if (key == "chosen") {
+      f.chosen = WholeNumber(source, line, key, v, 0);
     } else if (key == "bias") {
       f.bias = Number(source, line, key, v);
       have_bias = true;
@@ -159,6 +174,11 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
   } catch (const Error& e) {
     Fail(source, last, e.what());
   }
+  if (!f.validation_scores.empty() &&
+      f.chosen >= static_cast<int>(f.validation_scores.size()))
+    Fail(source, last,
+         "chosen " + std::to_string(f.chosen) + ": expected below the " +
+             std::to_string(f.validation_scores.size()) + " validation scores");
   if (static_cast<int>(f.weights.size()) != f.config.num_weights())
     Fail(source, last,
          std::to_string(f.weights.size()) + " weights, expected " +
@@ -194,13 +214,20 @@ std::string FormatTeacherFile(const TeacherFile& f) {
   // they were and older ltt versions still read them
   if (f.config.gap_scale > 0) out << "gap-feature " << num(f.config.gap_scale) << "\n";
   if (!f.config.acting_state) out << "acting-state no\n";
-  if (f.config.shared_value) out << "value-form shared\n";
+  if (f.config.value_form != TeachingValueForm::kSeparate)
+    out << "value-form " << TeachingValueFormName(f.config.value_form) << "\n";
   if (!f.config.budget_feature) out << "budget-feature no\n";
+  if (f.config.budget_tiles > 0) out << "budget-tiles " << f.config.budget_tiles << "\n";
   out << "sessions " << f.sessions << "\n"
       << "session-episodes " << num(f.mean_session_episodes) << "\n"
       << "budget-finish " << num(f.mean_budget_finish) << "\n"
       << "seed " << f.seed << "\n";
   if (!f.command.empty()) out << "command " << f.command << "\n";
+  if (!f.validation_scores.empty()) {
+    out << "validation";
+    for (const double v : f.validation_scores) out << " " << num(v);
+    out << "\nchosen " << f.chosen << "\n";
+  }
   out << "bias " << num(f.bias) << "\n"
       << "weights " << f.weights.size() << "\n";
   for (double w : f.weights) out << num(w) << "\n";

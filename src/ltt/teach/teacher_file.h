@@ -8,6 +8,7 @@
 //   alpha 0.002  lambda 0.9  gamma 0.999
 //   gap-feature 100  acting-state no      (only when they differ from the paper's state)
 //   sessions 500  session-episodes 5.3  budget-finish 2.1  seed 1  command ltt train-teacher ...
+//   validation 1980.5 2012.3 1950.0  chosen 1   (optional: candidates' validation scores)
 //   bias 0.5
 //   weights 22                 then that many lines; must equal 2 * (state size + 1)
 //   end
@@ -30,6 +31,10 @@ struct TeacherFile {
   std::string command;
   double mean_session_episodes = 0;  // the paper's "session time"
   double mean_budget_finish = 0;     // mean episode the budget ran out in training sessions
+  // When several teachers were trained (each from its own seed) and the best kept by
+  // validation: every candidate's validation score, in seed order, and which was kept.
+  std::vector<double> validation_scores;
+  int chosen = 0;
   double bias = 0;
   std::vector<double> weights;
 
