@@ -21,33 +21,85 @@ def with_field(state, index, value):
 
 
 @pytest.mark.parametrize("domain,view", DOMAINS)
-def test_shapes_dtypes_masks_and_legal_actions(domain, view):
+def test_fixed_shape_observations_masks_and_legal_rows(domain, view):
     env = ltt.make(domain, features=view)
     assert env.domain == domain and env.view == view
-    assert env.action_space_n == 4
-    assert len(env.feature_names) == env.num_features == ltt.domain_info(domain)["views"][view]["features"]
+    assert env.action_space_n == env.action_space.n == 4
+    features = env.num_features
+    assert len(env.feature_names) == features == ltt.domain_info(domain)["views"][view]["features"]
+    assert env.observation_space.shape == (4, features)
+    assert env.observation_space.dtype == np.float32
     rng = np.random.default_rng(0)
     obs, info = env.reset(seed=2)
     for _ in range(60):
         legal = info["legal_actions"]
-        assert obs.dtype == np.float32 and obs.shape == (len(legal), env.num_features)
+        assert obs.dtype == np.float32 and obs.shape == (4, features)
+        assert env.observation_space.contains(obs)
         mask = info["action_mask"]
-        assert mask.dtype == np.bool_ and mask.shape == (4,)
+        assert mask.dtype == np.int8 and mask.shape == (4,)
         assert sorted(np.flatnonzero(mask).tolist()) == sorted(legal)
+        # row a is action id a; the rows of actions that are not legal are zero
+        assert not obs[mask == 0].any()
+        legal_obs = info["legal_obs"]
+        assert legal_obs.dtype == np.float32 and legal_obs.shape == (len(legal), features)
+        np.testing.assert_array_equal(legal_obs, obs[legal])
         if env.sparse:
             active = info["active"]
-            assert active.dtype == np.int32 and active.shape[0] == len(legal)
+            assert active.dtype == np.int32 and active.shape == (4, env.active_per_row)
+            assert (active[mask == 0] == -1).all() and (active[mask == 1] >= 0).all()
             dense = np.zeros_like(obs)
-            for row, ones in enumerate(active):
-                dense[row, ones] = 1.0
+            for a in legal:
+                dense[a, active[a]] = 1.0
             np.testing.assert_array_equal(obs, dense)
         else:
-            assert "active" not in info
+            assert "active" not in info and env.active_per_row == 0
         obs, reward, terminated, truncated, info = env.step(random_action(info, rng))
         assert isinstance(reward, float)
         if terminated or truncated:
             obs, info = env.reset()
     assert env.view == view
+
+
+@pytest.mark.parametrize("domain,view", DOMAINS)
+def test_spaces_describe_the_observations_and_actions(domain, view):
+    env = ltt.make(domain, features=view)
+    box, discrete = env.observation_space, env.action_space
+    if env.sparse:  # one-hot rows
+        assert (box.low == 0).all() and (box.high == 1).all()
+    else:
+        assert np.isneginf(box.low).all() and np.isposinf(box.high).all()
+    assert discrete.contains(3) and not discrete.contains(4) and not discrete.contains(-1)
+    assert box.contains(np.zeros((4, env.num_features), np.float32))
+    assert not box.contains(np.zeros((3, env.num_features), np.float32))
+    discrete.seed(5)
+    obs, info = env.reset(seed=5)
+    for _ in range(40):
+        action = discrete.sample(info["action_mask"])  # a legal id, drawn as Gymnasium does
+        assert int(action) in info["legal_actions"]
+        obs, _, terminated, truncated, info = env.step(action)  # numpy integers are ids too
+        assert obs in box
+        if terminated or truncated:
+            obs, info = env.reset()
+
+
+def test_mountain_car_has_three_actions_in_the_four_id_layout():
+    env = ltt.make("mountain-car")
+    obs, info = env.reset()
+    assert info["action_mask"].tolist() == [1, 1, 1, 0] and info["legal_actions"] == [0, 1, 2]
+    assert not obs[3].any() and obs[:3].sum(axis=1).tolist() == [env.active_per_row] * 3
+
+
+def test_reset_takes_gymnasiums_keywords():
+    env = ltt.make("gridworld")
+    obs, info = env.reset(seed=3, options=None)
+    assert obs.shape == (4, 400) and info["steps"] == 0
+    with pytest.raises(ValueError, match="options"):
+        env.reset(options={"state": "row=9 col=0 steps=0 return=0"})
+    with pytest.raises(TypeError):
+        env.reset(3)  # keyword-only, as in Gymnasium
+    env.close()
+    assert env.unwrapped is env and env.render() is None
+    assert repr(env) == "<ltt.Env gridworld:table>"
 
 
 def test_the_view_defaults_to_the_domains_and_features_are_named():

@@ -94,9 +94,14 @@ def test_each_environment_is_the_single_environment_of_its_seed(domain, params, 
             else:
                 single_obs, single_reward, single_term, single_trunc, single_info = env.step(
                     int(actions[i]))
-            legal = single_info["legal_actions"]
-            np.testing.assert_array_equal(obs[i, legal], single_obs)
-            assert info["action_mask"][i].tolist() == single_info["action_mask"].tolist()
+            # one layout: the single environment's (4, features) is the vector's row i
+            np.testing.assert_array_equal(obs[i], single_obs)
+            np.testing.assert_array_equal(obs[i, single_info["legal_actions"]],
+                                          single_info["legal_obs"])
+            np.testing.assert_array_equal(info["action_mask"][i],
+                                          single_info["action_mask"].astype(bool))
+            if vec.sparse:
+                np.testing.assert_array_equal(info["active"][i], single_info["active"])
             assert (reward[i], terminated[i], truncated[i]) == (single_reward, single_term,
                                                                single_trunc)
             assert (info["score"][i], info["steps"][i]) == (single_info["score"],
