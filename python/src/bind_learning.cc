@@ -494,17 +494,19 @@ void BindLearning(py::module_& m) {
   py::class_<Policy>(m, "Policy",
                      "A learner's weights as a policy file holds them (ltt.load_policy, "
                      "Learner.policy()).")
-      .def_readonly("domain", &Policy::domain)
-      .def_readonly("view", &Policy::features)
-      .def_readonly("algorithm", &Policy::algorithm)
-      .def_readonly("bias", &Policy::bias)
-      .def_readonly("episodes", &Policy::episodes)
-      .def_readonly("seed", &Policy::seed)
-      .def_property_readonly("weights", [](const Policy& p) { return Copy(p.weights); })
+      .def_readonly("domain", &Policy::domain, "The domain the policy was trained on.")
+      .def_readonly("view", &Policy::features, "The feature view its weights are over.")
+      .def_readonly("algorithm", &Policy::algorithm, "The learning algorithm (sarsa, q, r).")
+      .def_readonly("bias", &Policy::bias, "The bias weight.")
+      .def_readonly("episodes", &Policy::episodes, "The training episodes behind it.")
+      .def_readonly("seed", &Policy::seed, "The seed it was trained with.")
+      .def_property_readonly(
+          "weights", [](const Policy& p) { return Copy(p.weights); },
+          "The weights, a numpy copy (one per feature).")
       .def("learner", &LearnerOfPolicy, "A learner with these weights and parameters.")
       .def(
           "save", [](const Policy& p, const py::object& path) { WritePolicy(PathText(path), p); },
-          py::arg("path"))
+          py::arg("path"), "Writes the policy file that ltt.load_policy and the CLI read.")
       .def("__repr__", [](const Policy& p) {
         return "<ltt.Policy " + p.domain + " " + p.features + " " + p.algorithm + ", " +
                std::to_string(p.weights.size()) + " weights>";
@@ -519,27 +521,41 @@ void BindLearning(py::module_& m) {
       "the domain's defaults for the algorithm; params alpha, epsilon, gamma, lambda_ (or "
       "'lambda'), beta.")
       .def(py::init(&MakeLearnerHandle), py::arg("algorithm"), py::arg("domain") = "pacman",
-           py::arg("view") = py::none())
+           py::arg("view") = py::none(),
+           "A learner of the algorithm with the domain's defaults and the given parameters.")
       .def_property_readonly(
-          "algorithm", [](const LearnerHandle& h) { return std::string(h.learner->algorithm()); })
-      .def_property_readonly("domain", [](const LearnerHandle& h) { return h.domain->name(); })
-      .def_property_readonly("view", [](const LearnerHandle& h) { return h.view; })
-      .def_property_readonly("weights",
-                             [](const LearnerHandle& h) { return Copy(h.learner->q().weights()); })
-      .def_property_readonly("bias", [](const LearnerHandle& h) { return h.learner->q().bias(); })
-      .def_property_readonly("rho", [](const LearnerHandle& h) { return h.learner->rho(); })
-      .def_property_readonly("episodes", [](const LearnerHandle& h) { return h.episodes; })
-      .def_property_readonly("params",
-                             [](const LearnerHandle& h) {
-                               const LearnerParams& p = h.learner->params();
-                               py::dict d;
-                               d["alpha"] = p.alpha;
-                               d["epsilon"] = p.epsilon;
-                               d["gamma"] = p.gamma;
-                               d["lambda"] = p.lambda;
-                               d["beta"] = p.beta;
-                               return d;
-                             })
+          "algorithm", [](const LearnerHandle& h) { return std::string(h.learner->algorithm()); },
+          "The learning algorithm (sarsa, q, r).")
+      .def_property_readonly(
+          "domain", [](const LearnerHandle& h) { return h.domain->name(); },
+          "The domain it learns in.")
+      .def_property_readonly(
+          "view", [](const LearnerHandle& h) { return h.view; },
+          "The feature view its weights are over.")
+      .def_property_readonly(
+          "weights", [](const LearnerHandle& h) { return Copy(h.learner->q().weights()); },
+          "The weights, a numpy copy (one per feature).")
+      .def_property_readonly(
+          "bias", [](const LearnerHandle& h) { return h.learner->q().bias(); }, "The bias weight.")
+      .def_property_readonly(
+          "rho", [](const LearnerHandle& h) { return h.learner->rho(); },
+          "R-learning's average-reward estimate (0 for the other algorithms).")
+      .def_property_readonly(
+          "episodes", [](const LearnerHandle& h) { return h.episodes; },
+          "The training episodes it has had.")
+      .def_property_readonly(
+          "params",
+          [](const LearnerHandle& h) {
+            const LearnerParams& p = h.learner->params();
+            py::dict d;
+            d["alpha"] = p.alpha;
+            d["epsilon"] = p.epsilon;
+            d["gamma"] = p.gamma;
+            d["lambda"] = p.lambda;
+            d["beta"] = p.beta;
+            return d;
+          },
+          "Its parameters: alpha, epsilon, gamma, lambda, beta.")
       .def("policy", &PolicyOf, "The weights as a Policy (what save writes).")
       .def(
           "save",
@@ -563,12 +579,16 @@ void BindLearning(py::module_& m) {
       "step(executed, reward, next_obs, test), each returning the Q-values of the state it "
       "was given (step: None at the end of an episode). ltt picks the action from them.")
       .def(py::init<std::optional<std::string>, double>(), py::arg("view") = py::none(),
-           py::arg("epsilon") = 0.05)
-      .def_property_readonly("view", &StudentBase::view)
-      .def_property("epsilon", &StudentBase::epsilon, &StudentBase::set_epsilon)
+           py::arg("epsilon") = 0.05,
+           "A student over the view (None: the domain's) exploring with probability epsilon.")
+      .def_property_readonly("view", &StudentBase::view,
+                             "The feature view it observes (None: the domain's).")
+      .def_property("epsilon", &StudentBase::epsilon, &StudentBase::set_epsilon,
+                    "The probability of a uniform action while training.")
       .def_property_readonly("intended", &StudentBase::chosen,
                              "The action index chosen in the current state.")
-      .def_property_readonly("greedy", &StudentBase::greedy)
+      .def_property_readonly("greedy", &StudentBase::greedy,
+                             "The first maximum of the Q-values of the current state.")
       .def(
           "begin_trial", [](StudentBase&, std::uint64_t) {}, py::arg("seed"),
           "Called once by run_trial with its seed, before the first episode.");
@@ -581,25 +601,40 @@ void BindLearning(py::module_& m) {
                              "(dense views only).")
       .def_property_readonly("values", &ContextView::values,
                              "The acting policy's Q-value of each action.")
-      .def_property_readonly("greedy", [](const ContextView& v) { return v.c().values.best; })
-      .def_property_readonly("worst", [](const ContextView& v) { return v.c().values.worst; })
-      .def_property_readonly("gap", [](const ContextView& v) { return v.c().values.gap; })
-      .def_property_readonly("num_actions",
-                             [](const ContextView& v) { return v.c().values.num_actions; })
-      .def_property_readonly("intended",
-                             [](const ContextView& v) -> py::object {
-                               const auto& i = v.c().intended;
-                               return i ? py::object(py::int_(*i)) : py::none();
-                             })
-      .def_property_readonly("budget_left", [](const ContextView& v) { return v.c().budget_left; })
-      .def_property_readonly("budget_total",
-                             [](const ContextView& v) { return v.c().budget_total; })
-      .def_property_readonly("student_episode",
-                             [](const ContextView& v) { return v.c().student_episode; })
-      .def_property_readonly("episode_step",
-                             [](const ContextView& v) { return v.c().episode_step; })
-      .def_property_readonly("student_q",
-                             [](const ContextView& v) { return Copy(v.c().student_q); })
+      .def_property_readonly(
+          "greedy", [](const ContextView& v) { return v.c().values.best; },
+          "The index of the first maximum of values (the advice, when advising).")
+      .def_property_readonly(
+          "worst", [](const ContextView& v) { return v.c().values.worst; },
+          "The index of the first minimum of values.")
+      .def_property_readonly(
+          "gap", [](const ContextView& v) { return v.c().values.gap; },
+          "values[greedy] - values[worst].")
+      .def_property_readonly(
+          "num_actions", [](const ContextView& v) { return v.c().values.num_actions; },
+          "The legal actions of the state.")
+      .def_property_readonly(
+          "intended",
+          [](const ContextView& v) -> py::object {
+            const auto& i = v.c().intended;
+            return i ? py::object(py::int_(*i)) : py::none();
+          },
+          "The student's intended action index when the trial has intention=True, else None.")
+      .def_property_readonly(
+          "budget_left", [](const ContextView& v) { return v.c().budget_left; },
+          "The advice left in the budget.")
+      .def_property_readonly(
+          "budget_total", [](const ContextView& v) { return v.c().budget_total; },
+          "The budget the trial started with.")
+      .def_property_readonly(
+          "student_episode", [](const ContextView& v) { return v.c().student_episode; },
+          "The student's training episode (from 0).")
+      .def_property_readonly(
+          "episode_step", [](const ContextView& v) { return v.c().episode_step; },
+          "The decision within the episode (from 0).")
+      .def_property_readonly(
+          "student_q", [](const ContextView& v) { return Copy(v.c().student_q); },
+          "The student's own Q-value of each legal action (a numpy copy).")
       .def("random", &ContextView::random,
            "A uniform number in [0, 1) from the trial's seeded stream.");
 
@@ -607,29 +642,39 @@ void BindLearning(py::module_& m) {
       m, "Teacher",
       "Teacher(name, **params): a registered teacher (its parameters checked as on the command "
       "line). Subclass it and override should_advise(context) for a teacher of your own.")
-      .def(py::init<>())
+      .def(py::init<>(), "A teacher of your own: override should_advise(context).")
       .def(py::init([](const std::string& name, const py::kwargs& params) {
              std::string text = name;
              const std::string extra = SpecParams(params);
              if (!extra.empty()) text += ":" + extra;
              return std::make_unique<TeacherBase>(ParseTeacherSpec(text));
            }),
-           py::arg("name"))
-      .def_property_readonly("spec",
-                             [](const TeacherBase& t) -> py::object {
-                               if (!t.spec()) return py::none();
-                               return py::str(t.spec()->text);
-                             })
-      .def_property_readonly("name", [](const TeacherBase& t) { return t.TeacherBase::name(); })
-      .def_property_readonly("needs_intention", &TeacherBase::spec_needs_intention)
+           py::arg("name"), "A registered teacher by name, its parameters as keywords.")
+      .def_property_readonly(
+          "spec",
+          [](const TeacherBase& t) -> py::object {
+            if (!t.spec()) return py::none();
+            return py::str(t.spec()->text);
+          },
+          "A registered teacher's spec text (None for a Python teacher).")
+      .def_property_readonly(
+          "name", [](const TeacherBase& t) { return t.TeacherBase::name(); },
+          "The registered teacher's name (\"python\" for a teacher written in Python).")
+      .def_property_readonly("needs_intention", &TeacherBase::spec_needs_intention,
+                             "Whether trials must run with intention=True for this teacher.")
       .def(
-          "begin_episode", [](TeacherBase&, int) {}, py::arg("episode"))
+          "begin_episode", [](TeacherBase&, int) {}, py::arg("episode"),
+          "Called before each training episode (from 0); does nothing unless overridden.")
       .def(
           "after_step", [](TeacherBase&, double, bool) {}, py::arg("reward"),
-          py::arg("episode_end"))
+          py::arg("episode_end"),
+          "Called after each training step; does nothing unless overridden.")
       .def(
-          "end_episode", [](TeacherBase&, double) {}, py::arg("score"))
-      .def("end_session", [](TeacherBase&) {})
+          "end_episode", [](TeacherBase&, double) {}, py::arg("score"),
+          "Called after each training episode with its score; does nothing unless overridden.")
+      .def(
+          "end_session", [](TeacherBase&) {},
+          "Called once when the trial ends; does nothing unless overridden.")
       .def("__repr__", [](const TeacherBase& t) {
         return t.spec() ? "<ltt.Teacher " + t.spec()->text + ">" : std::string("<ltt.Teacher>");
       });

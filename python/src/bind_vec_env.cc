@@ -123,15 +123,27 @@ void BindVecEnv(py::module_& m) {
           "env_seed", [](const VecEnv& v, std::uint64_t i) { return EnvSeed(v.seed(), i); },
           py::arg("index"),
           "The seed with which ltt.make(seed=...) plays environment i's episodes.")
-      .def_property_readonly("num_envs", [](VecEnv& v) { return v.core().size(); })
-      .def_property_readonly("threads", [](VecEnv& v) { return v.core().threads(); })
-      .def_property_readonly("action_space_n", [](const VecEnv&) { return kMaxActions; })
-      .def_property_readonly("num_features", [](VecEnv& v) { return v.core().num_features(); })
-      .def_property_readonly("sparse", [](VecEnv& v) { return v.core().sparse(); })
-      .def_property_readonly("domain", [](VecEnv& v) { return v.core().domain().name(); })
-      .def_property_readonly("view", [](VecEnv& v) { return v.core().view(); })
-      .def_property_readonly("episode_limit",
-                             [](VecEnv& v) { return v.core().domain().episode_limit(); });
+      .def_property_readonly(
+          "num_envs", [](VecEnv& v) { return v.core().size(); }, "n, the environments stepped.")
+      .def_property_readonly(
+          "threads", [](VecEnv& v) { return v.core().threads(); },
+          "The threads that step them (the caller's one among them).")
+      .def_property_readonly(
+          "action_space_n", [](const VecEnv&) { return kMaxActions; },
+          "The number of action ids, the most actions any state of any domain has (4).")
+      .def_property_readonly(
+          "num_features", [](VecEnv& v) { return v.core().num_features(); },
+          "The size of one feature row.")
+      .def_property_readonly(
+          "sparse", [](VecEnv& v) { return v.core().sparse(); },
+          "True for a binary sparse view (one-hot rows, info['active'] their indices).")
+      .def_property_readonly(
+          "domain", [](VecEnv& v) { return v.core().domain().name(); }, "The domain's name.")
+      .def_property_readonly(
+          "view", [](VecEnv& v) { return v.core().view(); }, "The feature view's name.")
+      .def_property_readonly(
+          "episode_limit", [](VecEnv& v) { return v.core().domain().episode_limit(); },
+          "The decisions after which an episode is truncated.");
   m.def(
       "make_vec",
       [](const std::string& domain, int n, int threads, std::uint64_t seed,

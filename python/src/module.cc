@@ -8,7 +8,8 @@
 PYBIND11_MODULE(_ltt, m) {
   m.doc() = "ltt: reinforcement-learning teachers that advise students under a budget";
   m.attr("__version__") = LTT_VERSION;
-  pybind11::register_exception<ltt::Error>(m, "LttError", PyExc_ValueError);
+  pybind11::register_exception<ltt::Error>(m, "LttError", PyExc_ValueError).attr("__doc__") =
+      "An error of ltt's C++ core: a ValueError with the CLI's one-line message.";
   ltt::python::BindRegistry(m);
   ltt::python::BindEnv(m);
   ltt::python::BindVecEnv(m);
