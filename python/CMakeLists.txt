@@ -16,8 +16,11 @@ ltt_configure_target(_ltt)
 set_target_properties(_ltt PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LTT_PYTHON_PACKAGE_DIR})
 target_compile_definitions(_ltt PRIVATE LTT_VERSION="${PROJECT_VERSION}")
 
-# the pure-Python files of the package, copied beside the module at build time
-file(GLOB LTT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ltt/*.py)
+# the pure-Python files of the package, its type stubs (.pyi) and its py.typed marker,
+# copied beside the module at build time
+file(GLOB LTT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ltt/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/ltt/*.pyi)
+list(APPEND LTT_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ltt/py.typed)
 set(LTT_PYTHON_COPIES)
 foreach(source ${LTT_PYTHON_SOURCES})
   get_filename_component(name ${source} NAME)

@@ -1,6 +1,9 @@
 """load_store: a results store as numpy structured arrays (or pandas DataFrames)."""
 
+from __future__ import annotations
+
 import os
+from typing import Any, Dict, Union
 
 import numpy as np
 
@@ -40,7 +43,7 @@ def _table(columns):
     return out
 
 
-def load_store(path, frames=False):
+def load_store(path: Union[str, "os.PathLike[str]"], frames: bool = False) -> Dict[str, Any]:
     """Reads a results store (the .db of `ltt run`) without writing to it.
 
     Returns a dict: manifest (dict), config (the experiment's TOML text), trials (arm, trial,

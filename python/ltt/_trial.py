@@ -1,5 +1,9 @@
 """run_trial: one student's training run with advice, returned as numpy arrays."""
 
+from __future__ import annotations
+
+from typing import Any, Dict, Mapping, Optional
+
 import numpy as np
 
 from ltt import _ltt
@@ -13,7 +17,7 @@ EPISODE_DTYPE = np.dtype([("episode", np.int32), ("score", np.float64),
 _PROTOCOL_KEYS = ("episodes", "eval_every", "eval_games")
 
 
-def structured(columns, dtype):
+def structured(columns: Mapping[str, Any], dtype: np.dtype) -> np.ndarray:
     """A structured array of `dtype` filled from a dict of equally long columns."""
     names = dtype.names
     n = len(columns[names[0]]) if names else 0
@@ -31,9 +35,10 @@ def _domain_spec(domain, params):
     return f"{domain},{extra}" if ":" in domain else f"{domain}:{extra}"
 
 
-def run_trial(domain="pacman", student="sarsa:custom", teacher="none", acting_policy=None,
-              budget=1000, protocol=None, intention=False, seed=1, update_acting=False,
-              **domain_params):
+def run_trial(domain: str = "pacman", student: Any = "sarsa:custom", teacher: Any = "none",
+              acting_policy: Any = None, budget: int = 1000,
+              protocol: Optional[Mapping[str, int]] = None, intention: bool = False,
+              seed: int = 1, update_acting: bool = False, **domain_params: Any) -> Dict[str, Any]:
     """Trains one student under a teacher, as `ltt teach` does, and returns a dict.
 
     student: a spec text ("sarsa:custom"), an ltt.Learner (trained in place) or an
