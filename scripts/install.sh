@@ -16,6 +16,8 @@ packages=(
   chromium python3-websocket
   # import ltt: the Python module, its tests, and the deep-RL example's PyTorch
   pybind11-dev python3-pybind11 python3-pytest python3-torch
+  # pip install --no-build-isolation . (pyproject.toml), into a virtual environment
+  python3-pip python3-setuptools python3-wheel python3-venv
   # CI's checks: the formatting check and the fuzzers (clang's libFuzzer)
   clang-format clang-14 libclang-rt-14-dev
 )
