@@ -162,5 +162,52 @@ TEST(TextFileTest, DeepTomlKeysAreRefusedNamingTheLine) {
   EXPECT_NO_THROW(CheckTomlKeyDepth("x = [1.5, 2.5, {a.b = 3}]\n", "t"));
 }
 
+// One file by any name: a hard link, a symbolic link and "./x" are x; two new names are one
+// when they name one place.
+TEST(TextFileTest, SameFileComparesDeviceAndInodeNotNames) {
+  testing::TempDir tmp;
+  const std::string a = tmp.File("a.txt");
+  WriteTextFileAtomically(a, "text\n", "file");
+  std::filesystem::create_hard_link(a, tmp.File("hard.txt"));
+  std::filesystem::create_symlink(a, tmp.File("soft.txt"));
+  WriteTextFileAtomically(tmp.File("b.txt"), "text\n", "file");
+  EXPECT_TRUE(SameFile(a, tmp.File("hard.txt")));
+  EXPECT_TRUE(SameFile(a, tmp.File("soft.txt")));
+  EXPECT_TRUE(SameFile(a, (tmp.path() / "." / "a.txt").string()));
+  EXPECT_FALSE(SameFile(a, tmp.File("b.txt")));
+  EXPECT_TRUE(SameFile(tmp.File("new.txt"), (tmp.path() / "x" / ".." / "new.txt").string()));
+  EXPECT_FALSE(SameFile(tmp.File("new.txt"), tmp.File("other.txt")));
+  EXPECT_FALSE(SameFile(tmp.File("new.txt"), a));
+  EXPECT_EQ(ErrorOf([&] {
+              CheckNotSameFile(tmp.File("hard.txt"), "curve file",
+                               {{tmp.File("b.txt"), "policy file"}, {a, "acting policy"}});
+            }),
+            tmp.File("hard.txt") + ": cannot write curve file: it is the same file as the acting " +
+                "policy " + a);
+  EXPECT_EQ(ErrorOf([&] {
+              CheckNotSameFile(tmp.File("new.txt"), "x", {{a, "input"}});
+            }),
+            "no error");
+}
+
+// Opening a FIFO for reading waits for a writer: a FIFO given as an input hung the command.
+TEST(TextFileTest, InputsThatAreNotRegularFilesAreRefusedOrReadWithoutWaiting) {
+  testing::TempDir tmp;
+  const std::string fifo = tmp.File("in.fifo");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_EQ(ErrorOf([&] { CheckRegularInput(fifo, "store"); }),
+            fifo + ": cannot read store: it is a FIFO (expected a regular file)");
+  EXPECT_EQ(
+      ErrorOf([&] { CheckRegularInput(tmp.path().string(), "store"); }),
+      tmp.path().string() + ": cannot read store: it is a directory (expected a regular file)");
+  std::filesystem::create_symlink(tmp.File("nowhere"), tmp.File("dangling"));
+  EXPECT_NE(ErrorOf([&] {
+              CheckRegularInput(tmp.File("dangling"), "store");
+            }).find("a symbolic link to nothing"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf([&] { CheckRegularInput(tmp.File("missing"), "store"); }), "no error");
+  EXPECT_EQ(ReadTextFile(fifo, "policy file"), "") << "no writer: read as empty, not waited for";
+}
+
 }  // namespace
 }  // namespace ltt

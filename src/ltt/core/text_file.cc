@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <random>
 
 #include "ltt/core/error.h"
@@ -52,12 +53,15 @@ std::string SizeText(std::size_t bytes) {
 }
 
 std::string ReadTextFile(const std::string& path, const std::string& what, std::size_t max_bytes) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // without waiting: opening a FIFO nobody writes to would block forever (it reads as empty)
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw Error(path + ": cannot open " + what);
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }
   } closer{fd};
+  if (const int flags = ::fcntl(fd, F_GETFL); flags >= 0)
+    static_cast<void>(::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK));
   struct stat st {};
   if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode))
     throw Error(path + ": cannot open " + what + ": it is a directory");
@@ -78,11 +82,8 @@ std::string ReadTextFile(const std::string& path, const std::string& what, std::
 
 namespace {
 
-// What a path that is not a regular file is, for errors; "" for a regular file or no file.
-std::string KindOf(const std::string& path) {
-  struct stat st {};
-  if (::lstat(path.c_str(), &st) != 0) return "";
-  switch (st.st_mode & S_IFMT) {
+std::string KindOfMode(mode_t mode) {
+  switch (mode & S_IFMT) {
     case S_IFREG:
       return "";
     case S_IFDIR:
@@ -100,6 +101,15 @@ std::string KindOf(const std::string& path) {
     default:
       return "not a regular file";
   }
+}
+
+// The path's directory made absolute and free of symbolic links, with its last part: where a
+// file that does not exist yet would be.
+std::string Place(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(path, ec).lexically_normal();
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(absolute, ec);
+  return ec ? absolute.string() : canonical.string();
 }
 
 bool Exists(const std::string& path) {
@@ -130,6 +140,41 @@ std::string CreateUniqueOpen(const std::string& path, const std::string& what,
 }
 
 }  // namespace
+
+std::string KindOf(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return "";
+  return KindOfMode(st.st_mode);
+}
+
+void CheckRegularInput(const std::string& path, const std::string& what) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return;
+  if (S_ISLNK(st.st_mode) && ::stat(path.c_str(), &st) != 0)
+    throw Error(path + ": cannot read " + what +
+                ": it is a symbolic link to nothing (expected a regular file)");
+  if (!S_ISREG(st.st_mode))
+    throw Error(path + ": cannot read " + what + ": it is " + KindOfMode(st.st_mode) +
+                " (expected a regular file)");
+}
+
+bool SameFile(const std::string& a, const std::string& b) {
+  struct stat sa {};
+  struct stat sb {};
+  const bool a_exists = ::stat(a.c_str(), &sa) == 0;
+  const bool b_exists = ::stat(b.c_str(), &sb) == 0;
+  if (a_exists && b_exists) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  if (a_exists || b_exists) return false;
+  return Place(a) == Place(b);
+}
+
+void CheckNotSameFile(const std::string& output, const std::string& what,
+                      const std::vector<NamedFile>& others) {
+  for (const NamedFile& other : others)
+    if (SameFile(output, other.path))
+      throw Error(output + ": cannot write " + what + ": it is the same file as the " + other.role +
+                  " " + other.path);
+}
 
 void CheckReplaceable(const std::string& path, const std::string& what) {
   const std::string kind = KindOf(path);

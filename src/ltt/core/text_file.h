@@ -47,6 +47,32 @@ std::string SizeText(std::size_t bytes);
 // file), so an output never lands somewhere other than the path given.
 void CheckReplaceable(const std::string& path, const std::string& what);
 
+// What a path that exists and is not a regular file is, for errors ("a FIFO", "a directory",
+// "a symbolic link", ...); "" for a regular file or no file. The path itself is looked at
+// (lstat): a symbolic link is "a symbolic link" wherever it points.
+std::string KindOf(const std::string& path);
+
+// Refuses an input that is not a regular file before anything opens it (opening a FIFO waits
+// for a writer forever, a device may never end): throws ltt::Error "path: cannot read <what>:
+// it is a FIFO (expected a regular file)". A symbolic link is followed (to a regular file it is
+// fine; dangling, it is refused). A path that does not exist passes: the caller says so.
+void CheckRegularInput(const std::string& path, const std::string& what);
+
+// True when a and b are one file: both exist and have the same device and inode (a hard link,
+// a symbolic link, "./x" and "x"), or neither exists and both name the same place.
+bool SameFile(const std::string& a, const std::string& b);
+
+// A file that a command reads (role: "store", "acting policy", ...) or writes as well.
+struct NamedFile {
+  std::string path, role;
+};
+
+// Refuses an output that is one of the command's other files, compared by device and inode,
+// not by name (SameFile): throws ltt::Error "output: cannot write <what>: it is the same file as
+// the <role> <path>", so no command replaces its own input or writes two outputs to one file.
+void CheckNotSameFile(const std::string& output, const std::string& what,
+                      const std::vector<NamedFile>& others);
+
 // Creates a new, empty file beside `path` whose name (path + ".tmp-" + random letters) did not
 // exist before, nor did that name followed by any of `also_free` (e.g. "-wal" for a store), and
 // returns its name. Never touches an existing file. Throws ltt::Error "path: cannot write
