@@ -119,6 +119,14 @@ def test_bad_paths_name_the_path(tmp_path):
         ltt.load_store(junk)
 
 
+def test_a_store_cut_short_is_refused(store, tmp_path):
+    # read as good data before: SQLite takes the missing byte for a zero
+    cut = tmp_path / "cut.db"
+    cut.write_bytes((store / "s.db").read_bytes()[:-1])
+    with pytest.raises(ValueError, match="cut.db: corrupt store"):
+        ltt.load_store(cut)
+
+
 def test_frames_need_pandas(store):
     try:
         import pandas  # noqa: F401

@@ -521,7 +521,7 @@ bad "merge of stores of two configs" error "different config" --absent m.db --sa
   merge m.db s.db other.db
 bad "merge under a regular file" error "'regular-file' is not a directory" --absent regular-file/m.db \
   --same s.db -- merge regular-file/m.db s.db
-bad "merge onto an input by another path" error "the output is the input s.db" --same s.db -- \
+bad "merge onto an input by another path" error "it is the same file as the input s.db" --same s.db -- \
   merge s-hardlink.db s.db s-copy.db
 bad "report of one store twice" error "./s.db: the same store as s.db" --absent report-out \
   --same s.db -- report s.db ./s.db --out report-out --no-figures

@@ -3,6 +3,7 @@
 #include "ltt/store/merge.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -120,6 +121,22 @@ TEST(MergeTest, ConflictingDuplicatesAreRefusedAndNothingIsWritten) {
   EXPECT_TRUE(NoOutput(out));
 }
 
+// A FIFO given as an input blocked the merge for ever, with the output's lock taken.
+TEST(MergeTest, AnInputThatIsNotARegularFileIsRefusedBeforeAnythingIsOpened) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  const std::string fifo = tmp.File("shard.fifo");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  const std::string out = tmp.File("merged.db");
+  EXPECT_TRUE(ThrowsErrorWith(
+      [&] {
+        MergeStores(out, {tmp.File("shard0.db"), fifo});
+      },
+      {fifo, "it is a FIFO"}));
+  EXPECT_TRUE(NoOutput(out));
+  EXPECT_FALSE(std::filesystem::exists(out + ".lock"));
+}
+
 TEST(MergeTest, ConflictingArtifactsAreRefusedAndNothingIsWritten) {
   TempDir tmp;
   WriteShards(tmp, 2);
@@ -192,13 +209,13 @@ TEST(MergeTest, TheOutputMayNotBeAnInput) {
       [&] {
         MergeStores(tmp.File("alias.db"), {shard0, shard1});
       },
-      {tmp.File("alias.db"), "the output is the input " + shard0}));
+      {tmp.File("alias.db"), "it is the same file as the input " + shard0}));
   const std::string dotted = (tmp.path() / "." / "shard1.db").string();
   EXPECT_TRUE(ThrowsErrorWith(
       [&] {
         MergeStores(dotted, {shard0, shard1});
       },
-      {"the output is the input " + shard1}));
+      {"it is the same file as the input " + shard1}));
   EXPECT_EQ(testing::ReadBytes(shard0), before);
 }
 

@@ -1,6 +1,13 @@
 // What a store refuses: files that are not stores, missing folders, bad records; and that a
 // write that fails part-way leaves nothing of itself behind.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+
+#include <csignal>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "ltt/store/result_store.h"
 #include "store_test_util.h"
@@ -164,6 +171,89 @@ TEST(StoreErrorsTest, ACorruptStoreIsRefusedWhenOpenedToWrite) {
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line: " << e.what();
   }
   EXPECT_EQ(testing::ReadBytes(path), bytes);
+}
+
+// head -c -1 of a store: SQLite reads the missing byte as a zero and quick_check does not see
+// it, so export printed a changed value and run went on adding to it. Every reader and the
+// writer refuse a file that is not exactly its pages.
+TEST(StoreErrorsTest, AStoreCutShortIsRefusedByReadersAndWriters) {
+  TempDir tmp;
+  const std::string path = tmp.File("run.db");
+  {
+    ResultStore store = ResultStore::Open(path, SampleManifest());
+    for (int t = 0; t < 5; ++t) store.Put(SampleTrial("arm", t));
+  }
+  std::string bytes = testing::ReadBytes(path);
+  bytes.pop_back();
+  testing::WriteBytes(path, bytes);
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::OpenReadOnly(path); },
+                              {path, "corrupt store", "cut short"}));
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(path, SampleManifest()); },
+                              {path, "corrupt store", "cut short"}));
+  EXPECT_EQ(testing::ReadBytes(path), bytes);
+}
+
+// A byte flipped in a trial's JSON: stats, export and merge refused the store, but run, which
+// only asks which trials are stored, took the trial as done. Now every opener checks every
+// record the same way.
+TEST(StoreErrorsTest, ATrialWhoseRecordDoesNotReadIsRefusedByEveryOpener) {
+  TempDir tmp;
+  const std::string path = tmp.File("run.db");
+  {
+    ResultStore store = ResultStore::Open(path, SampleManifest());
+    for (int t = 0; t < 3; ++t) store.Put(SampleTrial("arm", t));
+  }
+  testing::RawExec(path, "UPDATE trials SET summary = replace(summary, ':', ';') WHERE trial = 1");
+  const std::string bytes = testing::ReadBytes(path);
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::OpenReadOnly(path); },
+                              {path, "corrupt store", "arm/1", "unreadable summary"}));
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(path, SampleManifest()); },
+                              {path, "corrupt store", "arm/1", "unreadable summary"}));
+  testing::RawExec(path, "UPDATE trials SET summary = '[1, 2]' WHERE trial = 1");
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(path, SampleManifest()); },
+                              {path, "corrupt store", "arm/1", "not a JSON object"}));
+}
+
+// A FIFO given as a store hung stats and export for ever; /dev/null given to run got a
+// /dev/null-journal beside it. Neither is opened now.
+TEST(StoreErrorsTest, AStorePathThatIsNotARegularFileIsRefusedUnopened) {
+  TempDir tmp;
+  const std::string fifo = tmp.File("store.fifo");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::OpenReadOnly(fifo); }, {fifo, "it is a FIFO"}));
+  EXPECT_TRUE(
+      ThrowsErrorWith([&] { ResultStore::Open(fifo, SampleManifest()); }, {fifo, "it is a FIFO"}));
+  std::filesystem::create_symlink(tmp.File("nowhere.db"), tmp.File("dangling.db"));
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(tmp.File("dangling.db"), SampleManifest()); },
+                              {tmp.File("dangling.db"), "symbolic link to nothing"}));
+  EXPECT_FALSE(std::filesystem::exists(tmp.File("nowhere.db")));
+  const std::string device = tmp.File("null.db");
+  std::filesystem::create_symlink("/dev/null", device);
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(device, SampleManifest()); },
+                              {device, "it is a character device"}));
+  EXPECT_FALSE(std::filesystem::exists(device + "-journal"));
+}
+
+// A new store that could not be made (here: a file-size limit of 0 bytes, as a full disk)
+// used to stay behind as an empty file. What the failed Open made goes again; a store that
+// was there is kept.
+TEST(StoreErrorsTest, ANewStoreThatCannotBeWrittenLeavesNothingBehind) {
+  TempDir tmp;
+  const std::string path = tmp.File("new.db");
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit old_limit{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  rlimit none = old_limit;
+  none.rlim_cur = 0;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &none), 0);
+  const bool threw = ThrowsErrorWith([&] { ResultStore::Open(path, SampleManifest()); }, {path});
+  setrlimit(RLIMIT_FSIZE, &old_limit);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_TRUE(threw);
+  std::vector<std::string> left;
+  for (const auto& entry : std::filesystem::directory_iterator(tmp.path()))
+    left.push_back(entry.path().filename().string());
+  EXPECT_TRUE(left.empty()) << left.front();
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // One writer per store: a second ResultStore::Open for writing is refused at once while the
-// first holds the store, readers still read, and a writer that dies (even by SIGKILL) leaves
-// no lock behind. The lock is per open file, so two opens in this one process conflict too;
-// a child process shows that the lock goes with its process.
+// first holds the store (by any name: the lock is the file's), readers still read, and a writer
+// that dies (even by SIGKILL) leaves no lock behind. The lock is per open file, so two opens in
+// this one process conflict too; a child process shows that the lock goes with its process.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -97,6 +99,54 @@ TEST(StoreLockTest, AKilledWriterLeavesNoStaleLock) {
   ResultStore next = ResultStore::Open(path, SampleManifest());
   EXPECT_TRUE(next.Has("arm", 0));
   next.Put(SampleTrial("arm", 1));
+}
+
+// The lock is the file's, not its name's: through a symbolic link both runs started, through
+// a hard link both ran to the end.
+TEST(StoreLockTest, AStoreReachedByAnotherNameIsTheSameStore) {
+  TempDir tmp;
+  const std::string path = tmp.File("run.db");
+  ResultStore writer = ResultStore::Open(path, SampleManifest());
+  writer.Put(SampleTrial("arm", 0));
+  std::filesystem::create_symlink(path, tmp.File("symlink.db"));
+  std::filesystem::create_hard_link(path, tmp.File("hardlink.db"));
+  const std::string dotted = (tmp.path() / "." / "run.db").string();
+  for (const std::string& other : {tmp.File("symlink.db"), tmp.File("hardlink.db"), dotted})
+    EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(other, SampleManifest()); },
+                                {other, "in use by another ltt process"}))
+        << other;
+  writer.Put(SampleTrial("arm", 1));
+}
+
+// STORE.lock is a name like any other: a user's file of that name was overwritten with a pid
+// and deleted. Now it is never written or removed (nor read as a lock: it holds no pid).
+TEST(StoreLockTest, AUsersFileNamedLikeALockIsLeftAlone) {
+  TempDir tmp;
+  const std::string path = tmp.File("run.db");
+  testing::WriteBytes(path + ".lock", "my notes\n");
+  ResultStore::Open(path, SampleManifest()).Put(SampleTrial("arm", 0));
+  EXPECT_EQ(testing::ReadBytes(path + ".lock"), "my notes\n");
+  EXPECT_TRUE(ResultStore::OpenReadOnly(path).Has("arm", 0));
+}
+
+// An older ltt locked STORE.lock beside the store and wrote its pid in it: while such a lock
+// is held, the store is in use; left by a killed one, it goes.
+TEST(StoreLockTest, AnOlderLttsLockFileThatIsHeldIsRespected) {
+  TempDir tmp;
+  const std::string path = tmp.File("run.db");
+  ResultStore::Open(path, SampleManifest()).Put(SampleTrial("arm", 0));
+  const std::string before = testing::ReadBytes(path);
+  testing::WriteBytes(path + ".lock", "4242\n");
+  const int fd = open((path + ".lock").c_str(), O_RDONLY | O_CLOEXEC);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(flock(fd, LOCK_EX), 0);
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultStore::Open(path, SampleManifest()); },
+                              {path, "in use by another ltt process", "(pid 4242)"}));
+  EXPECT_EQ(testing::ReadBytes(path), before);
+  close(fd);
+  // no longer held: an older ltt's stale lock file, removed as that ltt would have removed it
+  EXPECT_TRUE(ResultStore::Open(path, SampleManifest()).Has("arm", 0));
+  EXPECT_FALSE(std::filesystem::exists(path + ".lock"));
 }
 
 TEST(StoreLockTest, AMergeRefusesAnOutputAnotherProcessWrites) {

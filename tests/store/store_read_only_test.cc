@@ -103,6 +103,21 @@ TEST(ReadOnlyStoreTest, ReadingLeavesNoWalOrShmFiles) {
   EXPECT_EQ(testing::ReadBytes(path), before);
 }
 
+// A store in WAL mode copied without its -wal (or left so by an older ltt): reading it in a
+// writable folder created empty -wal and -shm files beside it and left them there.
+TEST(ReadOnlyStoreTest, AStoreInWalModeWithoutItsWalIsReadLeavingNothingBesideIt) {
+  TempDir tmp;
+  const std::string path = tmp.File("run.db");
+  WriteStore(path);
+  testing::RawExec(path, "PRAGMA journal_mode = WAL");
+  ASSERT_EQ(testing::RawText(path, "PRAGMA journal_mode"), "wal");
+  ASSERT_FALSE(HasWalOrShm(path));
+  const std::string before = testing::ReadBytes(path);
+  EXPECT_EQ(ReadSummary(path), "3 trials, abc123");
+  EXPECT_FALSE(HasWalOrShm(path));
+  EXPECT_EQ(testing::ReadBytes(path), before);
+}
+
 TEST(ReadOnlyStoreTest, AStoreInAReadOnlyFolderIsRead) {
   TempDir tmp;
   WriteStore(tmp.File("run.db"));

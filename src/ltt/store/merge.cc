@@ -39,13 +39,6 @@ void RemoveStoreFiles(const std::string& path) {
   for (const std::string& suffix : kStoreSuffixes) ::unlink((path + suffix).c_str());
 }
 
-// Device and inode of an existing file, so one file reached by two paths is recognised.
-std::optional<std::pair<dev_t, ino_t>> FileId(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
-  return std::make_pair(st.st_dev, st.st_ino);
-}
-
 // The shards a store holds, as (count, index) so that they sort by count, then index: what
 // a merge combined, or the one shard a run wrote.
 std::set<std::pair<int, int>> ShardsOf(const std::string& path, const Manifest& m) {
@@ -71,32 +64,9 @@ std::string ShardList(const std::set<std::pair<int, int>>& shards) {
   return list;
 }
 
-}  // namespace
-
-void MergeStores(const std::string& out, const std::vector<std::string>& inputs) {
-  if (inputs.empty()) throw Error(out + ": cannot merge: no input stores");
+void MergeInto(const std::string& out, const std::vector<std::string>& inputs,
+               const store_detail::StoreLock& lock) {
   std::error_code ec;
-  if (const auto out_id = FileId(out))
-    for (const std::string& input : inputs)
-      if (FileId(input) == out_id)
-        throw Error(out + ": cannot merge: the output is the input " + input);
-  fs::path dir = fs::path(out).parent_path();
-  if (dir.empty()) dir = ".";
-  if (!fs::is_directory(dir, ec))
-    throw Error(out + ": cannot merge: " +
-                (fs::exists(dir, ec) ? "'" + dir.string() + "' is not a directory"
-                                     : "directory '" + dir.string() + "' does not exist"));
-  // held to the end, so a run or another merge writing the same name is refused at once
-  // instead of finding out after its work that the output appeared meanwhile
-  const store_detail::StoreLock lock = store_detail::StoreLock::Acquire(out);
-  if (fs::exists(fs::symlink_status(out, ec)))
-    throw Error(out + ": cannot merge: the output already exists");
-  // SQLite would read a leftover -wal or -journal beside the output as part of the new store
-  for (const char* suffix : {"-wal", "-journal"})
-    if (fs::exists(fs::symlink_status(out + suffix, ec)))
-      throw Error(out + suffix + ": cannot merge: this file beside the output would be read as " +
-                  "part of the merged store; move it away or merge to another name");
-
   std::map<std::pair<std::string, int>, Sourced<TrialRecord>> trials;
   std::map<std::string, Sourced<std::string>> artifacts;
   Manifest manifest;
@@ -143,21 +113,51 @@ void MergeStores(const std::string& out, const std::vector<std::string>& inputs)
     // renaming only the main file would silently drop whatever is still in a -wal file
     if (fs::exists(tmp + "-wal", ec))
       throw Error(tmp + ": cannot merge: the write-ahead log was not folded into the store");
-    // never over a file that appeared meanwhile (where the file system can promise that)
-    int rc = ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, out.c_str(), RENAME_NOREPLACE);
-    if (rc != 0 && errno == EINVAL) {
-      if (fs::exists(fs::symlink_status(out, ec)))
-        throw Error(out + ": cannot merge: the output appeared meanwhile");
-      rc = ::rename(tmp.c_str(), out.c_str());
-    }
-    if (rc != 0 && errno == EEXIST)
-      throw Error(out + ": cannot merge: the output appeared meanwhile");
-    if (rc != 0) throw Error(out + ": cannot merge: " + std::strerror(errno));
+    // over the empty file the lock made, and only while the name still leads to it
+    if (!lock.StillNamed()) throw Error(out + ": cannot merge: the output was replaced meanwhile");
+    if (::rename(tmp.c_str(), out.c_str()) != 0)
+      throw Error(out + ": cannot merge: " + std::strerror(errno));
   } catch (const fs::filesystem_error& e) {
     RemoveStoreFiles(tmp);
     throw Error(out + ": cannot merge: " + e.what());
   } catch (...) {
     RemoveStoreFiles(tmp);
+    throw;
+  }
+}
+
+}  // namespace
+
+void MergeStores(const std::string& out, const std::vector<std::string>& inputs) {
+  if (inputs.empty()) throw Error(out + ": cannot merge: no input stores");
+  // before anything is opened or locked: a FIFO given as an input would block for ever
+  std::vector<NamedFile> named_inputs;
+  for (const std::string& input : inputs) {
+    CheckStoreFile(input);
+    named_inputs.push_back({input, "input"});
+  }
+  CheckNotSameFile(out, "merged store", named_inputs);
+  std::error_code ec;
+  fs::path dir = fs::path(out).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec))
+    throw Error(out + ": cannot merge: " +
+                (fs::exists(dir, ec) ? "'" + dir.string() + "' is not a directory"
+                                     : "directory '" + dir.string() + "' does not exist"));
+  // held to the end, so a run or another merge writing the same name is refused at once
+  // instead of finding out after its work that the output appeared meanwhile. It makes `out`
+  // as an empty file, which the merged store replaces (or which goes again on a failure).
+  store_detail::StoreLock lock = store_detail::StoreLock::Acquire(out);
+  if (!lock.created()) throw Error(out + ": cannot merge: the output already exists");
+  try {
+    // SQLite would read a leftover -wal or -journal beside the output as part of the new store
+    for (const char* suffix : {"-wal", "-journal"})
+      if (fs::exists(fs::symlink_status(out + suffix, ec)))
+        throw Error(out + suffix + ": cannot merge: this file beside the output would be read as " +
+                    "part of the merged store; move it away or merge to another name");
+    MergeInto(out, inputs, lock);
+  } catch (...) {
+    lock.RemoveCreated();
     throw;
   }
 }

@@ -1,14 +1,17 @@
 #include "ltt/store/result_store.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string_view>
 
 #include "ltt/core/error.h"
+#include "ltt/core/text_file.h"
 #include "ltt/store/schema.h"
 
 namespace ltt {
@@ -39,6 +42,34 @@ void CheckCanCreate(const std::string& path) {
     throw Error(path + ": cannot open store: directory '" + dir.string() + "' is not writable");
 }
 
+// SQLite reads a file cut short as if the missing bytes were zeros, and quick_check does not
+// notice when they were the end of some stored value: a store whose file is not exactly its
+// pages is refused. Only at rest: beside a -wal or a -journal, pages may be elsewhere.
+void CheckFileSize(Database& db) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string& path = db.path();
+  if (fs::exists(fs::symlink_status(path + "-wal", ec)) ||
+      fs::exists(fs::symlink_status(path + "-journal", ec)))
+    return;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return;
+  // what is no SQLite file at all is SQLite's to name ("not an ltt result store")
+  std::ifstream in(path, std::ios::binary);
+  char magic[16] = {};
+  in.read(magic, sizeof magic);
+  if (!in || std::string_view(magic, sizeof magic) != std::string_view("SQLite format 3\0", 16))
+    return;
+  const std::int64_t page_size = db.QueryInt("PRAGMA page_size");
+  const std::int64_t pages = db.QueryInt("PRAGMA page_count");
+  const auto expected = static_cast<std::uintmax_t>(pages * page_size);
+  if (size != expected)
+    throw Error(path + ": corrupt store: the file has " + std::to_string(size) +
+                " bytes, its pages " + std::to_string(expected) + " (" + std::to_string(pages) +
+                " of " + std::to_string(page_size) +
+                " bytes; was it cut short?); restore it from a copy, or run into a new store");
+}
+
 // A resumed run only asks which trials are stored, so without this it would go on adding
 // trials to a store whose other pages are damaged and that stats can no longer read.
 // quick_check reads every page once and checks its structure (integrity_check would also
@@ -46,6 +77,7 @@ void CheckCanCreate(const std::string& path) {
 // problem. Its cost grows with the file: about 0.1 s for a 2 MB store and 2 s for a 90 MB
 // one on a busy 2-core machine, next to a run's minutes to hours.
 void CheckIntact(Database& db) {
+  CheckFileSize(db);
   std::string verdict = db.QueryText("PRAGMA quick_check(1)");
   if (verdict == "ok") return;
   // SQLite's report may span lines ("*** in database main ***\nPage 6: ..."); an error is one
@@ -57,16 +89,51 @@ void CheckIntact(Database& db) {
               "; restore it from a copy, or run into a new store");
 }
 
+// A stored trial's summary as JSON: the one check every reader makes of a trial (Load, Get and,
+// for every trial at once, CheckRecords when a store is opened).
+nlohmann::json ParseSummary(const Database& db, const std::string& arm, int trial,
+                            const std::string& text) {
+  if (arm.empty())
+    throw Error(db.path() + ": corrupt store: trial " + TrialName(arm, trial) +
+                " has no arm name; restore it from a copy, or run into a new store");
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(db.path() + ": corrupt store: trial " + TrialName(arm, trial) +
+                " has an unreadable summary: " + e.what() +
+                "; restore it from a copy, or run into a new store");
+  }
+  if (!summary.is_object())
+    throw Error(db.path() + ": corrupt store: trial " + TrialName(arm, trial) +
+                "'s summary is not a JSON object; restore it from a copy, or run into a new store");
+  return summary;
+}
+
+// Every trial's record checked as a reader checks it, when the store is opened: a run must not
+// count as "already stored" a trial that stats, export and merge would refuse, and a reader
+// refuses a damaged store before it has printed anything. Also no curve point or episode may
+// belong to no trial.
+void CheckRecords(Database& db) {
+  Statement trials = db.Prepare("SELECT arm, trial, summary FROM trials");
+  while (trials.Step()) ParseSummary(db, trials.Text(0), trials.Int32(1), trials.Text(2));
+  Statement orphans = db.Prepare("PRAGMA foreign_key_check");
+  if (orphans.Step())
+    throw Error(db.path() + ": corrupt store: table " + orphans.Text(0) +
+                " has rows of no stored trial; restore it from a copy, or run into a new store");
+}
+
 // A store written by one of today's writers rests in rollback-journal mode and reads as it
-// is. One left in WAL mode (by an older ltt, or by a writer while a reader kept it open) needs
-// -shm and -wal files to be read normally; when its folder cannot hold them, no writer can be
-// writing it either (a writer needs its -wal there), so it is read as an immutable file.
+// is. One left in WAL mode (by an older ltt, or by a writer while a reader kept it open, or
+// copied without its -wal) would make SQLite create -wal and -shm files beside it even to read
+// it, and leave them there. Without a -wal file there is nothing to read beside it, and no
+// writer is writing it (a writer keeps its -wal there while it runs), so it is read as an
+// immutable file, which creates nothing. (A writer makes its -wal as it opens the store; a
+// reader that comes in the moment before sees the writer's lock.)
 Database::Mode ReadMode(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  fs::path dir = fs::path(path).parent_path();
-  if (dir.empty()) dir = ".";
-  if (access(dir.c_str(), W_OK) == 0 || fs::exists(path + "-wal", ec))
+  if (fs::exists(fs::symlink_status(path + "-wal", ec)) || store_detail::HasWriter(path))
     return Database::Mode::kReadOnly;
   // bytes 18 and 19 of the header: the file format versions, 2 in WAL mode
   std::ifstream in(path, std::ios::binary);
@@ -112,12 +179,7 @@ std::vector<TrialRecord> ReadTrials(Database& db,
     r.seed = store_detail::SeedFromSql(trials.Int(3));
     r.failed = trials.Int(4) != 0;
     r.error = trials.Text(5);
-    try {
-      r.summary = nlohmann::json::parse(trials.Text(6));
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(db.path() + ": corrupt store: trial " + TrialName(r.arm, r.trial) +
-                  " has an unreadable summary: " + e.what());
-    }
+    r.summary = ParseSummary(db, r.arm, r.trial, trials.Text(6));
     r.seconds = trials.Real(7);
     curve.BindInt(1, id);
     while (curve.Step())
@@ -144,46 +206,64 @@ ResultStore ResultStore::Open(const std::string& path, const Manifest& manifest)
     throw Error(path + ": cannot open store: shard " + std::to_string(manifest.shard_index) +
                 " of " + std::to_string(manifest.shard_count) + " does not exist");
   CheckCanCreate(path);
-  // before the file is opened, so a refused second writer leaves it exactly as it was
+  // before SQLite opens the file, so a refused second writer leaves it exactly as it was
   store_detail::StoreLock lock = store_detail::StoreLock::Acquire(path);
-  Database db = Database::Open(path, Database::Mode::kReadWriteCreate);
-  if (db.IsReadOnly()) throw Error(path + ": cannot open store: the file is not writable");
-  ConfigureConnection(db);
-  CheckIntact(db);
+  std::optional<Database> db;
   Manifest stored;
-  {
-    // one write transaction for check-or-create: two runs starting on the same new file
-    // cannot both create it, and a crash while creating leaves an empty file, not half a store
-    Transaction tx(db, Transaction::Kind::kWrite);
-    if (store_detail::IsEmptyDatabase(db)) {
-      store_detail::CreateSchema(db, manifest);
-      stored = manifest;
-    } else {
-      store_detail::CheckSchema(db);
-      stored = store_detail::ReadManifest(db);
-      if (stored.config_hash != manifest.config_hash)
-        throw Error(path + ": store was made by a different config (hash " + stored.config_hash +
-                    ", this run " + manifest.config_hash + "); use another --store or delete it");
+  try {
+    db.emplace(Database::Open(path, Database::Mode::kReadWriteCreate));
+    if (db->IsReadOnly()) throw Error(path + ": cannot open store: the file is not writable");
+    ConfigureConnection(*db);
+    CheckIntact(*db);
+    {
+      // one write transaction for check-or-create: a crash while creating leaves an empty
+      // file, not half a store
+      Transaction tx(*db, Transaction::Kind::kWrite);
+      if (store_detail::IsEmptyDatabase(*db)) {
+        store_detail::CreateSchema(*db, manifest);
+        stored = manifest;
+      } else {
+        store_detail::CheckSchema(*db);
+        CheckRecords(*db);
+        stored = store_detail::ReadManifest(*db);
+        if (stored.config_hash != manifest.config_hash)
+          throw Error(path + ": store was made by a different config (hash " + stored.config_hash +
+                      ", this run " + manifest.config_hash + "); use another --store or delete it");
+      }
+      tx.Commit();
     }
-    tx.Commit();
+    // Only now, so a refused file is left as it was. WAL lets readers (stats, report) run while
+    // the experiment writes, and a commit is one append; the mode is stored in the file.
+    const std::string mode = db->QueryText("PRAGMA journal_mode = WAL");
+    if (mode != "wal")
+      throw Error(path + ": cannot open store: WAL journal mode is unavailable (got '" + mode +
+                  "')");
+    // a first read in WAL mode makes the -wal file, which tells readers a writer is there
+    db->QueryInt("SELECT count(*) FROM sqlite_master");
+    db->LeaveWalOnClose();
+  } catch (...) {
+    // a store this call made (a new name) goes again: a failed command leaves nothing behind
+    db.reset();
+    lock.RemoveCreated();
+    throw;
   }
-  // Only now, so a refused file is left as it was. WAL lets readers (stats, report) run while
-  // the experiment writes, and a commit is one append; the mode is stored in the file.
-  const std::string mode = db.QueryText("PRAGMA journal_mode = WAL");
-  if (mode != "wal")
-    throw Error(path + ": cannot open store: WAL journal mode is unavailable (got '" + mode + "')");
-  db.LeaveWalOnClose();
-  return ResultStore(std::move(lock), std::move(db), std::move(stored), false);
+  return ResultStore(std::move(lock), std::move(*db), std::move(stored), false);
+}
+
+void CheckStoreFile(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0 && errno == ENOENT) throw Error(path + ": no such store");
+  CheckRegularInput(path, "store");
 }
 
 ResultStore ResultStore::OpenReadOnly(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(path + ": no such store");
-  if (fs::is_directory(path, ec)) throw Error(path + ": cannot open store: it is a directory");
+  // before anything opens it: a FIFO would block the open forever
+  CheckStoreFile(path);
   Database db = Database::Open(path, ReadMode(path));
   db.Exec("PRAGMA query_only = ON");  // belt and braces over the read-only open
+  CheckIntact(db);
   store_detail::CheckSchema(db);
+  CheckRecords(db);
   Manifest manifest = store_detail::ReadManifest(db);
   return ResultStore({}, std::move(db), std::move(manifest), true);
 }

@@ -21,6 +21,10 @@
 
 namespace ltt {
 
+// Refuses what is not a store file before anything opens it: ltt::Error "path: no such store"
+// or "path: cannot read store: it is a FIFO (expected a regular file)".
+void CheckStoreFile(const std::string& path);
+
 class ResultStore {
  public:
   // Creates the file with the manifest, or opens an existing store whose config_hash equals
@@ -32,6 +36,9 @@ class ResultStore {
   static ResultStore Open(const std::string& path, const Manifest& manifest);
   // For stats, export and report: never writes to the store or beside it (no -wal or -shm
   // file appears for a closed store), also in a read-only folder; Put and PutArtifact throw.
+  // Refuses (ltt::Error "path: corrupt store: ...") a file that is not exactly its pages (cut
+  // short), fails SQLite's quick_check, or holds a trial whose record does not read; Open
+  // refuses the same. A new store that Open made is removed again when Open fails.
   static ResultStore OpenReadOnly(const std::string& path);
 
   ResultStore(ResultStore&&) noexcept = default;
