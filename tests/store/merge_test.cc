@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,23 @@ TEST(MergeTest, ConflictingDuplicatesAreRefusedAndNothingIsWritten) {
       ThrowsErrorWith([&] { MergeStores(out, inputs); },
                       {tmp.File("rerun.db"), tmp.File("shard0.db"), "teacher/0", "differs"}));
   EXPECT_TRUE(NoOutput(out));
+}
+
+// Overlapping shards of separate runs hold the same trials with other wall times: the
+// results are the same, so the merge keeps one (the first input's) instead of refusing.
+TEST(MergeTest, DuplicatesThatDifferOnlyInTheirWallTimeAreKeptOnce) {
+  TempDir tmp;
+  WriteShards(tmp, 2);
+  TrialRecord rerun = AllTrials()[0];
+  rerun.seconds += 12.5;
+  ResultStore::Open(tmp.File("rerun.db"), Shard(0, 2)).Put(rerun);
+  const std::string out = tmp.File("merged.db");
+  MergeStores(out, {tmp.File("shard0.db"), tmp.File("shard1.db"), tmp.File("rerun.db")});
+  const std::optional<TrialRecord> kept =
+      ResultStore::OpenReadOnly(out).Get(rerun.arm, rerun.trial);
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_EQ(*kept, AllTrials()[0]);
+  EXPECT_EQ(ResultStore::OpenReadOnly(out).Load().size(), AllTrials().size());
 }
 
 // A FIFO given as an input blocked the merge for ever, with the output's lock taken.

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -37,6 +38,30 @@ const std::vector<std::string> kStoreSuffixes = {"-wal", "-shm", "-journal", ".l
 void RemoveStoreFiles(const std::string& path) {
   ::unlink(path.c_str());
   for (const std::string& suffix : kStoreSuffixes) ::unlink((path + suffix).c_str());
+}
+
+bool SameNumber(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+// Two copies of one trial hold the same result: everything but `seconds`, the wall time, which
+// differs between two runs of the same job (overlapping shards). NaN equals NaN here.
+bool SameResult(const TrialRecord& a, const TrialRecord& b) {
+  if (a.arm != b.arm || a.trial != b.trial || a.seed != b.seed || a.failed != b.failed ||
+      a.error != b.error || a.summary != b.summary || a.curve.size() != b.curve.size() ||
+      a.episodes.size() != b.episodes.size())
+    return false;
+  for (std::size_t i = 0; i < a.curve.size(); ++i) {
+    const CurvePoint &p = a.curve[i], &q = b.curve[i];
+    if (p.episodes != q.episodes || !SameNumber(p.mean_score, q.mean_score) ||
+        !SameNumber(p.sd_score, q.sd_score) || p.advice_used != q.advice_used)
+      return false;
+  }
+  for (std::size_t i = 0; i < a.episodes.size(); ++i) {
+    const EpisodeRecord &e = a.episodes[i], &f = b.episodes[i];
+    if (e.episode != f.episode || !SameNumber(e.score, f.score) || e.length != f.length ||
+        e.advice != f.advice)
+      return false;
+  }
+  return true;
 }
 
 // The shards a store holds, as (count, index) so that they sort by count, then index: what
@@ -85,7 +110,7 @@ void MergeInto(const std::string& out, const std::vector<std::string>& inputs,
     for (TrialRecord& record : store.Load()) {
       auto key = std::make_pair(record.arm, record.trial);
       auto [it, inserted] = trials.try_emplace(std::move(key), Sourced<TrialRecord>{record, input});
-      if (!inserted && !(it->second.value == record))
+      if (!inserted && !SameResult(it->second.value, record))
         throw Error(input + ": cannot merge: trial " + record.arm + "/" +
                     std::to_string(record.trial) + " differs from the one in " + it->second.source);
     }
