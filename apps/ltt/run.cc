@@ -1,12 +1,14 @@
 // ltt run: an experiment file's plan, on all cores, into a results store that resumes.
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
 #include "commands.h"
 #include "domain_option.h"
 #include "ltt/core/error.h"
+#include "ltt/core/text_file.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/run/runner.h"
 #include "progress.h"
@@ -55,6 +57,13 @@ void RunRun(const RunCliOptions& o) {
       fmt::print("  {:<8} {:<32} #{:<4} seed {}\n", KindName(j.kind), j.arm, j.trial, j.seed);
     return;
   }
+  // the store is written: it must be none of the files the experiment reads
+  std::vector<NamedFile> inputs = {{o.experiment, "experiment file"}};
+  for (const ActingBlock& a : config.acting)
+    if (!a.file.empty())
+      inputs.push_back(
+          {(std::filesystem::path(o.experiment).parent_path() / a.file).string(), "acting policy"});
+  CheckNotSameFile(store, "store", inputs);
   RunOptions options;
   options.store_path = store;
   options.jobs =

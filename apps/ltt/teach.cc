@@ -66,7 +66,14 @@ void RunTeach(TeachOptions o) {
   c.setup.protocol.eval_every = o.eval_every;
   c.setup.protocol.eval_games = o.eval_games;
   c.update_acting = o.update_acting;
-  if (!o.curve.empty()) CheckWritable(o.curve, "curve file");
+  if (!o.curve.empty()) {
+    CheckWritable(o.curve, "curve file");
+    std::vector<NamedFile> inputs;
+    if (!o.acting_policy.empty()) inputs.push_back({o.acting_policy, "acting policy"});
+    if (const std::string file = spec.Get("policy", ""); !file.empty())
+      inputs.push_back({file, "teacher file"});
+    CheckNotSameFile(o.curve, "curve file", inputs);
+  }
   Progress progress("teach", o.episodes);
   const auto start = std::chrono::steady_clock::now();
   const TeachingTrialResult r = RunTrial(c, o.seed, [&](int done) { progress.Update(done); });
@@ -131,6 +138,7 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   c.setup.epsilon_start = o.epsilon;
   c.options = o.options;
   CheckWritable(o.out, "teacher file");
+  CheckNotSameFile(o.out, "teacher file", {{o.acting_policy, "acting policy"}});
   Progress progress("train-teacher", o.sessions);
   const auto start = std::chrono::steady_clock::now();
   TeacherFile file = TrainLearnedTeacher(c, o.seed, [&](int done) { progress.Update(done); });

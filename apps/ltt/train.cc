@@ -46,7 +46,11 @@ void RunTrain(TrainOptions o) {
   if (o.beta) params.beta = *o.beta;
   params.Validate();
   CheckWritable(o.out, "policy file");
-  if (!o.curve.empty()) CheckWritable(o.curve, "curve file");
+  if (!o.curve.empty()) {
+    CheckWritable(o.curve, "curve file");
+    // one file for both would lose the policy to the curve
+    CheckNotSameFile(o.curve, "curve file", {{o.out, "policy file"}});
+  }
 
   const std::unique_ptr<Environment> env_owner = domain->MakeEnvironment({o.features});
   Environment& env = *env_owner;

@@ -489,8 +489,11 @@ bad "best instance per trial" error "arm[0].acting_per_trial: true: [[acting]] '
 # --- stores -------------------------------------------------------------------------------------
 bad "store of another config" error "s.db: store was made by a different config" --same s.db -- \
   run other.toml --store s.db
-bad "an experiment given as a store to run" error "not an ltt result store" --same exp.toml -- \
-  run exp.toml --store exp.toml
+bad "an experiment given as a store to run" error \
+  "exp.toml: cannot write store: it is the same file as the experiment file exp.toml" \
+  --same exp.toml -- run exp.toml --store ./exp.toml
+bad "another experiment given as a store to run" error "not an ltt result store" --same other.toml -- \
+  run exp.toml --store other.toml
 bad "store under a regular file" error "regular-file" --absent regular-file/s.db -- \
   run exp.toml --store regular-file/s.db
 bad "store in a missing folder" error "no-such-dir" --absent no-such-dir -- \

@@ -146,5 +146,21 @@ TEST(ExportCsvTest, OnlyARegularFileIsReplaced) {
   EXPECT_TRUE(std::filesystem::is_symlink(dir + "/episodes.csv"));
 }
 
+// `ltt export d/trials.csv --csv d` replaced the store with its own export (exit 0).
+TEST(ExportCsvTest, TheStoreIsNeverOneOfTheFilesWritten) {
+  TempDir tmp;
+  const std::string dir = tmp.File("d");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/trials.csv";
+  ResultStore::Open(path, SampleManifest()).Put(testing::SampleTrial("arm", 0));
+  const std::string before = testing::ReadBytes(path);
+  const ResultStore store = ResultStore::OpenReadOnly(path);
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { ExportCsv(store, dir); },
+      {path, "cannot write CSV file: it is the same file as the store " + path}));
+  EXPECT_EQ(testing::ReadBytes(path), before);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/curves.csv"));
+}
+
 }  // namespace
 }  // namespace ltt

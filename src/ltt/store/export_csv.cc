@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ltt/core/error.h"
+#include "ltt/core/text_file.h"
 #include "ltt/store/csv_writer.h"
 
 namespace ltt {
@@ -97,14 +98,17 @@ void WriteTrials(const std::vector<TrialRecord>& trials, const std::string& path
 void ExportCsv(const ResultStore& store, const std::string& dir) {
   namespace fs = std::filesystem;
   const std::vector<TrialRecord> trials = store.Load();
-  std::error_code ec;
-  const bool existed = fs::exists(dir, ec);
-  fs::create_directories(dir, ec);
-  if (ec) throw Error(dir + ": cannot create directory: " + ec.message());
   const fs::path base(dir);
   const std::string curves = (base / "curves.csv").string(),
                     episodes = (base / "episodes.csv").string(),
                     trials_csv = (base / "trials.csv").string();
+  // the store may sit in the folder under one of these names: never write over it
+  for (const std::string& f : {curves, episodes, trials_csv})
+    CheckNotSameFile(f, "CSV file", {{store.path(), "store"}});
+  std::error_code ec;
+  const bool existed = fs::exists(dir, ec);
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir + ": cannot create directory: " + ec.message());
   // each file is written atomically (CsvWriter): a stop part-way leaves no file cut mid-row
   std::vector<std::string> written;
   try {
