@@ -5,12 +5,18 @@ score intervals, IQM, probability of improvement, performance profiles). Every n
 was computed by ltt (its stats library); this script only draws. One script serves both
 commands; ltt has it compiled in and writes it beside the data. Run with Debian's python3
 and matplotlib:
-    python3 plot_report.py [--format png,pdf,svg] [--figures DIR] [--] REPORT_DIR
-Prints one line per figure file written; exits 1 if matplotlib is missing."""
+    python3 plot_report.py [--format png,pdf,svg] [--figures DIR] [--keep FILE]... [--] REPORT_DIR
+Prints one line per figure file written; exits 1 if matplotlib is missing. Every figure is
+written as ltt writes its files: into a new temporary beside it, renamed over it, replacing only
+a regular file or a new name (never through a symbolic link, into a FIFO or a device), and never
+one of the --keep files (the command's inputs); a refused output exits 2 with one line
+"plot_report.py: error: PATH: ..."."""
 import argparse
 import csv
 import os
+import stat
 import sys
+import tempfile
 
 COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
            "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"]
@@ -59,7 +65,56 @@ def number(text):
     return float(text) if text not in ("", None) else float("nan")
 
 
-def main(out, formats=("png",), figures=None):
+class Refused(Exception):
+    """An output the script must not write; the message names it."""
+
+
+KINDS = {stat.S_IFDIR: "a directory", stat.S_IFLNK: "a symbolic link", stat.S_IFIFO: "a FIFO",
+         stat.S_IFCHR: "a character device", stat.S_IFBLK: "a block device",
+         stat.S_IFSOCK: "a socket"}
+
+
+def check_replaceable(path, keep):
+    """Refuses a path that exists and is not a regular file (looked at itself, with os.lstat:
+    a symbolic link is refused wherever it points), or that is one of the `keep` files."""
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        return
+    if not stat.S_ISREG(st.st_mode):
+        kind = KINDS.get(stat.S_IFMT(st.st_mode), "not a regular file")
+        raise Refused("%s: cannot write figure: it is %s (only a regular file or a new name is "
+                      "written)" % (path, kind))
+    for k in keep:
+        try:
+            if os.path.samestat(st, os.stat(k)):
+                raise Refused("%s: cannot write figure: it is the same file as the input %s"
+                              % (path, k))
+        except OSError:
+            pass
+
+
+def write_atomically(path, write, keep=()):
+    """Calls write(f) on a new temporary file beside `path`, then renames it over `path`, so a
+    reader sees the old file or the whole new one; checked before the write and again right
+    before the rename."""
+    check_replaceable(path, keep)
+    fd, tmp = tempfile.mkstemp(prefix=os.path.basename(path) + ".tmp-",
+                               dir=os.path.dirname(path) or ".")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+        check_replaceable(path, keep)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+def main(out, formats=("png",), figures=None, keep=()):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -83,7 +138,7 @@ def main(out, formats=("png",), figures=None):
             fig.tight_layout()
         for fmt in formats:
             path = os.path.join(figures, os.path.splitext(name)[0] + "." + fmt)
-            fig.savefig(path, dpi=110)
+            write_atomically(path, lambda f: fig.savefig(f, format=fmt, dpi=110), keep)
             print(path)
         plt.close(fig)
 
@@ -422,5 +477,18 @@ if __name__ == "__main__":
                         help="file formats, repeatable or a comma list (default: png)")
     parser.add_argument("--figures", metavar="DIR",
                         help="where the figures go (default: REPORT_DIR/figures)")
+    parser.add_argument("--keep", action="append", default=[], metavar="FILE",
+                        help="a file never to write over (an input of the command); repeatable")
     args = parser.parse_args()
-    sys.exit(main(args.report_dir, parse_formats(args.format), args.figures))
+    try:
+        code = main(args.report_dir, parse_formats(args.format), args.figures, args.keep)
+    except Refused as e:
+        print("plot_report.py: error: %s" % e, file=sys.stderr)
+        code = 2
+    except OSError as e:
+        # a folder that cannot be made or written: named, as ltt names it
+        where = e.filename if e.filename is not None else args.report_dir
+        print("plot_report.py: error: %s: cannot write figures: %s" % (where, e.strerror),
+              file=sys.stderr)
+        code = 2
+    sys.exit(code)

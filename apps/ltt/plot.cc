@@ -7,6 +7,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commands.h"
@@ -67,7 +68,9 @@ void RunPlot(const PlotOptions& o) {
   std::vector<report::StoreData> stores;
   std::vector<report::PlotStats> stats;
   std::vector<report::CurveFile> curves;
+  std::vector<NamedFile> inputs;
   for (const auto& path : o.inputs) {
+    inputs.push_back({path, "input"});
     if (Classify(path) == InputKind::kCurve) {
       curves.push_back(report::ReadCurveFile(path));
       continue;
@@ -79,10 +82,15 @@ void RunPlot(const PlotOptions& o) {
                   (stores.back().arms.empty() ? "failed jobs" : "acting policies or teachers") +
                   ")");
   }
+  // before anything is written: an input may sit in the folder under a name plot writes
+  for (const auto& [name, what] :
+       {std::pair{"figures.md", "figure index"}, std::pair{"data/plot_report.py", "figure script"},
+        std::pair{"data/figures.log", "figure log"}})
+    CheckNotSameFile(o.out + "/" + name, what, inputs);
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw Error(o.out + ": cannot create the folder: " + ec.message());
-  report::ReportWriter w(o.out);
+  report::ReportWriter w(o.out, inputs);
   report::PlotData data(w);
   std::vector<report::PlotPanel> panels;
   for (std::size_t i = 0; i < stores.size(); ++i)
@@ -90,12 +98,15 @@ void RunPlot(const PlotOptions& o) {
   if (!curves.empty()) panels.push_back(data.AddCurveFiles(curves));
   w.WriteData();
   const std::string script = o.out + "/data/plot_report.py";
-  WriteTextFileAtomically(script, report::PlotScriptText(), "figure script");
+  w.Write(script, report::PlotScriptText(), "figure script");
   const std::string log = o.out + "/data/figures.log";
-  CheckReplaceable(log, "figure log");
-  // "--": an output folder whose name begins with "-" is still the folder, not an option
-  const report::FigureRun run = report::RunFigureScript(
-      o.python, script, {"--format", formats, "--figures", o.out, "--", o.out}, log);
+  CheckNotSameFile(log, "figure log", inputs);
+  // the script writes no figure over an input (--keep); "--": an output folder whose name
+  // begins with "-" is still the folder, not an option
+  std::vector<std::string> args = {"--format", formats, "--figures", o.out};
+  for (const auto& path : o.inputs) args.insert(args.end(), {"--keep", path});
+  args.insert(args.end(), {"--", o.out});
+  const report::FigureRun run = report::RunFigureScript(o.python, script, args, log);
   if (run.outcome != report::FigureRun::Outcome::kDone)
     throw Error(log + ": no figures: " + run.detail +
                 (run.outcome == report::FigureRun::Outcome::kUnavailable
@@ -112,7 +123,7 @@ void RunPlot(const PlotOptions& o) {
                 "\n\n*" + p.captions[k] + "*\n\n";
           break;
         }
-  WriteTextFileAtomically(o.out + "/figures.md", md, "figure index");
+  w.Write(o.out + "/figures.md", md, "figure index");
   for (const auto& f : run.written) fmt::print("{}\n", f);
   fmt::print("{} figure files written to {} (captions in {}/figures.md)\n", run.written.size(),
              o.out, o.out);

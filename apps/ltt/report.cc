@@ -64,7 +64,9 @@ struct ReproduceOptions {
 void RunReproduce(const ReproduceOptions& o) {
   const std::string dir = FindExperiments(o.experiments);
   const std::string out = o.out.empty() ? "reproduction-" + o.scale : o.out;
-  std::filesystem::create_directories(out + "/stores");
+  std::error_code ec;
+  std::filesystem::create_directories(out + "/stores", ec);
+  if (ec) throw Error(out + "/stores: cannot create the folder: " + ec.message());
   const int jobs =
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::string scale = o.scale == "full" ? "" : o.scale;

@@ -337,17 +337,19 @@ TEST(ReportTest, TheFigureScriptGetsItsArgumentsWithoutAShell) {
   const TempDir dir;
   const std::string store = WriteStore(dir, "s.db", 3, LowPanel());
   const std::string fake = dir.File("fake python");
-  testing::WriteBytes(fake,
-                      "#!/bin/sh\nprintf '%s\\n' \"$#\" \"$1\" \"$2\" \"$3\" > \"$3/args\"\n"
-                      "echo \"$3/figures/one.png\"\n");
+  testing::WriteBytes(
+      fake,
+      "#!/bin/sh\nfor last; do :; done\nprintf '%s\\n' \"$#\" \"$@\" > \"$last/args\"\n"
+      "echo \"$last/figures/one.png\"\n");
   std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
   ReportOptions o;
   o.stores = {store};
   o.out_dir = dir.File("my report;touch pwned;#");
   o.python = fake;
   const ReportResult r = WriteReport(o);
+  // the store is named to the script as a file it must never write over
   EXPECT_EQ(ReadBytes(o.out_dir + "/args"),
-            "3\n" + o.out_dir + "/plot_report.py\n--\n" + o.out_dir + "\n");
+            "5\n" + o.out_dir + "/plot_report.py\n--keep\n" + store + "\n--\n" + o.out_dir + "\n");
   EXPECT_FALSE(std::filesystem::exists("pwned"));
   EXPECT_FALSE(std::filesystem::exists(dir.File("pwned")));
   EXPECT_FALSE(r.figures_skipped);

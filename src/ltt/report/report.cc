@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ltt/core/error.h"
@@ -183,14 +184,21 @@ ReportResult WriteReport(const ReportOptions& o) {
   // every store is read before the folder is made, so a bad store leaves nothing behind
   std::error_code ec;
   std::vector<StoreData> stores;
+  std::vector<NamedFile> inputs;
   for (const auto& path : o.stores) {
-    if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such results store");
+    if (!std::filesystem::exists(path, ec)) throw Error(path + ": no such results store");
     stores.push_back(report::LoadStore(path));
+    inputs.push_back({path, "store"});
   }
   CheckEachExperimentOnce(stores);
+  // before anything is written: a store may sit in the folder under a name the report writes
+  for (const auto& [name, what] :
+       {std::pair{"report.md", "report"}, std::pair{"plot_report.py", "figure script"},
+        std::pair{"figures.log", "figure log"}})
+    CheckNotSameFile(o.out_dir + "/" + name, what, inputs);
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) throw Error(o.out_dir + ": cannot create the report folder: " + ec.message());
-  report::ReportWriter w(o.out_dir);
+  report::ReportWriter w(o.out_dir, inputs);
   bool paper = false;
   for (const auto& s : stores) paper = paper || report::IsPaperExperiment(s.name);
   Header(stores, o.title_note, paper, w);
@@ -215,14 +223,17 @@ ReportResult WriteReport(const ReportOptions& o) {
   w.WriteData();  // the figures' data, before the script reads it
   // figures: the embedded script, run with Debian's python3
   const std::string script = o.out_dir + "/plot_report.py";
-  WriteTextFileAtomically(script, report::PlotScriptText(), "figure script");
+  w.Write(script, report::PlotScriptText(), "figure script");
   std::string figures_failed;
   if (o.figures) {
     const std::string log_path = o.out_dir + "/figures.log";
-    CheckReplaceable(log_path, "figure log");  // the script's output goes there, not through a FIFO
-    // "--": a report folder whose name begins with "-" is still the folder, not an option
-    const report::FigureRun run =
-        report::RunFigureScript(o.python, script, {"--", o.out_dir}, log_path);
+    CheckNotSameFile(log_path, "figure log", inputs);
+    // the script writes no figure over a store (--keep); "--": a report folder whose name
+    // begins with "-" is still the folder, not an option
+    std::vector<std::string> args;
+    for (const auto& path : o.stores) args.insert(args.end(), {"--keep", path});
+    args.insert(args.end(), {"--", o.out_dir});
+    const report::FigureRun run = report::RunFigureScript(o.python, script, args, log_path);
     result.figures = run.written;
     if (run.outcome == report::FigureRun::Outcome::kUnavailable) {
       result.figures_skipped = true;
@@ -256,7 +267,7 @@ ReportResult WriteReport(const ReportOptions& o) {
   }
   if (paper) Summary(w, result);
   result.report_path = o.out_dir + "/report.md";
-  WriteTextFileAtomically(result.report_path, w.md.str(), "report");
+  w.Write(result.report_path, w.md.str(), "report");
   if (!figures_failed.empty())
     throw Error(o.out_dir + "/figures.log: the figure script failed: " + figures_failed + "; " +
                 result.report_path + " has the tables only");

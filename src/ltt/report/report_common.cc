@@ -303,8 +303,17 @@ Verdict Family::NotSignificantlyWorse(const std::string& a, const std::string& b
   return std::isfinite(power) && power >= kPowerNeeded ? Verdict::kHeld : Verdict::kUnderpowered;
 }
 
-ReportWriter::ReportWriter(std::string out) : out_(std::move(out)) {
-  std::filesystem::create_directories(out_ + "/data");
+ReportWriter::ReportWriter(std::string out, std::vector<NamedFile> inputs)
+    : out_(std::move(out)), inputs_(std::move(inputs)) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_ + "/data", ec);
+  if (ec) throw Error(out_ + "/data: cannot create the folder: " + ec.message());
+}
+
+void ReportWriter::Write(const std::string& path, const std::string& text,
+                         const std::string& what) const {
+  CheckNotSameFile(path, what, inputs_);
+  WriteTextFileAtomically(path, text, what);
 }
 
 std::ostream& ReportWriter::Csv(const std::string& name, const std::string& header) {
@@ -316,7 +325,7 @@ std::ostream& ReportWriter::Csv(const std::string& name, const std::string& head
 
 void ReportWriter::WriteData() const {
   for (const auto& [name, text] : data_)
-    WriteTextFileAtomically(out_ + "/data/" + name, text.str(), "report data file");
+    Write(out_ + "/data/" + name, text.str(), "report data file");
 }
 
 void ReportWriter::AddClaim(const std::string& section, Claim c, bool paper_sizes) {

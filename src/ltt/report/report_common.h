@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ltt/core/text_file.h"
 #include "ltt/store/records.h"
 
 namespace ltt::report {
@@ -124,7 +125,9 @@ Verdict AllOf(const std::vector<Verdict>& parts);
 
 class ReportWriter {
  public:
-  explicit ReportWriter(std::string out);
+  // Makes out/data (ltt::Error naming the folder when it cannot). `inputs` are the files the
+  // command reads: no file the report writes may be one of them.
+  ReportWriter(std::string out, std::vector<NamedFile> inputs);
   std::ostringstream md;
   std::vector<Claim> claims;
   struct Caption {
@@ -135,8 +138,12 @@ class ReportWriter {
   // The figure data file data/NAME, started with its header line: kept in memory until
   // WriteData() writes every one atomically (so a report never has a CSV cut part-way).
   std::ostream& Csv(const std::string& name, const std::string& header);
-  // Writes every data/*.csv (ltt::WriteTextFileAtomically); throws ltt::Error on any failure.
+  // Writes every data/*.csv (Write); throws ltt::Error on any failure.
   void WriteData() const;
+  // Writes one file of the report atomically (ltt::WriteTextFileAtomically), refusing one that
+  // is an input (ltt::CheckNotSameFile).
+  void Write(const std::string& path, const std::string& text, const std::string& what) const;
+  const std::vector<NamedFile>& inputs() const { return inputs_; }
   // Writes the claim as a list item and keeps it for the summary; a claim of a store not made
   // at the paper's sizes is "not tested at this scale" whatever the numbers say.
   void AddClaim(const std::string& section, Claim c, bool paper_sizes);
@@ -149,6 +156,7 @@ class ReportWriter {
 
  private:
   std::string out_;
+  std::vector<NamedFile> inputs_;
   std::map<std::string, std::ostringstream> data_;  // nodes stay put: Csv() hands out references
 };
 
