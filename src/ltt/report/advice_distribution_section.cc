@@ -210,7 +210,7 @@ void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWrit
       for (const std::string& f : {p.name + "_known", p.name + "_unknown"}) {
         const bool known_figure = f == p.name + "_known";
         if (!a.none && known_figure != (a.intention == "known")) continue;
-        fig.curves << f << ",\"" << label << "\"," << episodes << "," << c.mean << ","
+        fig.curves << FitFileStem(f) << ",\"" << label << "\"," << episodes << "," << c.mean << ","
                    << (c.has_ci() ? c.low : c.mean) << "," << (c.has_ci() ? c.high : c.mean)
                    << "\n";
       }
@@ -231,7 +231,7 @@ void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWrit
   const std::string ylabel =
       fmt::format("average score over {} evaluation games (points)", d.eval_games());
   for (const std::string intention : {"known", "unknown"}) {
-    const std::string f = p.name + "_" + intention;
+    const std::string f = FitFileStem(p.name + "_" + intention);
     const std::string title = (p.name == "low"    ? std::string("Low-asymptote student")
                                : p.name == "high" ? std::string("High-asymptote student")
                                                   : "Panel " + p.name) +
@@ -260,11 +260,12 @@ void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWrit
     w.md << "\n";
   }
   w.md << fmt::format(
-      "\nLearning curves: `figures/curves_{0}_known.png`, `figures/curves_{0}_unknown.png`. "
+      "\nLearning curves: `figures/curves_{0}.png`, `figures/curves_{4}.png`. "
       "↑/↓: significantly above/below no advice by a paired t-test over {1} trials, "
       "Bonferroni-corrected over the pairs of the method's own figure of the paper ({2} pairs "
       "among the known-intention methods and no advice, {3} among the others and no advice).\n\n",
-      p.name, known.n(), known.pairs(), unknown.pairs());
+      FitFileStem(p.name + "_known"), known.n(), known.pairs(), unknown.pairs(),
+      FitFileStem(p.name + "_unknown"));
 }
 
 }  // namespace

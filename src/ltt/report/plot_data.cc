@@ -90,6 +90,7 @@ std::string PlotData::Stem(const std::string& wanted, bool* renamed) {
   for (const char c : wanted)
     stem +=
         std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '_' ? c : '-';
+  stem = FitFileStem(stem);  // a 300-character panel name still makes a file name that fits
   const std::string base = stem;
   for (int i = 2; std::find(stems_.begin(), stems_.end(), stem) != stems_.end(); ++i) {
     stem = base + "-" + std::to_string(i);

@@ -157,6 +157,19 @@ double Number(const nlohmann::json& summary, const char* key) {
   return it != summary.end() && it->is_number() ? it->get<double>() : kNaN;
 }
 
+std::string FitFileStem(const std::string& stem) {
+  if (stem.size() <= kMaxFileStem) return stem;
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const char c : stem) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  std::size_t cut = kMaxFileStem - 17;
+  // never split a UTF-8 sequence: back up over continuation bytes
+  while (cut > 0 && (static_cast<unsigned char>(stem[cut]) & 0xC0) == 0x80) --cut;
+  return stem.substr(0, cut) + fmt::format("-{:016x}", hash);
+}
+
 std::string F(double v, int digits) {
   if (!std::isfinite(v)) return "n/a";
   return fmt::format("{:.{}f}", v, digits);

@@ -54,6 +54,16 @@ std::vector<std::string> PaperSizeDeviations(const toml::table& config);
 double Number(const nlohmann::json& summary, const char* key);
 std::string F(double v, int digits = 1);
 
+// The longest figure-file stem (the part of a figure's file name from its panel): with the kind
+// before it ("aggregate_"), the extension and a writer's temporary suffix, a name stays far
+// below the 255 bytes a file name may have.
+constexpr std::size_t kMaxFileStem = 120;
+
+// `stem` itself when it is at most kMaxFileStem bytes; else its first bytes, "-" and 16 hex
+// digits of a hash of the whole (FNV-1a), kMaxFileStem bytes in all: the same stem always
+// gives the same name, and two long stems that start alike still differ.
+std::string FitFileStem(const std::string& stem);
+
 struct MeanCi {
   double mean = kNaN, low = kNaN, high = kNaN;
   int n = 0;
