@@ -292,6 +292,20 @@ TEST_F(ConfigErrorTest, OnlyARegularFileOfAtMost16MiBIsRead) {
             "FILE: the experiment file is larger than 16 MiB (is it the right file?)");
 }
 
+// 100,000 trials of 300 arms planned 30 million jobs: bad_alloc, an internal error.
+TEST_F(ConfigErrorTest, AnExperimentOfTooManyJobsIsRefusedNamingTheLimit) {
+  std::string text = "[experiment]\nname = \"x\"\ntrials = 100000\n";
+  for (int a = 0; a < 300; ++a) text += "[[arm]]\nname = \"a" + std::to_string(a) + "\"\n";
+  EXPECT_EQ(
+      ErrorFor(text),
+      "FILE: 30000000 jobs (experiment.trials 100000 x 300 [[arm]] tables, and the [[acting]] "
+      "and [[teacher]] jobs): expected at most 1000000; split the experiment or use fewer "
+      "trials");
+  EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\ntrials = 10\n[[arm]]\nname = \"a\"\n", "",
+                     {"experiment.trials=100000"}),
+            "(no ltt::Error thrown)");
+}
+
 TEST_F(ConfigErrorTest, AScaleCannotBeOverridden) {
   const std::string base =
       "[experiment]\nname = \"x\"\n[[arm]]\nname = \"a\"\n"

@@ -532,6 +532,17 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
   });
   if (c.arms.empty() && c.acting.empty() && c.teachers.empty())
     throw Error(path + ": nothing to run: add [[arm]], [[acting]] or [[teacher]] tables");
+  // every job is planned (and later stored) as a record: bounded, so a typo in a size is an
+  // error naming it, not an exhausted memory
+  const auto trials =
+      static_cast<std::int64_t>(c.trials) * static_cast<std::int64_t>(c.arms.size());
+  std::int64_t jobs = trials + static_cast<std::int64_t>(c.teachers.size());
+  for (const ActingBlock& a : c.acting) jobs += a.count;
+  if (jobs > kMaxJobs)
+    throw Error(path + ": " + std::to_string(jobs) + " jobs (experiment.trials " +
+                std::to_string(c.trials) + " x " + std::to_string(c.arms.size()) +
+                " [[arm]] tables, and the [[acting]] and [[teacher]] jobs): expected at most " +
+                std::to_string(kMaxJobs) + "; split the experiment or use fewer trials");
 
   // the resolved config, as stored with the results; policy files enter by content
   toml::table resolved = root;

@@ -80,8 +80,14 @@ struct ExperimentConfig {
   const TeacherBlock* FindTeacher(const std::string& n) const;
 };
 
-// Loads and validates. `scale` may be empty; overrides are "dotted.key=value" strings whose
-// values are TOML values (numbers, true/false, "strings"; a bare word is taken as a string).
+// The most jobs an experiment may plan (trials x arms, plus its acting-policy and teacher
+// jobs): each is a record in the store; far above any real experiment (the paper's largest
+// has a few thousand).
+inline constexpr std::int64_t kMaxJobs = 1000000;
+
+// Loads and validates (ltt::Error naming the file for more than kMaxJobs jobs). `scale` may be
+// empty; overrides are "dotted.key=value" strings whose values are TOML values (numbers,
+// true/false, "strings"; a bare word is taken as a string).
 ExperimentConfig LoadExperiment(const std::string& path, const std::string& scale = "",
                                 const std::vector<std::string>& overrides = {});
 
