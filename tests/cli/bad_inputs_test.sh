@@ -40,7 +40,8 @@ bad() {
   local f
   for f in "${same[@]}"; do sums+=("$(sha256sum <"$f")"); done
   count=$((count + 1))
-  "$ltt" "$@" >"$stdout" 2>"$work/.stderr" </dev/null
+  # a bounded wait: a command that hangs (on a FIFO, say) fails its case instead of the test
+  timeout 300 "$ltt" "$@" >"$stdout" 2>"$work/.stderr" </dev/null
   local rc=$?
   local lines
   lines=$(awk 'END { print NR }' "$work/.stderr")
@@ -748,10 +749,173 @@ if [ "$(id -u)" -ne 0 ] || [ "${#reader[@]}" -gt 0 ]; then
     store_fail "export of a store in a read-only folder: $(head -n 1 "$work/.ro-stderr")"
   "${reader[@]}" "$ltt" report ro/s.db --out ro-out/report --no-figures >/dev/null 2>"$work/.ro-stderr" ||
     store_fail "report of a store in a read-only folder: $(head -n 1 "$work/.ro-stderr")"
+  # a report into a folder it may not write: a bad input naming the folder, not an internal error
+  "${reader[@]}" "$ltt" report ro/s.db --out ro --no-figures >/dev/null 2>"$work/.ro-stderr"
+  rc=$?
+  { [ "$rc" -eq 2 ] && grep -q "^ltt: error: ro/data: cannot create the folder" "$work/.ro-stderr"; } ||
+    store_fail "report into a read-only folder: exit $rc, $(head -n 1 "$work/.ro-stderr")"
   chmod 755 ro
 else
   echo "skip  read-only folder: running as root without setpriv to become another user"
 fi
+
+# --- reliability: outputs that are inputs, non-regular inputs, locks, damaged stores, leftovers --
+# (the defects these cases caught each exited 0, hung, or exited 3 before)
+rel_fail() { failures=$((failures + 1)); echo "FAIL  $*"; }
+have_matplotlib=false
+/usr/bin/python3 -c 'import matplotlib' 2>/dev/null && have_matplotlib=true
+echo "victim" >victim
+mkdir -p plot-through-link report-through-link/figures
+ln -s ../victim plot-through-link/curves_bad-inputs_default.png
+ln -s ../../victim report-through-link/figures/curves_bad-inputs_default.png
+if $have_matplotlib; then
+  bad "plot of a figure over a symbolic link" error \
+    "plot-through-link/curves_bad-inputs_default.png: cannot write figure: it is a symbolic link" \
+    --same victim --same s.db -- plot s.db --out plot-through-link
+  bad "report of a figure over a symbolic link" error \
+    "figures/curves_bad-inputs_default.png: cannot write figure: it is a symbolic link" \
+    --same victim --same s.db -- report s.db --out report-through-link
+  [ -L plot-through-link/curves_bad-inputs_default.png ] || rel_fail "plot replaced its symbolic link"
+else
+  echo "skip  figures over symbolic links: no matplotlib"
+fi
+mkdir -p export-into-store report-into-store plot-into-store
+cp s.db export-into-store/trials.csv
+cp s.db report-into-store/report.md
+cp s.db plot-into-store/figures.md
+bad "export over its own store" error \
+  "export-into-store/trials.csv: cannot write CSV file: it is the same file as the store" \
+  --same export-into-store/trials.csv --absent export-into-store/curves.csv -- \
+  export export-into-store/trials.csv --csv export-into-store
+bad "report over its own store" error \
+  "report-into-store/report.md: cannot write report: it is the same file as the store" \
+  --same report-into-store/report.md -- report report-into-store/report.md --out report-into-store \
+  --no-figures
+bad "plot over its own store" error \
+  "plot-into-store/figures.md: cannot write figure index: it is the same file as the input" \
+  --same plot-into-store/figures.md -- plot plot-into-store/figures.md --out plot-into-store
+[ -e report-into-store/plot_report.py ] && rel_fail "the refused report wrote plot_report.py"
+bad "train with the curve over the policy" error \
+  "same.policy: cannot write curve file: it is the same file as the policy file same.policy" \
+  --absent same.policy -- train --episodes 1 --out same.policy --curve ./same.policy
+cp "$P" acting-copy.policy
+cp good.teacher teacher-copy.teacher
+bad "train-teacher over its acting policy" error \
+  "cannot write teacher file: it is the same file as the acting policy acting-copy.policy" \
+  --same acting-copy.policy -- train-teacher --acting-policy acting-copy.policy --sessions 1 \
+  --out ./acting-copy.policy
+bad "teach with the curve over the acting policy" error \
+  "cannot write curve file: it is the same file as the acting policy acting-copy.policy" \
+  --same acting-copy.policy -- teach --teacher early --acting-policy acting-copy.policy \
+  --episodes 1 --curve acting-copy.policy
+bad "teach with the curve over the teacher file" error \
+  "cannot write curve file: it is the same file as the teacher file teacher-copy.teacher" \
+  --same teacher-copy.teacher -- teach --teacher qteach-off:policy=teacher-copy.teacher \
+  --acting-policy "$P" --episodes 1 --curve teacher-copy.teacher
+mkfifo in.fifo
+bad "stats of a FIFO" error "in.fifo: cannot read store: it is a FIFO" -- stats in.fifo
+bad "export of a FIFO" error "in.fifo: cannot read store: it is a FIFO" --absent fifo-csv -- \
+  export in.fifo --csv fifo-csv
+bad "merge of a FIFO" error "in.fifo: cannot read store: it is a FIFO" --absent fifo-m.db \
+  --absent fifo-m.db.lock --same s.db -- merge fifo-m.db s.db in.fifo
+bad "report of a FIFO" error "in.fifo: cannot read store: it is a FIFO" --absent fifo-report -- \
+  report in.fifo --out fifo-report --no-figures
+bad "a FIFO as the policy" error "in.fifo" -- evaluate --policy in.fifo --episodes 1
+bad "run into /dev/null" error "/dev/null: cannot open store: it is a character device" \
+  --absent /dev/null-journal -- run exp.toml --store /dev/null -j 1
+# the lock is the store file's: through a symbolic link or a hard link it is the same store
+cp s.db held2.db
+ln -s held2.db held2-link.db
+ln held2.db held2-hard.db
+( exec 9<held2.db; flock -n 9 || exit 1; : >held2.ready; exec sleep 600 ) &
+holder2=$!
+for _ in $(seq 50); do [ -e held2.ready ] && break; sleep 0.1; done
+bad "run of a held store through a symbolic link" error \
+  "held2-link.db: store is in use by another ltt process" --same held2.db -- \
+  run exp.toml --store held2-link.db -j 1
+bad "run of a held store through a hard link" error \
+  "held2-hard.db: store is in use by another ltt process" --same held2.db -- \
+  run exp.toml --store held2-hard.db -j 1
+bad "merge onto a held output" error "held2.db: store is in use by another ltt process" \
+  --same held2.db -- merge held2.db s.db
+{ kill -KILL "$holder2"; wait "$holder2"; } 2>/dev/null
+# a user's file named like the old lock file is never written or removed
+cp s.db notes.db
+echo "my notes" >notes.db.lock
+"$ltt" run exp.toml --store notes.db -j 1 >/dev/null 2>&1 || rel_fail "run of notes.db failed"
+[ "$(cat notes.db.lock 2>/dev/null)" = "my notes" ] || rel_fail "run changed or removed notes.db.lock"
+# stores cut short by one byte, or with a byte flipped in a trial's JSON, are refused by all
+head -c -1 s.db >cut.db
+for cmd in "stats cut.db" "export cut.db --csv cut-csv" "merge cut-m.db cut.db" \
+  "run exp.toml --store cut.db -j 1"; do
+  # shellcheck disable=SC2086
+  bad "$cmd: a store cut short by a byte" error "cut.db: corrupt store" --same cut.db \
+    --absent cut-csv --absent cut-m.db -- $cmd
+done
+/usr/bin/python3 - s.db flipped.db <<'PY'
+import sys
+data = bytearray(open(sys.argv[1], "rb").read())
+at = data.find(b'{"')  # the first trial's summary: a JSON object
+assert at >= 0
+colon = data.index(b":", at)
+data[colon] ^= 0x01  # ':' becomes ';'
+open(sys.argv[2], "wb").write(bytes(data))
+PY
+for cmd in "stats flipped.db" "export flipped.db --csv flip-csv" "merge flip-m.db flipped.db" \
+  "run exp.toml --store flipped.db -j 1"; do
+  # shellcheck disable=SC2086
+  bad "$cmd: a store with a byte flipped in a trial's JSON" error "flipped.db: corrupt store" \
+    --same flipped.db --absent flip-csv --absent flip-m.db -- $cmd
+done
+# leftovers: a new store that could not be written goes again; a read-only command creates nothing
+(
+  ulimit -f 0
+  exec "$ltt" run exp.toml --store full.db -j 1
+) >full.out 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || rel_fail "run on a full disk: exit $rc, expected 2 ($(head -n 1 full.out))"
+for f in full.db full.db-journal full.db-wal full.db-shm; do
+  [ -e "$f" ] && rel_fail "run on a full disk left $f"
+done
+cp s.db wal.db
+/usr/bin/python3 -c 'import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); c.execute("PRAGMA journal_mode=WAL"); c.close()' wal.db
+[ -e wal.db-wal ] && rel_fail "fixture: wal.db-wal is there"
+"$ltt" stats wal.db >/dev/null 2>&1 || rel_fail "stats of a WAL store without its -wal failed"
+"$ltt" export wal.db --csv wal-csv >/dev/null 2>&1 || rel_fail "export of a WAL store without its -wal failed"
+for f in wal.db-wal wal.db-shm; do [ -e "$f" ] && rel_fail "reading wal.db left $f"; done
+# overlapping shards of separate runs differ in `seconds` only: they merge
+"$ltt" run exp.toml --store again.db -j 1 >/dev/null 2>&1 || rel_fail "run of again.db failed"
+"$ltt" merge overlap.db s.db again.db >/dev/null 2>&1 || rel_fail "merge of overlapping runs failed"
+# names: a panel of 300 characters still gives figure files whose names fit
+long_panel="$(printf 'p%.0s' $(seq 300))"
+sed "s/^teacher = \"none\"$/teacher = \"none\"\npanel = \"$long_panel\"/" exp.toml >long-panel.toml
+"$ltt" run long-panel.toml --store long-panel.db -j 1 >/dev/null 2>&1 || rel_fail "run of long-panel.toml failed"
+if $have_matplotlib; then
+  "$ltt" plot long-panel.db --out long-plot >long-plot.out 2>&1 ||
+    rel_fail "plot of a 300-character panel: $(tail -n 1 long-plot.out)"
+  "$ltt" report long-panel.db --out long-report >long-report.out 2>&1 ||
+    rel_fail "report of a 300-character panel: $(tail -n 1 long-report.out)"
+fi
+# the environment's errors are bad inputs, not internal errors
+bad "report where a file is the folder" error "regular-file" --same regular-file --same s.db -- \
+  report s.db --out regular-file --no-figures
+mkdir -p data-file-report && : >data-file-report/data
+bad "report whose data folder is a file" error "data-file-report/data: cannot create the folder" \
+  --same s.db -- report s.db --out data-file-report --no-figures
+mkdir -p data-file-plot && : >data-file-plot/data
+bad "plot whose data folder is a file" error "data-file-plot/data: cannot create the folder" \
+  --same s.db -- plot s.db --out data-file-plot
+if $have_matplotlib; then
+  mkdir -p figures-file-report && : >figures-file-report/figures
+  bad "report whose figures folder is a file" error "figures-file-report/figures" \
+    --same s.db -- report s.db --out figures-file-report
+fi
+{
+  printf '[experiment]\nname = "huge"\ntrials = 100000\n'
+  for a in $(seq 300); do printf '[[arm]]\nname = "a%s"\n' "$a"; done
+} >huge-plan.toml
+bad "an experiment of 30 million jobs" error "huge-plan.toml: 30000000 jobs" -- \
+  run huge-plan.toml --dry-run
 
 if [ "$failures" -gt 0 ]; then
   echo "$failures of $count bad inputs handled badly"
