@@ -67,7 +67,14 @@ void RunTeach(TeachOptions o) {
   c.setup.protocol.eval_every = o.eval_every;
   c.setup.protocol.eval_games = o.eval_games;
   c.update_acting = o.update_acting;
-  if (!o.curve.empty()) CheckWritable(o.curve, "curve file");
+  if (!o.curve.empty()) {
+    CheckWritable(o.curve, "curve file");
+    std::vector<NamedFile> inputs;
+    if (!o.acting_policy.empty()) inputs.push_back({o.acting_policy, "acting policy"});
+    if (const std::string file = spec.Get("policy", ""); !file.empty())
+      inputs.push_back({file, "teacher file"});
+    CheckNotSameFile(o.curve, "curve file", inputs);
+  }
   Progress progress("teach", o.episodes);
   const auto start = std::chrono::steady_clock::now();
   const TeachingTrialResult r = RunTrial(c, o.seed, [&](int done) { progress.Update(done); });
@@ -153,6 +160,7 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   // by the configuration check; one who chose another form keeps the paper's linear f2
   if (!given("--budget-tiles") && !c.options.afterstate()) c.options.budget_tiles = 0;
   CheckWritable(o.out, "teacher file");
+  CheckNotSameFile(o.out, "teacher file", {{o.acting_policy, "acting policy"}});
   Progress progress("train-teacher", o.sessions * o.selection.candidates);
   const auto start = std::chrono::steady_clock::now();
   TeacherFile file =

@@ -157,6 +157,19 @@ double Number(const nlohmann::json& summary, const char* key) {
   return it != summary.end() && it->is_number() ? it->get<double>() : kNaN;
 }
 
+std::string FitFileStem(const std::string& stem) {
+  if (stem.size() <= kMaxFileStem) return stem;
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const char c : stem) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  std::size_t cut = kMaxFileStem - 17;
+  // never split a UTF-8 sequence: back up over continuation bytes
+  while (cut > 0 && (static_cast<unsigned char>(stem[cut]) & 0xC0) == 0x80) --cut;
+  return stem.substr(0, cut) + fmt::format("-{:016x}", hash);
+}
+
 std::string F(double v, int digits) {
   if (!std::isfinite(v)) return "n/a";
   return fmt::format("{:.{}f}", v, digits);
@@ -303,8 +316,17 @@ Verdict Family::NotSignificantlyWorse(const std::string& a, const std::string& b
   return std::isfinite(power) && power >= kPowerNeeded ? Verdict::kHeld : Verdict::kUnderpowered;
 }
 
-ReportWriter::ReportWriter(std::string out) : out_(std::move(out)) {
-  std::filesystem::create_directories(out_ + "/data");
+ReportWriter::ReportWriter(std::string out, std::vector<NamedFile> inputs)
+    : out_(std::move(out)), inputs_(std::move(inputs)) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_ + "/data", ec);
+  if (ec) throw Error(out_ + "/data: cannot create the folder: " + ec.message());
+}
+
+void ReportWriter::Write(const std::string& path, const std::string& text,
+                         const std::string& what) const {
+  CheckNotSameFile(path, what, inputs_);
+  WriteTextFileAtomically(path, text, what);
 }
 
 std::ostream& ReportWriter::Csv(const std::string& name, const std::string& header) {
@@ -316,7 +338,7 @@ std::ostream& ReportWriter::Csv(const std::string& name, const std::string& head
 
 void ReportWriter::WriteData() const {
   for (const auto& [name, text] : data_)
-    WriteTextFileAtomically(out_ + "/data/" + name, text.str(), "report data file");
+    Write(out_ + "/data/" + name, text.str(), "report data file");
 }
 
 void ReportWriter::AddClaim(const std::string& section, Claim c, bool paper_sizes) {

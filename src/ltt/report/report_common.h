@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ltt/core/text_file.h"
 #include "ltt/store/records.h"
 
 namespace ltt::report {
@@ -52,6 +53,16 @@ std::vector<std::string> PaperSizeDeviations(const toml::table& config);
 
 double Number(const nlohmann::json& summary, const char* key);
 std::string F(double v, int digits = 1);
+
+// The longest figure-file stem (the part of a figure's file name from its panel): with the kind
+// before it ("aggregate_"), the extension and a writer's temporary suffix, a name stays far
+// below the 255 bytes a file name may have.
+constexpr std::size_t kMaxFileStem = 120;
+
+// `stem` itself when it is at most kMaxFileStem bytes; else its first bytes, "-" and 16 hex
+// digits of a hash of the whole (FNV-1a), kMaxFileStem bytes in all: the same stem always
+// gives the same name, and two long stems that start alike still differ.
+std::string FitFileStem(const std::string& stem);
 
 struct MeanCi {
   double mean = kNaN, low = kNaN, high = kNaN;
@@ -124,7 +135,9 @@ Verdict AllOf(const std::vector<Verdict>& parts);
 
 class ReportWriter {
  public:
-  explicit ReportWriter(std::string out);
+  // Makes out/data (ltt::Error naming the folder when it cannot). `inputs` are the files the
+  // command reads: no file the report writes may be one of them.
+  ReportWriter(std::string out, std::vector<NamedFile> inputs);
   std::ostringstream md;
   std::vector<Claim> claims;
   struct Caption {
@@ -135,8 +148,12 @@ class ReportWriter {
   // The figure data file data/NAME, started with its header line: kept in memory until
   // WriteData() writes every one atomically (so a report never has a CSV cut part-way).
   std::ostream& Csv(const std::string& name, const std::string& header);
-  // Writes every data/*.csv (ltt::WriteTextFileAtomically); throws ltt::Error on any failure.
+  // Writes every data/*.csv (Write); throws ltt::Error on any failure.
   void WriteData() const;
+  // Writes one file of the report atomically (ltt::WriteTextFileAtomically), refusing one that
+  // is an input (ltt::CheckNotSameFile).
+  void Write(const std::string& path, const std::string& text, const std::string& what) const;
+  const std::vector<NamedFile>& inputs() const { return inputs_; }
   // Writes the claim as a list item and keeps it for the summary; a claim of a store not made
   // at the paper's sizes is "not tested at this scale" whatever the numbers say.
   void AddClaim(const std::string& section, Claim c, bool paper_sizes);
@@ -149,6 +166,7 @@ class ReportWriter {
 
  private:
   std::string out_;
+  std::vector<NamedFile> inputs_;
   std::map<std::string, std::ostringstream> data_;  // nodes stay put: Csv() hands out references
 };
 
