@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "ltt/core/distribution.h"
 #include "ltt/core/error.h"
+#include "ltt/core/number.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
@@ -44,12 +45,9 @@ std::vector<double> ParseThresholds(const std::string& text) {
   std::vector<double> out;
   std::istringstream in(text);
   for (std::string part; std::getline(in, part, ',');) {
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(part.c_str(), &end);
-    if (part.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-      fail("'" + Shorten(part) + "' is not a number");
-    out.push_back(v);
+    const std::optional<double> v = ParseStrictNumber(part);
+    if (!v) fail("'" + Shorten(part) + "' is not a number");
+    out.push_back(*v);
   }
   if (out.empty() || (!text.empty() && text.back() == ',')) fail("an empty threshold");
   return out;

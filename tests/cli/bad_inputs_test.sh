@@ -641,6 +641,29 @@ if ! grep -q "too short to time" simulate.out; then
   grep speed simulate.out | sed 's/^/    /'
 fi
 
+# --- one number grammar, strict files, files against their domain --------------------------
+sed 's/^74.170623960915663$/0x1p3/' "$P" >hex-weight.policy
+bad "a hex policy weight" error "hex-weight.policy:15: weight 1 '0x1p3' is not a number" -- \
+  evaluate --policy hex-weight.policy --episodes 1
+bad "a teacher spec with a trailing comma" error "teacher 'importance:t=1,': an empty parameter" -- \
+  teach --teacher importance:t=1, --acting-policy "$P" --episodes 1
+bad "a teacher spec with nothing after ':'" error "teacher 'importance:': nothing after ':'" -- \
+  teach --teacher importance: --acting-policy "$P" --episodes 1
+bad "a hex teacher parameter" error "t=0x1p3: expected a number in" -- \
+  teach --teacher importance:t=0x1p3 --acting-policy "$P" --episodes 1
+bad "a teacher parameter with a space" error "t= 5: expected a number in" -- \
+  teach --teacher "importance:t= 5" --acting-policy "$P" --episodes 1
+bad "a teacher parameter of inf" error "t=inf: expected a number in" -- \
+  teach --teacher importance:t=inf --acting-policy "$P" --episodes 1
+bad "a domain spec with nothing after ':'" usage "domain 'gridworld:': nothing after ':'" --absent x.policy -- \
+  train --domain gridworld: --episodes 1 --out x.policy
+bad "a hex student parameter" error "alpha=0x1p-3: expected a decimal number" -- \
+  teach --student sarsa:custom:alpha=0x1p-3 --episodes 1
+bad "a student spec with a trailing comma" error "an empty parameter" -- \
+  teach --student sarsa:custom:alpha=0.1, --episodes 1
+bad "a hex gaps threshold" error "--over '0x10': '0x10' is not a number" -- \
+  gaps --acting-policy "$P" --over 0x10 --episodes 1
+
 # --- output paths -------------------------------------------------------------------------------
 bad "policy under a regular file" error "regular-file/x.policy" --absent regular-file/x.policy -- \
   train --episodes 1 --out regular-file/x.policy

@@ -27,10 +27,13 @@ TEST(TextFileTest, TrimAndNumbers) {
   EXPECT_EQ(Trim("   "), "");
   EXPECT_EQ(ParseFiniteNumber("f", 3, "w", "-1.5e2"), -150.0);
   EXPECT_EQ(ErrorOf([] { ParseFiniteNumber("f", 3, "w", "1.5x"); }),
-            "f:3: w '1.5x' is not a number");
+            "f:3: w '1.5x' is not a number (expected a decimal number (such as 5, -0.25 or "
+            "1e-4))");
   EXPECT_EQ(ErrorOf([] { ParseFiniteNumber("f", 3, "w", "nan"); }), "f:3: w 'nan' is not finite");
   EXPECT_EQ(ErrorOf([] { ParseFiniteNumber("f", 3, "w", "1e999"); }),
-            "f:3: w '1e999' is not a number");
+            "f:3: w '1e999' is out of range (too large or too small for a double)");
+  EXPECT_NE(ErrorOf([] { ParseFiniteNumber("f", 3, "w", "0x1p3"); }).find("is not a number"),
+            std::string::npos);
   EXPECT_EQ(ParseFiniteNumber("f", 1, "w", ExactNumber(1.0 / 3.0)), 1.0 / 3.0);
 }
 
@@ -147,7 +150,9 @@ TEST(TextFileTest, LongValuesAreShortenedInErrors) {
   EXPECT_EQ(Shorten(std::string(40, '9')), std::string(40, '9'));
   EXPECT_EQ(Shorten(std::string(300, '9')), std::string(40, '9') + "…");
   EXPECT_EQ(ErrorOf([] { ParseFiniteNumber("f", 3, "w", std::string(300, '1') + "x"); }),
-            "f:3: w '" + std::string(40, '1') + "…' is not a number");
+            "f:3: w '" + std::string(40, '1') +
+                "…' is not a number (expected a decimal number "
+                "(such as 5, -0.25 or 1e-4))");
 }
 
 TEST(TextFileTest, DeepTomlKeysAreRefusedNamingTheLine) {

@@ -73,7 +73,11 @@ TEST(PolicyFileTest, PlainReferenceFormat) {
   EXPECT_EQ(ErrorOf("1\n2\n3\n"),
             "p.policy:3: 2 weights after the bias: expected 7 (custom) or 16 (depth)");
   EXPECT_EQ(ErrorOf("1\n2\nnan\n"), "p.policy:3: weight 'nan' is not finite");
-  EXPECT_EQ(ErrorOf("1\n2\nabc\n"), "p.policy:3: weight 'abc' is not a number");
+  EXPECT_EQ(ErrorOf("1\n2\nabc\n"),
+            "p.policy:3: weight 'abc' is not a number (expected a decimal number (such as 5, "
+            "-0.25 or 1e-4))");
+  EXPECT_NE(ErrorOf("1\n2\n0x1p3\n").find("p.policy:3: weight '0x1p3' is not a number"),
+            std::string::npos);
 }
 
 TEST(PolicyFileTest, ReferenceTeacherPolicies) {

@@ -116,7 +116,8 @@ TEST(HeuristicTeachersTest, SpecsParseAndRejectBadInput) {
       "teacher 'importance:x=1': unknown parameter 'x' (expected t, spacing, decay, decay_gamma); "
       "did you mean 't'?");
   EXPECT_EQ(error("importance:t=abc"),
-            "teacher 'importance:t=abc': t=abc: expected a number in 0..1e+12");
+            "teacher 'importance:t=abc': t=abc: expected a number in 0..1e+12, written as a "
+            "decimal number (such as 5, -0.25 or 1e-4)");
   EXPECT_EQ(error("every:n=0"), "teacher 'every:n=0': n=0: expected a whole number in 1..1e+09");
   EXPECT_EQ(error("every:n=2.5"),
             "teacher 'every:n=2.5': n=2.5: expected a whole number in 1..1e+09");

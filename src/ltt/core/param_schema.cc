@@ -3,10 +3,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include "ltt/core/error.h"
 #include "ltt/core/nearest_name.h"
+#include "ltt/core/number.h"
 
 namespace ltt {
 namespace {
@@ -25,11 +27,9 @@ std::string Choices(const ParamSpec& s) {
 }
 
 double ParseNumber(const std::string& text, bool* ok) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  *ok = !text.empty() && *end == '\0' && errno != ERANGE && std::isfinite(v);
-  return v;
+  const std::optional<double> v = ParseStrictNumber(text);
+  *ok = v.has_value();
+  return v.value_or(0.0);
 }
 
 }  // namespace
@@ -79,7 +79,8 @@ void CheckParam(const std::string& owner, const ParamSpec& s, const std::string&
   const double v = ParseNumber(value, &ok);
   const bool whole = s.kind == ParamSpec::Kind::kWhole;
   if (!ok || v < s.lo || v > s.hi || (whole && v != std::floor(v)))
-    throw Error(head + (whole ? "a whole number in " : "a number in ") + Range(s));
+    throw Error(head + (whole ? "a whole number in " : "a number in ") + Range(s) +
+                (ok ? "" : ", written as " + StrictNumberExpected()));
 }
 
 const ParamSpec& ParamValues::Find(const std::string& key) const {
@@ -109,8 +110,18 @@ ParamValues ParseParams(const std::string& owner, const std::string& text,
                         const ParamSchema& schema) {
   std::map<std::string, std::string> given;
   if (!text.empty()) {
-    std::istringstream in(text);
-    for (std::string kv; std::getline(in, kv, ',');) {
+    // every part between commas, the empty ones too: "t=1," has a stray comma
+    std::vector<std::string> parts(1);
+    for (const char c : text) {
+      if (c == ',')
+        parts.emplace_back();
+      else
+        parts.back().push_back(c);
+    }
+    for (const std::string& kv : parts) {
+      if (kv.empty())
+        throw Error(owner +
+                    ": an empty parameter (a stray ','): expected key=value[,key=value...]");
       const auto eq = kv.find('=');
       if (eq == std::string::npos || eq == 0)
         throw Error(owner + ": '" + Shorten(kv) + "': expected key=value");
@@ -133,6 +144,17 @@ ParamValues ParseParams(const std::string& owner, const std::string& text,
     }
   }
   return ParamValues(&schema, std::move(given));
+}
+
+std::pair<std::string, std::string> SplitNameAndParams(const std::string& owner,
+                                                       const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return {text, ""};
+  if (colon + 1 == text.size())
+    throw Error(owner +
+                ": nothing after ':': expected NAME:key=value[,key=value...], or NAME "
+                "alone for the defaults");
+  return {text.substr(0, colon), text.substr(colon + 1)};
 }
 
 std::string DescribeParams(const ParamSchema& schema, const std::string& indent) {

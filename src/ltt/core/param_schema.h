@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ltt {
@@ -49,9 +50,16 @@ class ParamValues {
 
 // Parses "key=value,key=value" (empty: all defaults) against `schema`. Errors read
 // "OWNER: key=value: expected ..." naming the key and what it takes; keys are checked
-// against the schema (with a did-you-mean hint), each given at most once.
+// against the schema (with a did-you-mean hint), each given at most once; an empty part
+// (a stray ',') is an error, and numbers follow the one grammar of number.h.
+// ParseNameAndParams splits "NAME:key=value,..." first: a ':' with nothing after it is
+// refused.
 ParamValues ParseParams(const std::string& owner, const std::string& text,
                         const ParamSchema& schema);
+
+// "NAME[:PARAMS]" -> {NAME, PARAMS}; throws "OWNER: nothing after ':' ..." for "NAME:".
+std::pair<std::string, std::string> SplitNameAndParams(const std::string& owner,
+                                                       const std::string& text);
 
 // Checks one value against its spec; throws "OWNER: key=value: expected ...".
 void CheckParam(const std::string& owner, const ParamSpec& spec, const std::string& value);

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "ltt/core/error.h"
+#include "ltt/core/number.h"
 
 namespace ltt {
 
@@ -28,13 +29,8 @@ std::string Trim(const std::string& s) {
 
 double ParseFiniteNumber(const std::string& source, int line, const std::string& what,
                          const std::string& text) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-    FailAt(source, line, what + " '" + Shorten(text) + "' is not a number");
-  if (!std::isfinite(v)) FailAt(source, line, what + " '" + Shorten(text) + "' is not finite");
-  return v;
+  if (const auto v = ParseStrictNumber(text)) return *v;
+  FailAt(source, line, what + " '" + Shorten(text) + "' " + StrictNumberProblem(text));
 }
 
 std::string ExactNumber(double v) {

@@ -16,8 +16,9 @@ namespace ltt {
 // Without leading and trailing spaces, tabs and carriage returns.
 std::string Trim(const std::string& s);
 
-// The whole of `text` as a finite double; else ltt::Error "source:line: what 'text' is not a
-// number" (or "... is not finite").
+// The whole of `text` as a finite double in the one number grammar (number.h); else
+// ltt::Error "source:line: what 'text' is not a number (expected ...)" (or "... is not
+// finite", "... is out of range ...").
 double ParseFiniteNumber(const std::string& source, int line, const std::string& what,
                          const std::string& text);
 

@@ -2,8 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 
 #include "ltt/core/error.h"
+#include "ltt/core/number.h"
 
 namespace ltt {
 
@@ -33,14 +35,11 @@ void StateText::Bad(std::size_t i, const std::string& expected) const {
 }
 
 double StateText::Number(std::size_t i, double lo, double hi) const {
-  const std::string_view v = values_[i];
-  double out = 0;
-  const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+  // the one number grammar (ltt/core/number.h)
+  const std::optional<double> parsed = ParseStrictNumber(values_[i]);
   const std::string range = "a number in [" + ShortestNumber(lo) + ", " + ShortestNumber(hi) + "]";
-  if (v.empty() || ec != std::errc() || ptr != v.data() + v.size() || !std::isfinite(out))
-    Bad(i, range);
-  if (out < lo || out > hi) Bad(i, range);
-  return out;
+  if (!parsed || *parsed < lo || *parsed > hi) Bad(i, range);
+  return *parsed;
 }
 
 long StateText::Whole(std::size_t i, long lo, long hi) const {

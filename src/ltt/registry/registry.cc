@@ -66,12 +66,10 @@ const TeacherEntry& FindTeacherEntry(const std::string& name, const std::string&
 }
 
 std::shared_ptr<const Domain> MakeDomain(const std::string& spec) {
-  const auto colon = spec.find(':');
-  const std::string name = spec.substr(0, colon);
   const std::string owner = "domain '" + Shorten(spec) + "'";
+  const auto [name, given] = SplitNameAndParams(owner, spec);
   const DomainEntry& entry = FindDomainEntry(name, owner);
-  const ParamValues params =
-      ParseParams(owner, colon == std::string::npos ? "" : spec.substr(colon + 1), entry.params);
+  const ParamValues params = ParseParams(owner, given, entry.params);
   return entry.make(params);
 }
 

@@ -1,13 +1,11 @@
 #include "ltt/registry/student_spec.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <sstream>
+#include <optional>
 #include <vector>
 
 #include "ltt/core/error.h"
+#include "ltt/core/number.h"
 #include "ltt/pacman/pacman_domain.h"
 #include "ltt/registry/registry.h"
 
@@ -16,9 +14,14 @@ namespace ltt {
 StudentSpec StudentSpec::Parse(const std::string& text, const Domain* domain) {
   static const PacmanDomain pacman;
   if (!domain) domain = &pacman;
-  std::vector<std::string> parts;
-  std::istringstream in(text);
-  for (std::string p; std::getline(in, p, ':');) parts.push_back(p);
+  // every part between colons, the empty ones too: "sarsa:custom:" has nothing after its ':'
+  std::vector<std::string> parts(1);
+  for (const char c : text) {
+    if (c == ':')
+      parts.emplace_back();
+    else
+      parts.back().push_back(c);
+  }
   auto fail = [&](const std::string& what) -> void {
     throw Error("student '" + text + "': " + what);
   };
@@ -39,16 +42,23 @@ StudentSpec StudentSpec::Parse(const std::string& text, const Domain* domain) {
   s.params = domain->StudentParams(s.algorithm);
   s.form = domain->StudentValueForm(s.features);
   for (std::size_t i = 2; i < parts.size(); ++i) {
-    std::istringstream kvs(parts[i]);
-    for (std::string kv; std::getline(kvs, kv, ',');) {
+    if (parts[i].empty()) fail("nothing after ':': expected key=value[,key=value...]");
+    std::vector<std::string> kvs(1);
+    for (const char c : parts[i]) {
+      if (c == ',')
+        kvs.emplace_back();
+      else
+        kvs.back().push_back(c);
+    }
+    for (const std::string& kv : kvs) {
+      if (kv.empty()) fail("an empty parameter (a stray ','): expected key=value[,key=value...]");
       const auto eq = kv.find('=');
-      if (eq == std::string::npos) fail("'" + kv + "': expected key=value");
+      if (eq == std::string::npos) fail("'" + Shorten(kv) + "': expected key=value");
       const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-      errno = 0;
-      char* end = nullptr;
-      const double v = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        fail(key + "=" + value + ": expected a number");
+      const std::optional<double> parsed = ParseStrictNumber(value);
+      if (!parsed)
+        fail(Shorten(key) + "=" + Shorten(value) + ": expected " + StrictNumberExpected());
+      const double v = *parsed;
       if (key == "alpha")
         s.params.alpha = v;
       else if (key == "epsilon")

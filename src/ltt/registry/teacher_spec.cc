@@ -13,12 +13,11 @@ std::string TeacherSpec::Get(const std::string& key, const std::string& fallback
 TeacherSpec ParseTeacherSpec(const std::string& text) {
   TeacherSpec spec;
   spec.text = text;
-  const auto colon = text.find(':');
-  spec.name = text.substr(0, colon);
   const std::string owner = "teacher '" + text + "'";
+  const auto [name, given] = SplitNameAndParams(owner, text);
+  spec.name = name;
   spec.entry = &FindTeacherEntry(spec.name, owner);
-  spec.values = ParseParams(owner, colon == std::string::npos ? "" : text.substr(colon + 1),
-                            spec.entry->params);
+  spec.values = ParseParams(owner, given, spec.entry->params);
   spec.params = spec.values.given();
   return spec;
 }
