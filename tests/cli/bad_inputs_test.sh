@@ -643,6 +643,10 @@ fi
 
 # --- one number grammar, strict files, files against their domain --------------------------
 sed 's/^74.170623960915663$/0x1p3/' "$P" >hex-weight.policy
+sed 's/^rho 0$/rho 0\nalpha 0.5/' "$P" >dup-key.policy
+sed 's/^74.170623960915663$/1e308/' "$P" >huge-weight.policy
+sed 's/^horizon 2$/horizon 2\nbudget 5/' good.teacher >dup-key.teacher
+sed 's/^bias .*$/bias 1e308/' good.teacher >huge-bias.teacher
 bad "a hex policy weight" error "hex-weight.policy:15: weight 1 '0x1p3' is not a number" -- \
   evaluate --policy hex-weight.policy --episodes 1
 bad "a teacher spec with a trailing comma" error "teacher 'importance:t=1,': an empty parameter" -- \
@@ -663,6 +667,16 @@ bad "a student spec with a trailing comma" error "an empty parameter" -- \
   teach --student sarsa:custom:alpha=0.1, --episodes 1
 bad "a hex gaps threshold" error "--over '0x10': '0x10' is not a number" -- \
   gaps --acting-policy "$P" --over 0x10 --episodes 1
+bad "a policy key given twice" error "dup-key.policy:10: 'alpha' given twice (first on line 4)" -- \
+  evaluate --policy dup-key.policy --episodes 1
+bad "a policy weight of 1e308" error "huge-weight.policy:15: weight 1 '1e308' is out of range" -- \
+  evaluate --policy huge-weight.policy --episodes 1
+bad "a policy weight of 1e308 for inspect" error "huge-weight.policy:15" -- \
+  inspect --state "$initial" --policy huge-weight.policy
+bad "a teacher file key given twice" error "dup-key.teacher:" -- \
+  teach --teacher qteach-off:policy=dup-key.teacher --acting-policy "$P" --episodes 1
+bad "a teacher file bias of 1e308" error "huge-bias.teacher:" -- \
+  teach --teacher qteach-off:policy=huge-bias.teacher --acting-policy "$P" --episodes 1
 
 # --- output paths -------------------------------------------------------------------------------
 bad "policy under a regular file" error "regular-file/x.policy" --absent regular-file/x.policy -- \

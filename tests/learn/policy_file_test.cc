@@ -115,5 +115,38 @@ TEST(PolicyFileTest, MalformedFiles) {
   EXPECT_EQ(ErrorOf(""), "p.policy:1: empty policy file");
 }
 
+TEST(PolicyFileTest, DuplicateKeysAndHugeOrLooseNumbersAreRefused) {
+  const std::string good = FormatPolicy(Example());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  // a key given twice: the second line is named, with the first
+  EXPECT_EQ(ErrorOf(replace("rho 0.125\n", "rho 0.125\nalpha 0.5\n")),
+            "p.policy:10: 'alpha' given twice (first on line 4): expected each key once");
+  EXPECT_NE(ErrorOf(replace("bias ", "bias 1\nbias ")).find("'bias' given twice"),
+            std::string::npos);
+  // 1e308 reads as a double, but any Q-value over it is inf or nan
+  EXPECT_EQ(ErrorOf(replace("12345.678", "1e308")),
+            "p.policy:18: weight 4 '1e308' is out of range: expected a magnitude of at most 1e100 "
+            "(larger ones overflow the Q-values)");
+  EXPECT_NE(ErrorOf(replace("bias 2088.218137510959", "bias -1e200"))
+                .find("bias '-1e200' is out of range"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace("12345.678", "1e999")).find("weight 4 '1e999' is out of range"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("1e308\n0\n0\n0\n0\n0\n0\n0\n").find("p.policy:1: weight '1e308'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace("12345.678", "0x1p3")).find("weight 4 '0x1p3' is not a number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace("gamma 0.59999999999999998", "gamma 0x1p-1"))
+                .find("gamma '0x1p-1' is not a number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace("seed 18446744073709551615", "seed +5")).find("seed '+5'"),
+            std::string::npos);
+  EXPECT_EQ(ParsePolicy(replace("12345.678", "1e100"), "p").weights[3], 1e100);
+}
+
 }  // namespace
 }  // namespace ltt

@@ -109,5 +109,23 @@ TEST(TeacherFileTest, MalformedFiles) {
   EXPECT_NE(ErrorOf(replace("bias 0.25", "bias nan")).find("not finite"), std::string::npos);
 }
 
+TEST(TeacherFileTest, DuplicateKeysAndHugeOrLooseNumbersAreRefused) {
+  const std::string good = FormatTeacherFile(Example());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  EXPECT_NE(ErrorOf(replace("budget 1000\n", "budget 1000\nbudget 10\n"))
+                .find(":5: 'budget' given twice (first on line 4)"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace("bias 0.25", "bias 1e308")).find("bias '1e308' is out of range"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace("bias 0.25", "bias 0x1p3")).find("bias '0x1p3' is not a number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace("horizon 500", "horizon 0x1f4")).find("horizon '0x1f4'"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace ltt

@@ -6,9 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "ltt/core/error.h"
+#include "ltt/core/number.h"
 #include "ltt/core/text_file.h"
 #include "ltt/features/feature_set.h"
 
@@ -20,6 +22,11 @@ namespace {
 }
 
 constexpr long kMaxSparseWeights = 10'000'000;
+
+// The largest weight (or bias, or rho) a file may hold: far beyond any trained policy's, and
+// far enough below the largest double that a Q-value (a sum of weights times feature values)
+// stays finite; 1e308 would read as a number and then give inf and nan Q-values.
+constexpr double kMaxMagnitude = 1e100;
 
 // Domain and view names: lower-case letters, digits and '-', as the registry spells them.
 bool IsName(const std::string& s) {
@@ -33,6 +40,18 @@ bool IsName(const std::string& s) {
 double ParseNumber(const std::string& source, int line, const std::string& what,
                    const std::string& text) {
   return ParseFiniteNumber(source, line, what, text);
+}
+
+// A weight, the bias or rho: a number no larger in magnitude than kMaxMagnitude.
+double ParseWeight(const std::string& source, int line, const std::string& what,
+                   const std::string& text) {
+  const double v = ParseFiniteNumber(source, line, what, text);
+  if (std::fabs(v) > kMaxMagnitude)
+    Fail(source, line,
+         what + " '" + Shorten(text) +
+             "' is out of range: expected a magnitude of at most 1e100 (larger ones overflow "
+             "the Q-values)");
+  return v;
 }
 
 std::string FeatureSetForCount(std::size_t n) {
@@ -63,7 +82,7 @@ Policy ParsePlain(const std::vector<std::string>& lines, const std::string& sour
       Fail(source, last_line,
            "not a policy file (expected 'ltt-policy 1', or the plain format: the bias, then one "
            "weight per line)");
-    values.push_back(ParseNumber(source, last_line, "weight", t));
+    values.push_back(ParseWeight(source, last_line, "weight", t));
   }
   if (values.empty()) Fail(source, 1, "empty policy file");
   p.bias = values.front();
@@ -123,6 +142,7 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
   }
   bool have_features = false, have_bias = false, have_eval_mean = false, ended = false;
   long weight_count = -1;
+  std::map<std::string, int> seen;  // key -> the line it was first given on
   for (std::size_t i = first + 1; i < lines.size(); ++i) {
     const int line = static_cast<int>(i) + 1;
     const std::string t = Trim(lines[i]);
@@ -131,6 +151,10 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
     const auto space = t.find_first_of(" \t");
     const std::string key = t.substr(0, space);
     const std::string value = space == std::string::npos ? "" : Trim(t.substr(space));
+    if (const auto [it, fresh] = seen.emplace(key, line); !fresh)
+      Fail(source, line,
+           "'" + Shorten(key) + "' given twice (first on line " + std::to_string(it->second) +
+               "): expected each key once");
     if (key == "domain") {
       if (!IsName(value))
         Fail(source, line, "domain '" + Shorten(value) + "': expected a domain name");
@@ -159,7 +183,7 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
     } else if (key == "beta") {
       p.params.beta = ParseNumber(source, line, "beta", value);
     } else if (key == "rho") {
-      p.rho = ParseNumber(source, line, "rho", value);
+      p.rho = ParseWeight(source, line, "rho", value);
     } else if (key == "episodes") {
       const double v = ParseNumber(source, line, "episodes", value);
       if (v < 0 || v > 1e15 || v != std::floor(v))
@@ -169,8 +193,8 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
       char* end = nullptr;
       errno = 0;
       const unsigned long long v = std::strtoull(value.c_str(), &end, 10);
-      if (value.empty() || value[0] == '-' || *end != '\0' || errno == ERANGE)
-        Fail(source, line, "seed '" + value + "': expected a whole number in 0..2^64-1");
+      if (!IsStrictInteger(value, false) || *end != '\0' || errno == ERANGE)
+        Fail(source, line, "seed '" + Shorten(value) + "': expected a whole number in 0..2^64-1");
       p.seed = v;
     } else if (key == "command") {
       p.command = value;
@@ -183,7 +207,7 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
       p.eval_mean = ParseNumber(source, line, "eval_mean", value);
       have_eval_mean = true;
     } else if (key == "bias") {
-      p.bias = ParseNumber(source, line, "bias", value);
+      p.bias = ParseWeight(source, line, "bias", value);
       have_bias = true;
     } else if (key == "weights") {
       const double v = ParseNumber(source, line, "weights", value);
@@ -199,7 +223,7 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
           Fail(source, static_cast<int>(i),
                "file ends after " + std::to_string(k) + " of " + std::to_string(weight_count) +
                    " weights (truncated?)");
-        p.weights.push_back(ParseNumber(source, static_cast<int>(i) + 1,
+        p.weights.push_back(ParseWeight(source, static_cast<int>(i) + 1,
                                         "weight " + std::to_string(k + 1), Trim(lines[i])));
       }
     } else if (key == "end") {

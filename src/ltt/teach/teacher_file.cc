@@ -6,9 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "ltt/core/error.h"
+#include "ltt/core/number.h"
 #include "ltt/core/text_file.h"
 #include "ltt/features/feature_set.h"
 
@@ -21,6 +23,20 @@ namespace {
 
 double Number(const std::string& source, int line, const std::string& key, const std::string& v) {
   return ParseFiniteNumber(source, line, key, v);
+}
+
+// The largest bias or weight a teacher file may hold (as for policy files): beyond any
+// trained teacher's, and small enough that its Q-values stay finite.
+constexpr double kMaxMagnitude = 1e100;
+
+double Weight(const std::string& source, int line, const std::string& key, const std::string& v) {
+  const double x = Number(source, line, key, v);
+  if (std::fabs(x) > kMaxMagnitude)
+    Fail(source, line,
+         key + " '" + Shorten(v) +
+             "' is out of range: expected a magnitude of at most 1e100 (larger ones overflow "
+             "the Q-values)");
+  return x;
 }
 
 int WholeNumber(const std::string& source, int line, const std::string& key, const std::string& v,
@@ -62,6 +78,7 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
   TeacherFile f;
   bool have_kind = false, have_bias = false, ended = false;
   long weight_count = -1;
+  std::map<std::string, int> seen;  // key -> the line it was first given on
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const int line = static_cast<int>(i) + 1;
     const std::string t = Trim(lines[i]);
@@ -70,6 +87,10 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
     const auto space = t.find_first_of(" \t");
     const std::string key = t.substr(0, space);
     const std::string v = space == std::string::npos ? "" : Trim(t.substr(space));
+    if (const auto [it, fresh] = seen.emplace(key, line); !fresh)
+      Fail(source, line,
+           "'" + Shorten(key) + "' given twice (first on line " + std::to_string(it->second) +
+               "): expected each key once");
     if (key == "kind") {
       try {
         f.config.kind = ParseTeacherKind(v);
@@ -123,8 +144,8 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       char* end = nullptr;
       errno = 0;
       f.seed = std::strtoull(v.c_str(), &end, 10);
-      if (v.empty() || v[0] == '-' || *end != '\0' || errno == ERANGE)
-        Fail(source, line, "seed '" + v + "': expected a whole number in 0..2^64-1");
+      if (!IsStrictInteger(v, false) || *end != '\0' || errno == ERANGE)
+        Fail(source, line, "seed '" + Shorten(v) + "': expected a whole number in 0..2^64-1");
     } else if (key == "command") {
       f.command = v;
     } else if (key == "session-episodes") {
@@ -132,7 +153,7 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
     } else if (key == "budget-finish") {
       f.mean_budget_finish = Number(source, line, key, v);
     } else if (key == "bias") {
-      f.bias = Number(source, line, key, v);
+      f.bias = Weight(source, line, key, v);
       have_bias = true;
     } else if (key == "weights") {
       weight_count = WholeNumber(source, line, key, v, 0);
@@ -141,7 +162,7 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
           Fail(source, static_cast<int>(lines.size()),
                "file ends after " + std::to_string(k) + " of " + std::to_string(weight_count) +
                    " weights (truncated?)");
-        f.weights.push_back(Number(source, static_cast<int>(i) + 1,
+        f.weights.push_back(Weight(source, static_cast<int>(i) + 1,
                                    "weight " + std::to_string(k + 1), Trim(lines[i])));
       }
     } else if (key == "end") {
