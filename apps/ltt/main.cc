@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   ltt::cli::AddList(app);
   ltt::cli::AddPlaythrough(app);
   ltt::cli::AddPlay(app);
+  ltt::cli::RequireStrictNumbers(app);
   // CLI11 would say only "A subcommand is required" for a mistyped command
   if (const auto unknown = ltt::cli::UnknownCommandMessage(app, argc, argv))
     return ltt::cli::ReportUsage(*unknown);

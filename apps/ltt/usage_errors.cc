@@ -4,7 +4,9 @@
 #include <string_view>
 #include <vector>
 
+#include "ltt/core/error.h"
 #include "ltt/core/nearest_name.h"
+#include "ltt/core/number.h"
 
 namespace ltt::cli {
 namespace {
@@ -100,6 +102,28 @@ int ReportParseError(CLI::App& app, const CLI::ParseError& e) {
 int ReportUsage(const std::string& message) {
   std::cerr << Readable(message) << "\n" << HelpLine(nullptr) << "\n";
   return kExitUsage;
+}
+
+void RequireStrictNumbers(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    const std::string type = opt->get_type_name();
+    const bool whole = type.rfind("INT", 0) == 0, unsigned_whole = type.rfind("UINT", 0) == 0;
+    const bool real = type.rfind("FLOAT", 0) == 0;
+    if (!whole && !unsigned_whole && !real) continue;
+    opt->check(CLI::Validator(
+        [whole, unsigned_whole](std::string& text) -> std::string {
+          if (whole || unsigned_whole) {
+            if (IsStrictInteger(text, !unsigned_whole)) return "";
+            return "'" + Shorten(text) + "': expected a whole number written in decimal digits" +
+                   (unsigned_whole ? "" : " (with an optional sign)");
+          }
+          const std::string why = StrictNumberProblem(text);
+          return why.empty() ? "" : "'" + Shorten(text) + "' " + why;
+        },
+        ""));
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    RequireStrictNumbers(*sub);
 }
 
 }  // namespace ltt::cli

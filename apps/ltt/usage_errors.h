@@ -29,6 +29,12 @@ int ReportParseError(CLI::App& app, const CLI::ParseError& e);
 // line end inside the message is shown as \n.
 std::string Readable(const std::string& message);
 
+// Makes every numeric option of `app` and its subcommands take only the one number grammar
+// (ltt/core/number.h; whole numbers: decimal digits with an optional sign), as files and specs
+// do: CLI11 alone would read "0x10", "1e2" for a count, or "nan" for a double. Call it after
+// every option is added.
+void RequireStrictNumbers(CLI::App& app);
+
 // Prints `message` and the help line of the root command on stderr; returns kExitUsage.
 int ReportUsage(const std::string& message);
 

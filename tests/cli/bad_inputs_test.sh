@@ -677,6 +677,10 @@ bad "a teacher file key given twice" error "dup-key.teacher:" -- \
   teach --teacher qteach-off:policy=dup-key.teacher --acting-policy "$P" --episodes 1
 bad "a teacher file bias of 1e308" error "huge-bias.teacher:" -- \
   teach --teacher qteach-off:policy=huge-bias.teacher --acting-policy "$P" --episodes 1
+bad "a hex flag value" usage "'0x10': expected a whole number" -- teach --budget 0x10 --episodes 1
+bad "a count in exponent form" usage "1e3" -- simulate --games 1e3
+bad "a hex number of games" usage "'0x10': expected a whole number" -- simulate --games 0x10
+bad "a flag value of nan" usage "'nan' is not finite" -- watch --policy "$P" --speed nan --max-steps 1
 
 # --- output paths -------------------------------------------------------------------------------
 bad "policy under a regular file" error "regular-file/x.policy" --absent regular-file/x.policy -- \
