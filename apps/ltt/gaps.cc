@@ -19,6 +19,7 @@
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
+#include "ltt/registry/registry.h"
 #include "ltt/registry/teacher_spec.h"
 #include "ltt/registry/trial.h"
 #include "seed_option.h"
@@ -70,6 +71,7 @@ void RunGaps(const GapsOptions& o) {
                 ": --student self plays the acting policy's own games, "
                 "which no teacher advises");
   const Policy policy = ReadPolicy(o.acting_policy);
+  CheckPolicyFits(*MakeDomain("pacman"), policy, o.acting_policy);  // gaps plays Pac-Man
   std::vector<double> gaps;
   double mean_score = 0.0;
   int advice = 0;

@@ -12,6 +12,8 @@
 #include "ltt/game/state_string.h"
 #include "ltt/learn/linear_q.h"
 #include "ltt/learn/policy_file.h"
+#include "ltt/registry/registry.h"
+#include "ltt/registry/trial.h"
 
 namespace ltt::cli {
 namespace {
@@ -34,6 +36,8 @@ void RunInspect(const InspectOptions& o) {
   LinearQ q;
   if (!o.policy.empty()) {
     policy = ReadPolicy(o.policy);
+    // the state is Pac-Man's: another domain's policy would read past its features
+    CheckPolicyFits(*MakeDomain("pacman"), *policy, o.policy);
     q = LinearQ(static_cast<int>(policy->weights.size()));
     q.SetWeights(policy->bias, policy->weights);
   }

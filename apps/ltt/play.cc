@@ -14,6 +14,8 @@
 #include "ltt/core/error.h"
 #include "ltt/play/play_server.h"
 #include "ltt/play/study_store.h"
+#include "ltt/registry/registry.h"
+#include "ltt/registry/trial.h"
 #include "seed_option.h"
 #include "usage_errors.h"
 
@@ -35,19 +37,25 @@ std::shared_ptr<const play::PlayConfig> MakeConfig(const PlayOptions& o) {
   c->game = std::make_shared<const Game>(Maze::A(), Rules::Named(o.rules));
   c->ghosts = std::make_shared<StandardGhosts>();
   c->teacher = ParseTeacherSpec(o.teacher);
+  // every file is checked against Pac-Man (and the teacher file against the acting policy)
+  // once, here, naming it, before the server starts
+  const std::shared_ptr<const Domain> pacman = MakeDomain("pacman");
+  if (c->advising()) {
+    if (o.acting_policy.empty())
+      throw Error("--teacher " + o.teacher + " needs --acting-policy FILE (what a hint says)");
+    c->acting = ReadPolicy(o.acting_policy);
+    CheckPolicyFits(*pacman, *c->acting, o.acting_policy);
+  }
   if (c->teacher.learned()) {
     const std::string path = c->teacher.Get("policy", "");
     if (path.empty())
       throw Error("teacher '" + o.teacher + "': a learned teacher needs policy=FILE");
     c->learned_teacher = ReadTeacherFile(path);
-  }
-  if (c->advising()) {
-    if (o.acting_policy.empty())
-      throw Error("--teacher " + o.teacher + " needs --acting-policy FILE (what a hint says)");
-    c->acting = ReadPolicy(o.acting_policy);
+    CheckTeacherFileFits(*pacman, *c->learned_teacher, *c->acting, path);
   }
   if (!o.policy.empty()) {
     c->agent = ReadPolicy(o.policy);
+    CheckPolicyFits(*pacman, *c->agent, o.policy);
     c->agent_name = std::filesystem::path(o.policy).stem().string();
   }
   c->budget = o.budget;

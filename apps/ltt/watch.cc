@@ -18,7 +18,9 @@
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/pacman/pacman_environment.h"
+#include "ltt/registry/registry.h"
 #include "ltt/registry/teacher_spec.h"
+#include "ltt/registry/trial.h"
 #include "ltt/teach/acting_policy.h"
 #include "ltt/teach/learned_teacher.h"
 #include "seed_option.h"
@@ -56,12 +58,24 @@ std::string QLine(const Learner& learner, int played, const Palette& c) {
   return line;
 }
 
-std::unique_ptr<Teacher> TeacherFor(const WatchOptions& o) {
+// The teacher and its acting policy, every file checked against Pac-Man and each other.
+std::unique_ptr<Teacher> TeacherFor(const WatchOptions& o, const Domain& pacman,
+                                    std::optional<Policy>& acting) {
   const TeacherSpec spec = ParseTeacherSpec(o.teacher);  // fail early on a bad name
   if (spec.name == "none") return nullptr;
   if (o.acting_policy.empty())
     throw Error("--teacher " + o.teacher + " needs --acting-policy FILE");
-  std::unique_ptr<Teacher> teacher = MakeTeacher(spec);
+  acting = ReadPolicy(o.acting_policy);
+  CheckPolicyFits(pacman, *acting, o.acting_policy);
+  std::optional<TeacherFile> learned;
+  if (spec.learned()) {
+    const std::string path = spec.Get("policy", "");
+    if (path.empty())
+      throw Error("teacher '" + o.teacher + "': a learned teacher needs policy=FILE");
+    learned = ReadTeacherFile(path);
+    CheckTeacherFileFits(pacman, *learned, *acting, path);
+  }
+  std::unique_ptr<Teacher> teacher = MakeTeacher(spec, learned ? &*learned : nullptr);
   if (teacher->needs_intention() && o.intention != "known")
     throw Error("--teacher " + o.teacher +
                 " needs the student's intended move: use --intention known");
@@ -69,14 +83,14 @@ std::unique_ptr<Teacher> TeacherFor(const WatchOptions& o) {
 }
 
 void RunWatch(const WatchOptions& o) {
+  // watch plays Pac-Man: every file is checked against it before the game starts
+  const std::shared_ptr<const Domain> pacman = MakeDomain("pacman");
   const Policy policy = ReadPolicy(o.policy);
-  std::unique_ptr<Teacher> teacher = TeacherFor(o);
+  CheckPolicyFits(*pacman, policy, o.policy);
   std::optional<Policy> acting_file;
+  std::unique_ptr<Teacher> teacher = TeacherFor(o, *pacman, acting_file);
   std::vector<std::string> views{policy.features};
-  if (teacher) {
-    acting_file = ReadPolicy(o.acting_policy);
-    if (acting_file->features != policy.features) views.push_back(acting_file->features);
-  }
+  if (teacher && acting_file->features != policy.features) views.push_back(acting_file->features);
   auto game = std::make_shared<const Game>(Maze::A());
   PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), views);
   auto learner = MakeLearner(policy.algorithm == "unknown" ? "q" : policy.algorithm,

@@ -422,7 +422,7 @@ bad "teacher file of another kind" error "holds a qteach-off teacher" -- \
   teach --teacher qteach-on:policy=good.teacher --acting-policy "$P" --intention known --episodes 1
 bad "learned teacher without a file" error "policy=FILE" -- \
   teach --teacher qteach-off --acting-policy "$P" --episodes 1
-bad "teacher for another acting feature set" error "7 acting features" -- \
+bad "teacher for another acting feature set" error "view custom (7 features), the acting policy has view depth (16" -- \
   teach --teacher qteach-off:policy=good.teacher --acting-policy depth.policy --episodes 1
 bad "infinite teacher weight" error "inf.teacher" -- \
   teach --teacher qteach-off:policy=inf.teacher --acting-policy "$P" --episodes 1
@@ -647,6 +647,12 @@ sed 's/^rho 0$/rho 0\nalpha 0.5/' "$P" >dup-key.policy
 sed 's/^74.170623960915663$/1e308/' "$P" >huge-weight.policy
 sed 's/^horizon 2$/horizon 2\nbudget 5/' good.teacher >dup-key.teacher
 sed 's/^bias .*$/bias 1e308/' good.teacher >huge-bias.teacher
+"$ltt" train --domain mountain-car --episodes 1 --out mc.policy >/dev/null ||
+  { echo "fixture: mountain-car train failed"; exit 1; }
+"$ltt" train-teacher --domain gridworld --teacher qteach-off --acting-policy gw.policy --sessions 1 \
+  --horizon 2 --budget 10 --out gw.teacher >/dev/null || { echo "fixture: gridworld teacher failed"; exit 1; }
+sed -e "s|nan.policy|gw.policy|" nan-acting.toml >gw-acting.toml
+sed -e "s|nan.policy|mc.policy|" -e 's/"early"/"none"/' nan-acting.toml >mc-acting.toml
 bad "a hex policy weight" error "hex-weight.policy:15: weight 1 '0x1p3' is not a number" -- \
   evaluate --policy hex-weight.policy --episodes 1
 bad "a teacher spec with a trailing comma" error "teacher 'importance:t=1,': an empty parameter" -- \
@@ -681,6 +687,32 @@ bad "a hex flag value" usage "'0x10': expected a whole number" -- teach --budget
 bad "a count in exponent form" usage "1e3" -- simulate --games 1e3
 bad "a hex number of games" usage "'0x10': expected a whole number" -- simulate --games 0x10
 bad "a flag value of nan" usage "'nan' is not finite" -- watch --policy "$P" --speed nan --max-steps 1
+bad "a mountain-car policy for inspect" error "mc.policy: a policy for mountain-car" -- \
+  inspect --state "$initial" --policy mc.policy
+bad "a gridworld policy for inspect" error "gw.policy: a policy for gridworld" -- \
+  inspect --state "$initial" --policy gw.policy
+bad "a gridworld policy for watch" error "gw.policy: a policy for gridworld" -- \
+  watch --policy gw.policy --max-steps 1
+bad "a gridworld acting policy for watch" error "gw.policy: a policy for gridworld" -- \
+  watch --policy "$P" --teacher early --acting-policy gw.policy --max-steps 1
+bad "a gridworld teacher for watch" error "gw.teacher: a teacher trained on gridworld" -- \
+  watch --policy "$P" --teacher qteach-off:policy=gw.teacher --acting-policy "$P" --max-steps 1
+bad "a gridworld acting policy for gaps of its own games" error "gw.policy: a policy for gridworld" -- \
+  gaps --acting-policy gw.policy --student self --episodes 1
+bad "a gridworld teacher with a Pac-Man acting policy" error "gw.teacher: a teacher trained on gridworld" -- \
+  teach --teacher qteach-off:policy=gw.teacher --acting-policy "$P" --episodes 1
+bad "a gridworld agent for play" error "gw.policy: a policy for gridworld" -- \
+  play --policy gw.policy --port 0
+bad "a mountain-car acting policy for play" error "mc.policy: a policy for mountain-car" -- \
+  play --teacher early --acting-policy mc.policy --port 0
+bad "a gridworld teacher for play" error "gw.teacher: a teacher trained on gridworld" -- \
+  play --teacher qteach-off:policy=gw.teacher --acting-policy "$P" --port 0
+bad "an [[acting]] file of another domain, dry run" error "gw-acting.toml:5: acting[0].file: gw.policy: a policy for gridworld" -- \
+  run gw-acting.toml --dry-run
+bad "an [[acting]] file of another domain" error "gw.policy: a policy for gridworld" --absent e.db -- \
+  run gw-acting.toml --store e.db
+bad "an [[acting]] file of another domain, unused by any teacher" error "mc.policy: a policy for mountain-car" \
+  -- run mc-acting.toml --dry-run
 
 # --- output paths -------------------------------------------------------------------------------
 bad "policy under a regular file" error "regular-file/x.policy" --absent regular-file/x.policy -- \

@@ -229,6 +229,22 @@ TEST_F(ConfigErrorTest, BadSpecsAndPolicyFiles) {
   EXPECT_EQ(teacher.rfind("FILE:5: arm[0].teacher: ", 0), 0u) << teacher;
 }
 
+TEST_F(ConfigErrorTest, AnActingFileOfAnotherDomainIsRefusedWhenLoaded) {
+  // before this check, such a file passed `run --dry-run` and then stored failed jobs
+  WriteFile(dir_, "gw.policy",
+            "ltt-policy 1\ndomain gridworld\nfeatures table\nbias 0\nweights 1\n0\nend\n");
+  EXPECT_EQ(
+      ErrorFor("[experiment]\nname = \"x\"\n[[acting]]\nname = \"p\"\nfile = \"gw.policy\"\n"),
+      "FILE:5: acting[0].file: gw.policy: a policy for gridworld (view table), used on "
+      "pacman: expected a pacman policy");
+  const std::string pacman_on_gridworld =
+      ErrorFor("[experiment]\nname = \"x\"\ndomain = \"gridworld\"\n[[acting]]\nname = \"p\"\n" +
+               FileLine());
+  EXPECT_NE(pacman_on_gridworld.find("a policy for pacman (view custom), used on gridworld"),
+            std::string::npos)
+      << pacman_on_gridworld;
+}
+
 TEST_F(ConfigErrorTest, UndefinedScale) {
   const std::string base = "[experiment]\nname = \"x\"\n[[arm]]\nname = \"a\"\n";
   EXPECT_EQ(ErrorFor(base + "[scale.tiny]\n\"experiment.trials\" = 2\n", "huge"),

@@ -222,14 +222,18 @@ TEST(RunnerTest, DivergingTrialsAreStoredAsFailedAndRunAgain) {
 
 TEST(RunnerTest, AFailedPrerequisiteFailsOnlyItsDependents) {
   TempDir dir;
-  WriteFile(dir, "broken.policy", "ltt-policy 1\nfeatures custom\nweights 7\n1\n");
-  const ExperimentConfig c =
+  // a policy file is checked when the experiment is loaded; one that then fails in its job
+  // (here: its text spoiled after loading) is what a prerequisite failing at run time is
+  WriteFile(dir, "broken.policy",
+            "ltt-policy 1\nfeatures custom\nbias 0\nweights 7\n1\n2\n3\n4\n5\n6\n7\nend\n");
+  ExperimentConfig c =
       LoadText(dir,
                "[experiment]\nname = \"pre\"\ntrials = 2\n"
                "[protocol]\nepisodes = 2\neval_every = 2\neval_games = 1\n"
                "[[acting]]\nname = \"broken\"\nfile = \"broken.policy\"\n"
                "[[arm]]\nname = \"none\"\n"
                "[[arm]]\nname = \"early\"\nteacher = \"early\"\nacting = \"broken\"\n");
+  c.acting[0].file_text = "ltt-policy 1\nfeatures custom\nweights 7\n1\n";
   const std::string path = dir.File("s.db");
   const RunSummary s = RunInto(c, path, 2);
   EXPECT_EQ(s.ran, 5);

@@ -2,6 +2,8 @@
 
 #include "ltt/core/error.h"
 #include "ltt/features/feature_set.h"
+#include "ltt/registry/registry.h"
+#include "ltt/registry/trial.h"
 
 namespace ltt::play {
 
@@ -19,8 +21,12 @@ void ValidatePlayConfig(const PlayConfig& c) {
   if (c.advising() && !c.acting)
     throw Error("teacher '" + c.teacher.text +
                 "' needs an acting policy (--acting-policy FILE): it says what a hint is");
+  // the games are Pac-Man's: a policy or teacher file of another domain is refused here,
+  // before the server starts, naming what it is for
+  const std::shared_ptr<const Domain> pacman = MakeDomain("pacman");
   for (const std::optional<Policy>* p : {&c.acting, &c.agent}) {
     if (!*p) continue;
+    CheckPolicyFits(*pacman, **p, p == &c.acting ? "acting policy" : "agent policy");
     const int size = FeatureSetSize((*p)->features);
     if (static_cast<int>((*p)->weights.size()) != size)
       throw Error("policy over " + (*p)->features + " features has " +
@@ -30,6 +36,8 @@ void ValidatePlayConfig(const PlayConfig& c) {
   if (c.teacher.learned()) {
     if (!c.learned_teacher)
       throw Error("teacher '" + c.teacher.text + "': a learned teacher needs policy=FILE");
+    CheckTeacherFileFits(*pacman, *c.learned_teacher, *c.acting,
+                         "teacher '" + c.teacher.text + "'");
     if (c.learned_teacher->acting_features != c.acting->features)
       throw Error("teacher '" + c.teacher.text + "' was trained with an acting policy over " +
                   c.learned_teacher->acting_features + " features, the acting policy has " +

@@ -1,5 +1,7 @@
 #include "ltt/registry/trial.h"
 
+#include <optional>
+
 #include "ltt/core/error.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/pacman/pacman_domain.h"
@@ -20,14 +22,7 @@ std::vector<std::string> Views(const std::string& student, const Policy* acting)
 }
 
 const ViewInfo& ActingView(const Domain& domain, const Policy& policy) {
-  const ViewInfo* v = domain.FindView(policy.features);
-  if (!v)
-    throw Error("acting policy: its feature view '" + policy.features + "' is not one of " +
-                domain.name() + "'s");
-  if (static_cast<int>(policy.weights.size()) != v->features)
-    throw Error("acting policy: " + std::to_string(policy.weights.size()) + " weights, view " +
-                v->name + " of " + domain.name() + " has " + std::to_string(v->features));
-  return *v;
+  return CheckPolicyFits(domain, policy, "acting policy");
 }
 
 ActingPolicy MakeActing(const Domain& domain, const Policy& policy, const Environment& env) {
@@ -44,6 +39,42 @@ void CheckView(const Domain& domain, const StudentSpec& student) {
 }
 
 }  // namespace
+
+const ViewInfo& CheckPolicyFits(const Domain& domain, const Policy& policy,
+                                const std::string& source) {
+  if (policy.domain != domain.name())
+    throw Error(source + ": a policy for " + policy.domain + " (view " + policy.features +
+                "), used on " + domain.name() + ": expected a " + domain.name() + " policy");
+  const ViewInfo* v = domain.FindView(policy.features);
+  if (!v) {
+    std::vector<std::string> views;
+    for (const ViewInfo& view : domain.views()) views.push_back(view.name);
+    throw Error(source + ": its feature view '" + policy.features + "' is not one of " +
+                domain.name() + "'s (" + NameList(views) + ")");
+  }
+  if (static_cast<int>(policy.weights.size()) != v->features)
+    throw Error(source + ": " + std::to_string(policy.weights.size()) + " weights, view " +
+                v->name + " of " + domain.name() + " has " + std::to_string(v->features) +
+                " features");
+  return *v;
+}
+
+void CheckTeacherFileFits(const Domain& domain, const TeacherFile& file, const Policy& acting,
+                          const std::string& source) {
+  if (file.domain != domain.name())
+    throw Error(source + ": a teacher trained on " + file.domain + ", used on " + domain.name() +
+                ": expected a " + domain.name() + " teacher file");
+  const ViewInfo* v = domain.FindView(acting.features);
+  if (file.acting_features != acting.features)
+    throw Error(source + ": a teacher trained with an acting policy over view " +
+                file.acting_features + " (" + std::to_string(file.config.acting_features) +
+                " features), the acting policy has view " + acting.features +
+                (v ? " (" + std::to_string(v->features) + " features)" : ""));
+  if (v && file.config.acting_features != v->features)
+    throw Error(source + ": acting-size " + std::to_string(file.config.acting_features) +
+                ", view " + v->name + " of " + domain.name() + " has " +
+                std::to_string(v->features) + " features");
+}
 
 std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& policy) {
   const ViewInfo& view = ActingView(domain, policy);
@@ -104,7 +135,21 @@ TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const Tri
     return RunTeachingTrial(*env, learner, 0, &acting, nullptr, c.setup, seeds, progress);
   if (parts.teacher)
     return RunTeachingTrial(*env, learner, 0, &acting, parts.teacher, c.setup, seeds, progress);
-  std::unique_ptr<Teacher> teacher = MakeTeacher(spec, c.learned);
+  // a learned teacher's file is read here, once, and checked against the domain and the
+  // acting policy before the trial starts
+  std::optional<TeacherFile> from_disk;
+  const TeacherFile* learned_file = c.learned;
+  std::string learned_source = "teacher '" + c.teacher + "'";
+  if (spec.learned() && !learned_file) {
+    const std::string path = spec.Get("policy", "");
+    if (path.empty())
+      throw Error("teacher '" + c.teacher + "': a learned teacher needs policy=FILE");
+    from_disk = ReadTeacherFile(path);
+    learned_file = &*from_disk;
+    learned_source = path;
+  }
+  if (spec.learned()) CheckTeacherFileFits(*domain, *learned_file, *acting_policy, learned_source);
+  std::unique_ptr<Teacher> teacher = MakeTeacher(spec, learned_file);
   if (auto* learned = dynamic_cast<LearnedTeacher*>(teacher.get())) {
     if (learned->config().acting_state &&
         learned->config().acting_features != env->ViewSize(acting.view()))

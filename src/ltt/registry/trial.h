@@ -57,6 +57,17 @@ struct TeacherTrainingConfig {
 TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& config, std::uint64_t seed,
                                 const ProgressFn& progress = {});
 
+// Checks a policy against the domain it is used on, before anything runs: its domain line
+// (absent: Pac-Man), its feature view and its weight count; returns the view. Throws
+// ltt::Error "SOURCE: a policy for gridworld (view table), used on pacman: ...".
+const ViewInfo& CheckPolicyFits(const Domain& domain, const Policy& policy,
+                                const std::string& source);
+
+// Checks a learned teacher's file against the domain and the acting policy it teaches with:
+// the domain it was trained on, the acting policy's view and that view's size.
+void CheckTeacherFileFits(const Domain& domain, const TeacherFile& file, const Policy& acting,
+                          const std::string& source);
+
 // A learner for a policy file: its algorithm, its parameters, the domain's value form, its
 // weights. Throws when the policy's view is not the domain's or its size differs.
 std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& policy);

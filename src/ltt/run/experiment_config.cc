@@ -11,9 +11,11 @@
 #include "ltt/core/error.h"
 #include "ltt/core/text_file.h"
 #include "ltt/core/toml_keys.h"
+#include "ltt/learn/policy_file.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/student_spec.h"
 #include "ltt/registry/teacher_spec.h"
+#include "ltt/registry/trial.h"
 
 namespace ltt {
 namespace {
@@ -416,6 +418,14 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
                "'" + Shorten(a.file) + "': " +
                    (why.find("larger than") != std::string::npos ? why.substr(why.rfind(": ") + 2)
                                                                  : "cannot open the policy file"));
+      }
+      // its domain, view and size are checked now, once, not in every job that would use it
+      try {
+        const Policy given = ParsePolicy(a.file_text, a.file);
+        CheckPolicyFits(*domain, given, a.file);
+        a.features = given.features;
+      } catch (const Error& e) {
+        r.Fail(t.get("file"), "file", e.what());
       }
       a.count = 1;
     }

@@ -27,10 +27,11 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
   const std::shared_ptr<const Domain> domain = c.MakeDomain();
   if (!a.file.empty()) {
     policy = ParsePolicy(a.file_text, a.file);
+    CheckPolicyFits(*domain, policy, a.file);  // as when the experiment was loaded
   } else {
     policy.features = a.features;
+    policy.domain = domain->name();
   }
-  policy.domain = domain->name();
   std::unique_ptr<Environment> env_owner = domain->MakeEnvironment({policy.features});
   Environment& env = *env_owner;
   std::unique_ptr<Learner> learner;
