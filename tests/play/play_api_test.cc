@@ -2,8 +2,15 @@
 // the test asks), driven with httplib's client, so every case is fast and deterministic.
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "ltt/play/play_server.h"
 #include "play_test_config.h"
@@ -17,10 +24,12 @@ using testing::TestConfig;
 
 struct Server {
   explicit Server(std::shared_ptr<PlayConfig> config, bool manual = true, int max_sessions = 8,
-                  StudyStore* store = nullptr) {
+                  StudyStore* store = nullptr,
+                  const std::function<void(ServerOptions&)>& tweak = {}) {
     ServerOptions o;
     o.manual = manual;
     o.table.max_sessions = max_sessions;
+    if (tweak) tweak(o);
     server = std::make_unique<PlayServer>(config, o, store);
     port = server->Start();
     client = std::make_unique<httplib::Client>("127.0.0.1", port);
@@ -206,6 +215,206 @@ TEST(PlayApi, OtherHostNamesAreRefused) {
   auto res = s.client->Get("/api/maze", rebound);
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 403);
+}
+
+TEST(PlayApi, OnlyLoopbackNamesAndAddressesWithTheServedPortPass) {
+  Server s(TestConfig("none"));
+  const std::string port = std::to_string(s.port);
+  auto status = [&](const std::string& host) {
+    auto res =
+        s.client->Post("/api/game", httplib::Headers{{"Host", host}}, "{}", "application/json");
+    EXPECT_TRUE(res) << host;
+    return res ? res->status : 0;
+  };
+  for (const std::string& ok :
+       {"127.0.0.1:" + port, "localhost:" + port, "LOCALHOST:" + port, "LocalHost:" + port,
+        "127.1.2.3:" + port, "127.255.255.255:" + port, "[::1]:" + port})
+    EXPECT_EQ(status(ok), 201) << ok;
+  // a DNS name that starts like a loopback address is what a rebinding attack uses
+  const std::vector<std::string> refused = {"127.attacker.example:" + port,
+                                            "127.0.0.1.attacker.example:" + port,
+                                            "127.0.0.1.:" + port,
+                                            "localhost.:" + port,
+                                            "localhost.attacker.example:" + port,
+                                            "127.0.0.256:" + port,
+                                            "127.0.0.01:" + port,
+                                            "127.0.1:" + port,
+                                            "127.1:" + port,
+                                            "0127.0.0.1:" + port,
+                                            "128.0.0.1:" + port,
+                                            "[::2]:" + port,
+                                            "[127.0.0.1]:" + port,
+                                            "::1:" + port,
+                                            "127.0.0.1",
+                                            "localhost",
+                                            "[::1]",
+                                            "127.0.0.1:" + port + "0",
+                                            "127.0.0.1:0" + port,
+                                            "127.0.0.1:",
+                                            "127.0.0.1:1",
+                                            "127.0.0.1:+" + port,
+                                            ""};
+  for (const std::string& bad : refused) EXPECT_EQ(status(bad), 403) << "'" << bad << "'";
+  EXPECT_TRUE(IsLoopbackHostHeader("localhost", 80));
+  EXPECT_FALSE(IsLoopbackHostHeader("localhost", 8080));
+  EXPECT_TRUE(IsLoopbackHost("::1"));
+  EXPECT_TRUE(IsLoopbackHost("127.0.0.1"));
+  EXPECT_FALSE(IsLoopbackHost("127.example"));
+  EXPECT_FALSE(IsLoopbackHost("0.0.0.0"));
+}
+
+// A raw connection to the server, for what httplib's client would not send.
+struct RawConnection {
+  explicit RawConnection(int port) {
+    fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    connected = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  }
+  ~RawConnection() {
+    if (fd >= 0) ::close(fd);
+  }
+  RawConnection(const RawConnection&) = delete;
+  RawConnection& operator=(const RawConnection&) = delete;
+  bool Send(const std::string& bytes) {
+    return ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) ==
+           static_cast<ssize_t>(bytes.size());
+  }
+  // True when the server closed the connection within `ms` (whatever it answered first).
+  bool ClosedWithin(int ms, std::string* answer = nullptr) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+    char buf[4096];
+    while (std::chrono::steady_clock::now() < until) {
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, 50) <= 0) continue;
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) return true;
+      if (answer) answer->append(buf, static_cast<std::size_t>(n));
+    }
+    return false;
+  }
+  int fd = -1;
+  bool connected = false;
+};
+
+TEST(PlayApi, ChunkedAndCompressedBodiesAreCappedToo) {
+  Server s(TestConfig("none"));
+  const std::string head = "POST /api/game HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(s.port) +
+                           "\r\nContent-Type: application/json\r\n";
+  // a small chunked body is read as any other
+  {
+    RawConnection c(s.port);
+    ASSERT_TRUE(c.connected);
+    ASSERT_TRUE(c.Send(head + "Transfer-Encoding: chunked\r\nConnection: close\r\n\r\n"
+                              "2\r\n{}\r\n0\r\n\r\n"));
+    std::string answer;
+    EXPECT_TRUE(c.ClosedWithin(5000, &answer));
+    EXPECT_EQ(answer.rfind("HTTP/1.1 201", 0), 0u) << answer.substr(0, 200);
+  }
+  // a chunked body just over max_body: 413 from the handler
+  {
+    RawConnection c(s.port);
+    const std::string body = "{\"player\": \"" + std::string(5000, 'a') + "\"}";
+    char size[16];
+    std::snprintf(size, sizeof size, "%zx", body.size());
+    ASSERT_TRUE(c.Send(head + "Transfer-Encoding: chunked\r\n\r\n" + size + "\r\n" + body +
+                       "\r\n0\r\n\r\n"));
+    std::string answer;
+    c.ClosedWithin(2000, &answer);
+    EXPECT_EQ(answer.rfind("HTTP/1.1 413", 0), 0u) << answer.substr(0, 200);
+  }
+  // an endless chunked body: answered 413 and cut off long before it ends (httplib alone
+  // would buffer all of it: 300 MiB grew the server by 300 MB)
+  {
+    RawConnection c(s.port);
+    ASSERT_TRUE(c.Send(head + "Transfer-Encoding: chunked\r\n\r\n"));
+    const std::string chunk = "10000\r\n" + std::string(0x10000, ' ') + "\r\n";
+    std::size_t sent = 0;
+    std::string answer;
+    bool closed = false;
+    while (sent < (std::size_t{256} << 20)) {
+      pollfd p{c.fd, POLLIN | POLLOUT, 0};
+      ASSERT_GT(::poll(&p, 1, 5000), 0) << "the server neither reads nor answers";
+      if (p.revents & (POLLIN | POLLHUP | POLLERR)) {
+        closed = c.ClosedWithin(2000, &answer);
+        break;
+      }
+      const ssize_t n = ::send(c.fd, chunk.data(), chunk.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+      if (n < 0 && errno != EAGAIN) break;
+      if (n > 0) sent += static_cast<std::size_t>(n);
+    }
+    EXPECT_TRUE(closed);
+    EXPECT_EQ(answer.rfind("HTTP/1.1 413", 0), 0u) << answer.substr(0, 200);
+    EXPECT_LT(sent, std::size_t{64} << 20) << "the server read " << sent << " bytes of one body";
+  }
+  // a compressed body could inflate past any limit: refused
+  {
+    RawConnection c(s.port);
+    ASSERT_TRUE(c.Send(head + "Content-Encoding: gzip\r\nContent-Length: 2\r\n\r\n{}"));
+    std::string answer;
+    c.ClosedWithin(2000, &answer);
+    EXPECT_EQ(answer.rfind("HTTP/1.1 415", 0), 0u) << answer.substr(0, 200);
+  }
+  // endless headers are capped as well
+  {
+    RawConnection c(s.port);
+    std::string many =
+        "GET /api/config HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(s.port) + "\r\n";
+    for (int i = 0; i < 4000; ++i)
+      many += "X-Filler-" + std::to_string(i) + ": " + std::string(40, 'x') + "\r\n";
+    c.Send(many);
+    EXPECT_TRUE(c.ClosedWithin(3000));
+  }
+  // and the server still answers
+  EXPECT_EQ(s.Get("/api/config")["teacher"], "none");
+}
+
+TEST(PlayApi, SlowClientsAreCutOffAndHoldUpNoOne) {
+  // 30 slow clients against a server for 8 games: 15 connect and send nothing, 15 trickle a
+  // request a byte at a time, each byte within the read timeout but the whole far too slow
+  Server s(TestConfig("none"), true, 8, nullptr, [](ServerOptions& o) {
+    o.read_timeout_ms = 400;
+    o.request_timeout_ms = 1000;
+    o.keep_alive_ms = 1000;
+  });
+  std::vector<std::unique_ptr<RawConnection>> slow;
+  for (int i = 0; i < 30; ++i) {
+    slow.push_back(std::make_unique<RawConnection>(s.port));
+    ASSERT_TRUE(slow.back()->connected);
+  }
+  const std::string request =
+      "GET /api/config HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(s.port) + "\r\n\r\n";
+  std::atomic<bool> stop{false};
+  std::thread trickle([&] {
+    for (std::size_t k = 0; k < request.size() && !stop; ++k) {
+      for (std::size_t i = 15; i < slow.size(); ++i) slow[i]->Send(request.substr(k, 1));
+      std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    }
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // meanwhile a player is answered at once, every time
+  httplib::Client player("127.0.0.1", s.port);
+  player.set_keep_alive(false);  // a new connection each time: a worker each time
+  double slowest_ms = 0;
+  for (int i = 0; i < 20; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    auto res = player.Get("/api/config");
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_TRUE(res);
+    EXPECT_EQ(res->status, 200);
+    slowest_ms = std::max(slowest_ms, ms);
+  }
+  EXPECT_LT(slowest_ms, 500) << "a player waited behind the slow clients";
+  // and the slow clients are cut off: the silent ones after the keep-alive time, the
+  // trickling ones at the request's deadline
+  for (std::size_t i = 0; i < slow.size(); ++i)
+    EXPECT_TRUE(slow[i]->ClosedWithin(4000)) << "slow client " << i << " still connected";
+  stop = true;
+  trickle.join();
+  EXPECT_EQ(s.Get("/api/config")["teacher"], "none");
 }
 
 TEST(PlayApi, StepRouteOnlyInManualMode) {

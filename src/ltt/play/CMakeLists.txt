@@ -15,7 +15,7 @@ add_custom_command(
 
 ltt_library(ltt_play
   SOURCES play_config.cc hint_advisor.cc greedy_agent.cc play_session.cc game_record.cc
-          study_store.cc state_json.cc session_table.cc play_server.cc ${LTT_PLAY_PAGE_INC}
+          study_store.cc state_json.cc session_table.cc guarded_http.cc play_server.cc ${LTT_PLAY_PAGE_INC}
   DEPS ltt_pacman ltt_teach ltt_registry ltt_store ltt_run fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(ltt_play PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # httplib's header comes in as SYSTEM: warnings are errors on our code only

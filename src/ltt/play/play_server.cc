@@ -1,13 +1,16 @@
 #include "ltt/play/play_server.h"
 
-#include <httplib.h>
+#include <arpa/inet.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <mutex>
 #include <regex>
+#include <string_view>
 
 #include "ltt/core/error.h"
+#include "ltt/play/guarded_http.h"
 #include "ltt/play/play_page.inc"
 #include "ltt/play/state_json.h"
 
@@ -21,6 +24,8 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* kJson = "application/json";
 // a game id in a path: 32 hex digits (SessionTable::NewId); anything else matches no route
 constexpr const char* kId = "([0-9a-f]{32})";
+// room for a request's line and headers beside its body (ServerOptions::max_body)
+constexpr std::size_t kHeaderBytes = 64 * 1024;
 
 void SendJson(Response& res, int status, const nlohmann::json& body) {
   res.status = status;
@@ -38,7 +43,11 @@ std::string ReasonOf(int status) {
     case 405:
       return "method not allowed";
     case 413:
-      return "request body too large";
+      return "request too large";
+    case 408:
+      return "request timed out (sent too slowly)";
+    case 411:
+      return "length required";
     case 400:
       return "bad request";
     case 415:
@@ -49,10 +58,17 @@ std::string ReasonOf(int status) {
 }
 
 // The body of a POST as a JSON object; on failure answers 415 or 400 and returns nullopt.
-std::optional<nlohmann::json> JsonBody(const Request& req, Response& res, bool may_be_empty) {
+std::optional<nlohmann::json> JsonBody(const Request& req, Response& res, std::size_t max_body,
+                                       bool may_be_empty) {
   const std::string type = req.get_header_value("Content-Type");
   if (type.rfind(kJson, 0) != 0) {
     SendError(res, 415, "expected Content-Type application/json");
+    return std::nullopt;
+  }
+  // a chunked body is not capped by httplib's payload_max_length: the bytes a connection
+  // reads are (GuardedServer), and here the body itself
+  if (req.body.size() > max_body) {
+    SendError(res, 413, "request body larger than " + std::to_string(max_body) + " bytes");
     return std::nullopt;
   }
   if (req.body.empty()) {
@@ -68,14 +84,76 @@ std::optional<nlohmann::json> JsonBody(const Request& req, Response& res, bool m
   return j;
 }
 
-// "Host: 127.0.0.1:8080" -> "127.0.0.1"; "[::1]:80" -> "::1".
-std::string HostName(const std::string& header) {
+bool LowerEquals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(a[i])) != b[i]) return false;
+  return true;
+}
+
+// A dotted quad of four decimal parts 0..255 without leading zeros ("127.0.0.1"); its first
+// part in `first`.
+bool IsDottedQuad(std::string_view s, int* first) {
+  int parts = 0;
+  std::size_t i = 0;
+  while (parts < 4) {
+    const std::size_t start = i;
+    int value = 0;
+    while (i < s.size() && i - start < 3 && s[i] >= '0' && s[i] <= '9')
+      value = value * 10 + (s[i++] - '0');
+    const std::size_t digits = i - start;
+    if (digits == 0 || (digits > 1 && s[start] == '0') || value > 255) return false;
+    if (parts == 0) *first = value;
+    ++parts;
+    if (parts < 4) {
+      if (i >= s.size() || s[i] != '.') return false;
+      ++i;
+    }
+  }
+  return i == s.size();
+}
+
+}  // namespace
+
+bool IsLoopbackHost(const std::string& host) {
+  if (LowerEquals(host, "localhost")) return true;
+  int first = -1;
+  if (IsDottedQuad(host, &first)) return first == 127;
+  in6_addr six{};
+  return inet_pton(AF_INET6, host.c_str(), &six) == 1 && IN6_IS_ADDR_LOOPBACK(&six);
+}
+
+bool IsLoopbackHostHeader(const std::string& header, int port) {
+  std::string name, port_text;
   if (!header.empty() && header[0] == '[') {
     const auto end = header.find(']');
-    return end == std::string::npos ? header : header.substr(1, end - 1);
+    if (end == std::string::npos) return false;
+    name = header.substr(1, end - 1);
+    if (name.find(':') == std::string::npos) return false;  // only IPv6 goes in brackets
+    const std::string rest = header.substr(end + 1);
+    if (!rest.empty() && rest[0] != ':') return false;
+    port_text = rest.empty() ? "" : rest.substr(1);
+    if (rest == ":") return false;
+  } else {
+    const auto colon = header.find(':');
+    name = header.substr(0, colon);
+    if (colon != std::string::npos) {
+      port_text = header.substr(colon + 1);
+      if (port_text.empty()) return false;
+    }
+    if (name.find(':') != std::string::npos) return false;
   }
-  return header.substr(0, header.find(':'));
+  if (port_text.empty()) {
+    if (port != 80) return false;  // a browser leaves out only the default port
+  } else {
+    if (port_text.size() > 5 || port_text.find_first_not_of("0123456789") != std::string::npos ||
+        (port_text.size() > 1 && port_text[0] == '0') || std::stoi(port_text) != port)
+      return false;
+  }
+  return IsLoopbackHost(name);
 }
+
+namespace {
 
 bool ValidPlayer(const std::string& p) {
   if (p.empty() || p.size() > 64) return false;
@@ -85,14 +163,24 @@ bool ValidPlayer(const std::string& p) {
   return true;
 }
 
-}  // namespace
-
-bool IsLoopbackHost(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+// The limits of every connection (guarded_http.h): a request may be as large as its body
+// limit plus room for the request line and headers (a browser's cookies and all).
+ConnectionLimits LimitsOf(const ServerOptions& o) {
+  ConnectionLimits l;
+  l.read_timeout = std::chrono::milliseconds(o.read_timeout_ms);
+  l.request_timeout = std::chrono::milliseconds(o.request_timeout_ms);
+  l.write_timeout = std::chrono::milliseconds(o.request_timeout_ms);
+  l.keep_alive = std::chrono::milliseconds(o.keep_alive_ms);
+  l.max_request_bytes = o.max_body + kHeaderBytes;
+  l.max_threads = static_cast<std::size_t>(o.max_threads);
+  return l;
 }
 
+}  // namespace
+
 struct PlayServer::Impl {
-  httplib::Server http;
+  explicit Impl(const ConnectionLimits& limits) : http(limits) {}
+  GuardedServer http;
   mutable std::mutex pace_mutex;
   PaceStats pace;
 };
@@ -106,23 +194,28 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
       }()),
       store_(store),
       table_(config, options_.table, store),
-      impl_(std::make_unique<Impl>()) {
+      impl_(std::make_unique<Impl>(LimitsOf(options_))) {
   httplib::Server& http = impl_->http;
-  // a kept-alive connection holds a worker thread, and a page keeps one or two open
-  // (capped: past a few hundred, more threads cost more than the connections they serve)
-  const std::size_t threads =
-      static_cast<std::size_t>(std::min(2 * options_.table.max_sessions + 8, 256));
-  http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  // a kept-alive connection holds a worker thread while it lasts (a page keeps one or two
+  // open): the workers grow with the connections, and slow ones are cut off (guarded_http.h)
   http.set_payload_max_length(options_.max_body);
   http.set_tcp_nodelay(true);  // a small answer must not wait for the last one's ACK
   http.set_keep_alive_max_count(100000);
-  http.set_keep_alive_timeout(5);
-  http.set_read_timeout(5);
-  http.set_write_timeout(5);
   const bool loopback = IsLoopbackHost(options_.host);
-  http.set_pre_routing_handler([loopback](const Request& req, Response& res) {
-    if (loopback && !IsLoopbackHost(HostName(req.get_header_value("Host")))) {
-      SendError(res, 403, "this server answers only requests to a loopback host name");
+  http.set_pre_routing_handler([this, loopback](const Request& req, Response& res) {
+    // port_ is the bound port (options_.port may be 0: any free one)
+    if (loopback && !IsLoopbackHostHeader(req.get_header_value("Host"), port_)) {
+      if (ConnectionState* c = CurrentConnection()) c->close = true;  // its body is unread
+      SendError(res, 403,
+                "this server answers only requests to a loopback host name (localhost, "
+                "127.x.y.z or [::1]) with its port " +
+                    std::to_string(port_));
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    // a compressed body would be inflated past every limit: the page never sends one
+    if (req.has_header("Content-Encoding")) {
+      if (ConnectionState* c = CurrentConnection()) c->close = true;
+      SendError(res, 415, "a compressed request body (Content-Encoding) is not accepted");
       return httplib::Server::HandlerResponse::Handled;
     }
     res.set_header("Cache-Control", "no-store");
@@ -130,6 +223,14 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
     return httplib::Server::HandlerResponse::Unhandled;
   });
   http.set_error_handler(httplib::Server::HandlerWithResponse([](const Request&, Response& res) {
+    // httplib says 400 for a body it could not read: say why when the connection knows
+    if (const ConnectionState* c = CurrentConnection(); c && res.status == 400) {
+      if (c->over_limit) res.status = 413;
+      if (c->timed_out) res.status = 408;
+    }
+    if (const ConnectionState* c = CurrentConnection();
+        c && (c->over_limit || c->timed_out || c->close))
+      res.set_header("Connection", "close");
     if (res.body.empty()) SendError(res, res.status, ReasonOf(res.status));
     return httplib::Server::HandlerResponse::Handled;
   }));
@@ -170,7 +271,7 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
            [this](const Request&, Response& res) { SendJson(res, 200, StatsJson()); });
 
   http.Post("/api/game", [this](const Request& req, Response& res) {
-    const auto body = JsonBody(req, res, true);
+    const auto body = JsonBody(req, res, options_.max_body, true);
     if (!body) return;
     std::string player;
     if (body->contains("player")) {
@@ -197,7 +298,7 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
   });
 
   http.Post(std::string("/api/game/") + kId + "/key", [this](const Request& req, Response& res) {
-    const auto body = JsonBody(req, res, false);
+    const auto body = JsonBody(req, res, options_.max_body, false);
     if (!body) return;
     std::optional<Move> key;
     std::optional<bool> paused;
@@ -227,7 +328,7 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
   http.Post(std::string("/api/game/") + kId + "/step", [this](const Request& req, Response& res) {
     if (!options_.manual)
       return SendError(res, 403, "games step at the server's pace; /step is for --manual-step");
-    const auto body = JsonBody(req, res, true);
+    const auto body = JsonBody(req, res, options_.max_body, true);
     if (!body) return;
     int steps = 1;
     if (body->contains("steps")) {

@@ -10,8 +10,13 @@
 //   GET  /api/stats                sessions, games, and how well the pace was kept
 // Every error is a 4xx (5xx for a bug) with {"error": "..."}; a POST must be JSON
 // (Content-Type application/json, so another web site cannot post to it from a form), and
-// bodies over max_body bytes get 413. Bound to loopback, it answers only requests whose
-// Host is a loopback name (a web page cannot reach it by rebinding a DNS name).
+// bodies over max_body bytes get 413, however they are sent (chunked too; a compressed body
+// gets 415). Bound to loopback, it answers only requests whose Host is a loopback name or
+// address with the served port: localhost (in any case), a dotted quad 127.x.y.z or [::1]
+// (so a web page cannot reach it by rebinding a DNS name such as 127.attacker.example).
+// A request must arrive within request_timeout_ms of its first byte (a slow or stalled
+// client is cut off and its connection closed), and every connection gets a worker of its
+// own, so slow clients never hold up the others (guarded_http.h).
 #pragma once
 
 #include <atomic>
@@ -30,7 +35,11 @@ struct ServerOptions {
   int step_ms = 40;     // one step of every game this often
   bool manual = false;  // no pace: games step only on POST .../step (tests)
   std::size_t max_body = 4096;
-  TableOptions table;  // its step_ms is set from step_ms
+  int read_timeout_ms = 2000;     // the longest wait for a request's next byte
+  int request_timeout_ms = 5000;  // a whole request (and a whole answer)
+  int keep_alive_ms = 5000;       // an idle kept-alive connection is closed after this
+  int max_threads = 512;          // connections served at once (more wait for a worker)
+  TableOptions table;             // its step_ms is set from step_ms
 };
 
 // How well the pace was kept: a tick is late when it ends after its deadline plus step_ms,
@@ -40,8 +49,13 @@ struct PaceStats {
   double max_tick_ms = 0, max_lateness_ms = 0;
 };
 
-// True for 127.0.0.0/8, ::1 and "localhost".
+// True for "localhost" (in any case), a dotted quad 127.x.y.z (four decimal parts of 0..255,
+// no leading zeros) and the IPv6 loopback address ("::1"); "127.attacker.example" is no
+// loopback host.
 bool IsLoopbackHost(const std::string& host);
+// A Host header naming a loopback host with `port` ("127.0.0.1:8765", "LOCALHOST:8765",
+// "[::1]:8765"; no port only when `port` is 80).
+bool IsLoopbackHostHeader(const std::string& header, int port);
 
 class PlayServer {
  public:
