@@ -245,6 +245,27 @@ def main():
                 fail("the screenshot has %d pixels of %s, expected at least %d"
                      % (counts[name], name, least))
 
+        # the canvas holds the whole maze: its bottom wall (two cells below the last corridor,
+        # past the node grid) is drawn in the canvas's last rows, along most of its width
+        bottom = dt.evaluate("""(() => {
+            const c = document.getElementById("board");
+            const rows = 8, d = c.getContext("2d").getImageData(0, c.height - rows, c.width, rows).data;
+            let best = 0;
+            for (let r = 0; r < rows; ++r) {
+              let n = 0;
+              for (let x = 0; x < c.width; ++x) {
+                const i = 4 * (r * c.width + x);
+                if (Math.abs(d[i] - 0x21) + Math.abs(d[i + 1] - 0x21) + Math.abs(d[i + 2] - 0xde) <= 40) ++n;
+              }
+              best = Math.max(best, n / c.width);
+            }
+            return best;
+        })()""")
+        print("bottom wall: %.0f %% of the canvas's width in its last 8 rows" % (100 * bottom))
+        if bottom < 0.5:
+            fail("the canvas's last 8 rows hold no bottom wall (its widest wall row covers %.0f %% of "
+                 "the width): the maze is cut off" % (100 * bottom))
+
         # at the server's own pace the page follows the game by polling it
         paced, paced_url = start_ltt(ltt, policy, paced=True)
         try:
