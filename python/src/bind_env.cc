@@ -57,10 +57,30 @@ class Env {
     started_ = true;
   }
 
-  py::tuple Step(int action) {
+  py::tuple Step(const py::object& given) {
     if (!started_) throw Error("step before the first reset(): call reset()");
     if (env_->terminal()) throw Error("the episode is over: call reset()");
     Observe();
+    // an action id is an int (or a numpy integer): True is no action 1, and 2**31 is an
+    // illegal action like any other, not a TypeError
+    const std::string legal = "legal here: " + LegalList();
+    if (py::isinstance<py::bool_>(given))
+      throw Error("action " + py::repr(given).cast<std::string>() + ": a bool, not an action id (" +
+                  legal + ")");
+    PyObject* index = PyNumber_Index(given.ptr());
+    if (!index) {
+      PyErr_Clear();
+      throw Error("action " + Shorten(py::repr(given).cast<std::string>()) +
+                  ": expected an integer action id (" + legal + ")");
+    }
+    int overflow = 0;
+    const long long id = PyLong_AsLongLongAndOverflow(index, &overflow);
+    Py_DECREF(index);
+    PyErr_Clear();
+    if (overflow != 0 || id < 0 || id >= kMaxActions)
+      throw Error("action " + Shorten(py::repr(given).cast<std::string>()) +
+                  " is not legal here (" + "legal: " + LegalList() + ")");
+    const int action = static_cast<int>(id);
     if (obs_.IndexOf(action) < 0)
       throw Error("action " + std::to_string(action) + " is not legal here (legal: " + LegalList() +
                   ")");

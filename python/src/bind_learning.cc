@@ -137,9 +137,19 @@ std::shared_ptr<LearnerHandle> LearnerOfPolicy(const Policy& policy) {
 
 // Trains a learner alone, as `ltt train` does: the trial seed's streams, greedy evaluations
 // every eval_every episodes when asked.
+// The sizes a trial takes from Python, bounded as the command line bounds them (ltt teach).
+constexpr long long kMostEpisodes = 100000000, kMostBudget = 100000000, kMostEvalGames = 100000;
+
 std::shared_ptr<LearnerHandle> TrainLearner(const std::string& domain_spec, py::object student,
-                                            int episodes, std::uint64_t seed, int eval_every,
-                                            int eval_games) {
+                                            const py::object& episodes_given, std::uint64_t seed,
+                                            const py::object& eval_every_given,
+                                            const py::object& eval_games_given) {
+  const int episodes =
+      static_cast<int>(WholeArg(episodes_given, "train: episodes", 0, kMostEpisodes));
+  const int eval_every =
+      static_cast<int>(WholeArg(eval_every_given, "train: eval_every", 0, kMostEpisodes));
+  const int eval_games =
+      static_cast<int>(WholeArg(eval_games_given, "train: eval_games", 1, kMostEvalGames));
   std::shared_ptr<LearnerHandle> h;
   if (py::isinstance<py::str>(student)) {
     const auto domain = MakeDomain(domain_spec);
@@ -419,9 +429,17 @@ py::dict Columns(const TeachingTrialResult& r) {
 }
 
 py::dict RunTrialFromPython(const std::string& domain_spec, const py::object& student,
-                            const py::object& teacher, const py::object& acting_object, int budget,
-                            int episodes, int eval_every, int eval_games, bool intention,
-                            std::uint64_t seed, bool update_acting) {
+                            const py::object& teacher, const py::object& acting_object,
+                            const py::object& budget_given, const py::object& episodes_given,
+                            const py::object& eval_every_given, const py::object& eval_games_given,
+                            bool intention, std::uint64_t seed, bool update_acting) {
+  const int budget = static_cast<int>(WholeArg(budget_given, "budget", 0, kMostBudget));
+  const int episodes =
+      static_cast<int>(WholeArg(episodes_given, "protocol: episodes", 1, kMostEpisodes));
+  const int eval_every =
+      static_cast<int>(WholeArg(eval_every_given, "protocol: eval_every", 0, kMostEpisodes));
+  const int eval_games =
+      static_cast<int>(WholeArg(eval_games_given, "protocol: eval_games", 1, kMostEvalGames));
   TrialConfig c;
   c.domain = MakeDomain(domain_spec);
   TrialParts parts;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bindings.h"
+#include "ltt/core/error.h"
 #include "ltt/registry/registry.h"
 
 namespace py = pybind11;
@@ -37,6 +38,28 @@ py::dict DescribeSchema(const ParamSchema& schema) {
 }
 
 }  // namespace
+
+long long WholeArg(const py::handle& value, const std::string& what, long long lo, long long hi,
+                   const std::string& why) {
+  const std::string expected = ": expected a whole number in " + std::to_string(lo) + ".." +
+                               std::to_string(hi) + (why.empty() ? "" : " (" + why + ")");
+  const std::string shown = Shorten(py::repr(value).cast<std::string>());
+  if (py::isinstance<py::bool_>(value))
+    throw Error(what + " = " + shown + ": a bool, not a number" + expected);
+  PyObject* index = PyNumber_Index(value.ptr());
+  if (!index) {
+    PyErr_Clear();
+    throw Error(what + " = " + shown + expected);
+  }
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(index, &overflow);
+  Py_DECREF(index);
+  if (overflow != 0 || (v == -1 && PyErr_Occurred()) || v < lo || v > hi) {
+    PyErr_Clear();
+    throw Error(what + " = " + shown + expected);
+  }
+  return v;
+}
 
 std::shared_ptr<const Domain> DomainOf(const std::string& name, const py::kwargs& params) {
   std::string spec = name;

@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -134,9 +135,16 @@ void BindVecEnv(py::module_& m) {
                              [](VecEnv& v) { return v.core().domain().episode_limit(); });
   m.def(
       "make_vec",
-      [](const std::string& domain, int n, int threads, std::uint64_t seed,
-         const std::optional<std::string>& features, const py::kwargs& params) {
-        return std::make_unique<VecEnv>(domain, n, threads, seed, features, params);
+      [](const std::string& domain, const py::object& n, const py::object& threads,
+         std::uint64_t seed, const std::optional<std::string>& features, const py::kwargs& params) {
+        const auto size =
+            static_cast<int>(WholeArg(n, "make_vec: n", 1, kMaxVectorEnvironments,
+                                      "the most environments one vector environment holds"));
+        const auto workers = static_cast<int>(
+            WholeArg(threads, "make_vec: threads", 1, std::min(size, kMaxVectorThreads),
+                     "at most one thread per environment, and " +
+                         std::to_string(kMaxVectorThreads) + " in all"));
+        return std::make_unique<VecEnv>(domain, size, workers, seed, features, params);
       },
       py::arg("domain"), py::arg("n") = 64, py::arg("threads") = 1, py::arg("seed") = 1,
       py::arg("features") = py::none(),
@@ -145,10 +153,19 @@ void BindVecEnv(py::module_& m) {
       "gives the same results.");
   m.def(
       "bench_vec_cpp",
-      [](const std::string& domain, int n, int threads, double seconds,
+      [](const std::string& domain, const py::object& n, const py::object& threads, double seconds,
          const std::optional<std::string>& features, std::uint64_t seed) {
+        const auto size =
+            static_cast<int>(WholeArg(n, "bench_vec_cpp: n", 1, kMaxVectorEnvironments,
+                                      "the most environments one vector environment holds"));
+        const auto workers = static_cast<int>(WholeArg(threads, "bench_vec_cpp: threads", 1,
+                                                       std::min(size, kMaxVectorThreads),
+                                                       "at most one thread per environment"));
+        if (!(seconds >= 0.01 && seconds <= 3600))
+          throw Error("bench_vec_cpp: seconds = " + std::to_string(seconds) +
+                      ": expected 0.01..3600");
         auto d = MakeDomain(domain);
-        VectorEnvironment vec(d, features ? *features : d->default_view(), n, threads, seed);
+        VectorEnvironment vec(d, features ? *features : d->default_view(), size, workers, seed);
         Rng rng(seed);
         py::gil_scoped_release unlocked;
         return RandomPolicyStepsPerSecond(vec, rng, seconds);

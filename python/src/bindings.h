@@ -16,6 +16,13 @@ namespace ltt::python {
 // "gridworld:slip=0.1", checked there, so errors read as on the command line.
 std::shared_ptr<const Domain> DomainOf(const std::string& name, const pybind11::kwargs& params);
 
+// A whole number a user passed (a size, a count, an action id) in lo..hi: a Python int or
+// anything with __index__ (a numpy integer), never a bool or a float. Otherwise throws
+// ltt::Error (ValueError) "WHAT = VALUE: expected a whole number in lo..hi" and `why`, so
+// that 10**9 or 2**70 is an error that names the limit, not a TypeError or an allocation.
+long long WholeArg(const pybind11::handle& value, const std::string& what, long long lo,
+                   long long hi, const std::string& why = "");
+
 void BindRegistry(pybind11::module_& m);  // domains, learners, teachers, their parameters
 void BindEnv(pybind11::module_& m);       // ltt.make: one Gymnasium-shaped environment
 void BindVecEnv(pybind11::module_& m);    // ltt.make_vec: batched environments on threads

@@ -69,6 +69,25 @@ def test_an_illegal_action_names_the_legal_ones():
         env.step(-1)
 
 
+def test_an_action_is_an_int_not_a_bool_and_any_int_is_a_value_error():
+    env = ltt.make("pacman")
+    _, info = env.reset(seed=1)
+    assert info["legal_actions"] == [1, 3]
+    # True == 1 in Python, but a bool is no action id
+    with pytest.raises(ValueError, match=r"action True: a bool, not an action id \(legal here: 1, 3\)"):
+        env.step(True)
+    for big in (2**31, -2**31 - 1, 2**63, 10**30):
+        with pytest.raises(ValueError, match=r"is not legal here \(legal: 1, 3\)"):
+            env.step(big)
+    with pytest.raises(ValueError, match=r"expected an integer action id"):
+        env.step(1.0)
+    with pytest.raises(ValueError, match=r"expected an integer action id"):
+        env.step("1")
+    # nothing moved, and a numpy integer is an action id like an int
+    obs, reward, terminated, truncated, info = env.step(np.int64(1))
+    assert info["steps"] == 1
+
+
 def test_stepping_before_reset_or_after_the_end_asks_for_reset():
     env = ltt.make("gridworld", slip=0.0)
     with pytest.raises(ValueError, match=r"call reset\(\)"):

@@ -87,6 +87,19 @@ def test_the_same_seed_gives_the_same_trial_and_another_seed_another():
     assert not np.array_equal(a["episodes"], c["episodes"])
 
 
+def test_sizes_are_bounded_with_an_error_naming_the_limit():
+    with pytest.raises(ValueError, match=r"protocol: episodes = 1000000000: expected a whole number in 1\.\.100000000"):
+        ltt.run_trial("gridworld", student="q:table", protocol={"episodes": 10**9})
+    with pytest.raises(ValueError, match=r"protocol: eval_games = 2147483648: expected"):
+        ltt.run_trial("gridworld", student="q:table", protocol={"eval_games": 2**31})
+    with pytest.raises(ValueError, match=r"budget = 1e\+20: expected a whole number"):
+        ltt.run_trial("gridworld", student="q:table", budget=1e20)
+    with pytest.raises(ValueError, match=r"train: episodes = 1000000000000: expected a whole number in 0\.\.100000000"):
+        ltt.train("gridworld", "q:table", episodes=10**12)
+    with pytest.raises(ValueError, match=r"train: eval_games = True: a bool"):
+        ltt.train("gridworld", "q:table", episodes=1, eval_games=True)
+
+
 def test_checks_raise_value_error():
     with pytest.raises(ValueError, match="acting policy"):
         ltt.run_trial(teacher="early", protocol=dict(episodes=1))

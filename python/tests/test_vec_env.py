@@ -123,6 +123,29 @@ def test_auto_reset_starts_the_next_episode_on_the_step_after_the_end():
     assert obs[0, 0, 9 * 10 * 4] == 1.0  # the start cell (9, 0) in the table view's up row
 
 
+def test_sizes_are_bounded_with_an_error_naming_the_limit():
+    # 10**9 Pac-Man environments once asked for about 24 GB before failing
+    with pytest.raises(ValueError, match=r"make_vec: n = 1000000000: expected a whole number in 1\.\.4096"):
+        ltt.make_vec("pacman", n=10**9)
+    with pytest.raises(ValueError, match=r"n = 4097: expected a whole number in 1\.\.4096"):
+        ltt.make_vec("gridworld", n=4097)
+    with pytest.raises(ValueError, match=r"n = 0: expected"):
+        ltt.make_vec("pacman", n=0)
+    with pytest.raises(ValueError, match=r"n = 2\*\*70|n = 1180591620717411303424: expected"):
+        ltt.make_vec("pacman", n=2**70)
+    with pytest.raises(ValueError, match=r"n = True: a bool"):
+        ltt.make_vec("pacman", n=True)
+    with pytest.raises(ValueError, match=r"threads = 3: expected a whole number in 1\.\.2"):
+        ltt.make_vec("pacman", n=2, threads=3)
+    with pytest.raises(ValueError, match=r"threads = 257: expected a whole number in 1\.\.256"):
+        ltt.make_vec("gridworld", n=300, threads=257)
+    with pytest.raises(ValueError, match=r"bench_vec_cpp: n = 100000: expected"):
+        ltt.bench_vec_cpp("pacman", n=100000, threads=1, seconds=0.01)
+    with pytest.raises(ValueError, match=r"seconds"):
+        ltt.bench_vec_cpp("gridworld", n=1, threads=1, seconds=1e9)
+    assert ltt.make_vec("gridworld", n=np.int64(3)).num_envs == 3
+
+
 def test_illegal_actions_and_bad_shapes_raise_value_error():
     vec = ltt.make_vec("pacman", n=4)
     vec.reset()
@@ -142,7 +165,7 @@ def test_illegal_actions_and_bad_shapes_raise_value_error():
 
 
 def test_bad_arguments_raise_value_error():
-    with pytest.raises(ValueError, match="threads = 3: expected 1..2"):
+    with pytest.raises(ValueError, match="threads = 3: expected a whole number in 1..2"):
         ltt.make_vec("pacman", n=2, threads=3)
     with pytest.raises(ValueError, match="n = 0"):
         ltt.make_vec("pacman", n=0)

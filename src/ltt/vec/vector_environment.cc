@@ -12,10 +12,15 @@ namespace ltt {
 namespace {
 
 int CheckedThreads(int n, int threads) {
-  if (n < 1) throw Error("vector environment: n = " + std::to_string(n) + ": expected 1 or more");
-  if (threads < 1 || threads > n)
+  if (n < 1 || n > kMaxVectorEnvironments)
+    throw Error("vector environment: n = " + std::to_string(n) + ": expected 1.." +
+                std::to_string(kMaxVectorEnvironments) +
+                " (the most environments one vector environment holds)");
+  const int most = std::min(n, kMaxVectorThreads);
+  if (threads < 1 || threads > most)
     throw Error("vector environment: threads = " + std::to_string(threads) + ": expected 1.." +
-                std::to_string(n) + " (at most one thread per environment)");
+                std::to_string(most) + " (at most one thread per environment, and " +
+                std::to_string(kMaxVectorThreads) + " in all)");
   return threads;
 }
 

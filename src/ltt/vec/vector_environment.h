@@ -38,6 +38,12 @@ inline std::uint64_t EnvSeed(std::uint64_t seed, std::uint64_t index) {
   return DeriveSeed(seed, index, 22);
 }
 
+// The most environments one vector environment holds, and threads it steps them on: each
+// environment and its buffers take memory up front (10^9 Pac-Man environments asked for
+// about 24 GB), so a size beyond these is an error naming the limit, not an allocation.
+inline constexpr int kMaxVectorEnvironments = 4096;
+inline constexpr int kMaxVectorThreads = 256;
+
 // The view of `domain` with this name; throws ltt::Error naming the domain's views otherwise.
 const ViewInfo& FindViewOrThrow(const Domain& domain, const std::string& view);
 
