@@ -14,11 +14,13 @@
 #include "commands.h"
 #include "ltt/core/distribution.h"
 #include "ltt/core/error.h"
+#include "ltt/core/number.h"
 #include "ltt/core/text_file.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
 #include "ltt/pacman/pacman_environment.h"
+#include "ltt/registry/registry.h"
 #include "ltt/registry/teacher_spec.h"
 #include "ltt/registry/trial.h"
 #include "ltt/teach/gap_file.h"
@@ -47,12 +49,9 @@ std::vector<double> ParseThresholds(const std::string& text) {
   std::vector<double> out;
   std::istringstream in(text);
   for (std::string part; std::getline(in, part, ',');) {
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(part.c_str(), &end);
-    if (part.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-      fail("'" + Shorten(part) + "' is not a number");
-    out.push_back(v);
+    const std::optional<double> v = ParseStrictNumber(part);
+    if (!v) fail("'" + Shorten(part) + "' is not a number");
+    out.push_back(*v);
   }
   if (out.empty() || (!text.empty() && text.back() == ',')) fail("an empty threshold");
   return out;
@@ -75,7 +74,11 @@ void RunGaps(const GapsOptions& o) {
                 ": --student self plays the acting policy's own games, "
                 "which no teacher advises");
   const Policy policy = ReadPolicy(o.acting_policy);
-  if (!o.write.empty()) CheckWritable(o.write, "gap file");
+  CheckPolicyFits(*MakeDomain("pacman"), policy, o.acting_policy);  // gaps plays Pac-Man
+  if (!o.write.empty()) {
+    CheckNotSameFile(o.write, "gap file", {{o.acting_policy, "acting policy"}});
+    CheckWritable(o.write, "gap file");
+  }
   std::vector<double> gaps;
   double mean_score = 0.0;
   int advice = 0;
