@@ -13,7 +13,7 @@ stage() { echo; echo "=== $* ($(date +%T))"; }
 stage "AddressSanitizer + UndefinedBehaviorSanitizer: the unit tests"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLTT_SANITIZE=address,undefined \
   -DLTT_WITH_MPI=OFF -DLTT_BUILD_PYTHON=OFF >/dev/null
-cmake --build build-asan -j "$jobs"
+cmake --build build-asan -j "$jobs" --target ltt_unit_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -L unit
 

@@ -25,3 +25,8 @@ add_subdirectory(play)
 if(TARGET ltt-mpi)  # the MPI driver is optional (LTT_WITH_MPI)
   add_subdirectory(mpi)
 endif()
+
+# Every GoogleTest binary and nothing else: `cmake --build B --target ltt_unit_tests` is what
+# the sanitizer stage of CI builds before `ctest -L unit`.
+get_property(ltt_unit_test_targets GLOBAL PROPERTY LTT_UNIT_TEST_TARGETS)
+add_custom_target(ltt_unit_tests DEPENDS ${ltt_unit_test_targets})

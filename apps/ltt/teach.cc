@@ -124,6 +124,7 @@ struct TrainTeacherOptions {
   LearnedTeacherConfig options;
   std::string value_form = "afterstate";
   std::string gap_feature = "auto";
+  std::string intention_feature = "indicator";
   bool shared_value = false;
   const CLI::App* command = nullptr;
   std::uint64_t seed = 1;
@@ -152,6 +153,7 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   if (given("--budget-tiles")) c.options.budget_tiles = o.options.budget_tiles;
   if (given("--no-acting-state")) c.options.acting_state = o.options.acting_state;
   if (given("--no-budget-feature")) c.options.budget_feature = o.options.budget_feature;
+  if (given("--intention-feature")) c.options.intention_one_hot = o.intention_feature == "one-hot";
   if (given("--value-form")) c.options.value_form = ParseTeachingValueForm(o.value_form);
   if (o.shared_value) c.options.value_form = TeachingValueForm::kShared;
   if (given("--gap-feature"))
@@ -347,6 +349,11 @@ void AddTrainTeacher(CLI::App& app) {
                   "(default: Q-Teaching afterstate, Zimmer separate)")
       ->check(CLI::IsMember({"afterstate", "separate", "shared"}));
   cmd->add_flag("--shared-value", o->shared_value, "The same as --value-form shared");
+  cmd->add_option("--intention-feature", o->intention_feature,
+                  "f4 with the intention known: indicator (the announced move is not the "
+                  "acting policy's) or one-hot (the announced move, one-hot)")
+      ->check(CLI::IsMember({"indicator", "one-hot"}))
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Root seed")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--out", o->out, "Teacher file to write")->required();
   cmd->add_flag("--json", o->json, "Print one JSON object");

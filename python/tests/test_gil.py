@@ -15,7 +15,7 @@ def test_a_python_thread_runs_while_a_big_batch_steps():
     step was half done, which the GIL forbids unless step() releases it. With the GIL held,
     the thread could only run before the step starts or after it ends, and would see all 0s
     or all 1s; how busy the machine is changes only how many snapshots it takes."""
-    n = 8192
+    n = 4096  # the most one vector environment holds
     vec = ltt.make_vec("pacman", n=n, threads=1, seed=3)
     _, info = vec.reset()
     steps = info["steps"]  # a view of the C++ buffer, refreshed in place by every step

@@ -484,6 +484,9 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Bool("budget_feature", b.budget_feature);
     r.String("value_form", b.value_form, {"separate", "shared", "afterstate"});
     r.Int("budget_tiles", b.budget_tiles, 0, kMaxBudgetTiles);
+    std::string intention_feature = b.intention_one_hot ? "one-hot" : "indicator";
+    r.String("intention_feature", intention_feature, {"indicator", "one-hot"});
+    b.intention_one_hot = intention_feature == "one-hot";
     r.Int("candidates", b.candidates, 1, 1000);
     r.Int("validation_trials", b.validation_trials, 1, 1000);
     r.NoOthers();

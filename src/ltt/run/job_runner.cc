@@ -160,6 +160,7 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
   training.options.budget_feature = t.budget_feature;
   training.options.value_form = ParseTeachingValueForm(t.value_form);
   training.options.budget_tiles = t.budget_tiles;
+  training.options.intention_one_hot = t.intention_one_hot;
   TeacherSelection selection;
   selection.candidates = t.candidates;
   selection.validation_trials = t.validation_trials;

@@ -57,6 +57,8 @@ void LearnedTeacherConfig::Validate() const {
   if (acting_state && (acting_features < 1 || acting_features > kMaxActingFeatures))
     throw Error("acting features " + std::to_string(acting_features) + ": expected 1.." +
                 std::to_string(kMaxActingFeatures));
+  if (intention_one_hot && !intention_known)
+    throw Error("the one-hot announced action (f4) needs the intention known");
   if (afterstate() && kind == TeacherKind::kZimmer)
     throw Error(
         "the afterstate value form needs a reward known when the teacher decides "
@@ -162,7 +164,12 @@ void LearnedTeacher::BuildTeachingState(const AdviceContext& c) {
     }
   }
   x[k++] = std::min(1.0, static_cast<double>(c.student_episode) / config_.horizon);
-  if (config_.intention_known) x[k++] = c.intended && *c.intended != c.values.best ? 1.0 : 0.0;
+  if (config_.intention_known && config_.intention_one_hot) {
+    if (c.intended) x[k + static_cast<std::size_t>(c.acting.action(*c.intended))] = 1.0;
+    k += kMaxActions;
+  } else if (config_.intention_known) {
+    x[k++] = c.intended && *c.intended != c.values.best ? 1.0 : 0.0;
+  }
   if (config_.gap_scale > 0) {
     x[k++] = c.values.gap / config_.gap_scale;
     if (config_.intention_known) {

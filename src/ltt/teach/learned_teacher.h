@@ -4,7 +4,8 @@
 //
 // Teaching state (the paper's S_T = <student state, b, Q_Sigma>, with its f1..f4):
 //   x = [f1 advised last decision, f2 budget left / B, f3 student episode / H,
-//        (f4 intended != greedy, known-intention variants only),
+//        (f4, known-intention variants only: intended != greedy, or the announced action
+//         one-hot over the action ids),
 //        (gap / S, and with a known intention (Q(a*) - Q(intended)) / S), phi_Sigma(s, a*)]
 // Two forms of Q_T:
 //   - action values (value_form separate or shared): Q_T linear in x with one weight block
@@ -57,6 +58,9 @@ inline constexpr int kMaxBudgetTiles = 1024;
 struct LearnedTeacherConfig {
   TeacherKind kind = TeacherKind::kQTeachOff;
   bool intention_known = false;  // adds f4
+  // f4 as the announced action, one-hot over the kMaxActions action ids, instead of the
+  // indicator "the announced action is not the acting policy's"
+  bool intention_one_hot = false;
   int budget = 1000;             // B, normaliser of f2
   int horizon = 500;             // H, normaliser of f3 (Zimmer: episodes per session)
   int acting_features = 7;       // size of phi_Sigma (a dense view's, up to kMaxActingFeatures)
@@ -93,10 +97,11 @@ struct LearnedTeacherConfig {
   }
   // |x|: the teaching features of one action block, without its bias
   int state_size() const {
-    return 2 + budget_size() + (intention_known ? 1 : 0) +
+    return 2 + budget_size() + intention_size() +
            (gap_scale > 0 ? (intention_known ? 2 : 1) : 0) + (acting_state ? acting_features : 0);
   }
   bool afterstate() const { return value_form == TeachingValueForm::kAfterstate; }
+  int intention_size() const { return intention_known ? (intention_one_hot ? kMaxActions : 1) : 0; }
   int num_weights() const {
     return afterstate() ? budget_tiles * (state_size() + 1) : 2 * (state_size() + 1);
   }

@@ -134,6 +134,10 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       if (v != "yes" && v != "no")
         Fail(source, line, "budget-feature '" + v + "': expected yes or no");
       f.config.budget_feature = v == "yes";
+    } else if (key == "intention-feature") {
+      if (v != "indicator" && v != "one-hot")
+        Fail(source, line, "intention-feature '" + v + "': expected indicator or one-hot");
+      f.config.intention_one_hot = v == "one-hot";
     } else if (key == "budget-tiles") {
       f.config.budget_tiles = WholeNumber(source, line, key, v, 0);
       if (f.config.budget_tiles > kMaxBudgetTiles)
@@ -239,6 +243,7 @@ std::string FormatTeacherFile(const TeacherFile& f) {
     out << "value-form " << TeachingValueFormName(f.config.value_form) << "\n";
   if (!f.config.budget_feature) out << "budget-feature no\n";
   if (f.config.budget_tiles > 0) out << "budget-tiles " << f.config.budget_tiles << "\n";
+  if (f.config.intention_one_hot) out << "intention-feature one-hot\n";
   out << "sessions " << f.sessions << "\n"
       << "session-episodes " << num(f.mean_session_episodes) << "\n"
       << "budget-finish " << num(f.mean_budget_finish) << "\n"
