@@ -204,10 +204,10 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   if (!file.validation_scores.empty()) {
     std::string scores;
     for (const double v : file.validation_scores) scores += fmt::format(" {:.1f}", v);
-    fmt::print("validation      {} candidates:{} (mean training score of {} students each); "
-               "kept candidate {}\n",
-               file.validation_scores.size(), scores, o.selection.validation_trials,
-               file.chosen);
+    fmt::print(
+        "validation      {} candidates:{} (mean training score of {} students each); "
+        "kept candidate {}\n",
+        file.validation_scores.size(), scores, o.selection.validation_trials, file.chosen);
   }
   fmt::print("teacher written to {}\n", o.out);
 }

@@ -9,6 +9,8 @@ add_test(NAME cli.bad_inputs
 add_test(NAME cli.curve_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/curve_files_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.gaps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gaps_test.sh $<TARGET_FILE:ltt>)
+add_test(NAME cli.learned_teaching
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/learned_teaching_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.dump_states
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dump_states_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.playthrough
@@ -26,7 +28,7 @@ add_test(NAME cli.install
                  ${PROJECT_VERSION})
 set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.bad_inputs cli.curve_files
                      cli.gaps cli.install cli.dump_states cli.playthrough cli.progress cli.plot cli.watch
-                     cli.pacman_unchanged
+                     cli.pacman_unchanged cli.learned_teaching
                      PROPERTIES LABELS cli TIMEOUT 600)
 # The figure script's styles and a figure from synthetic data, with Debian's python3.
 find_program(LTT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)

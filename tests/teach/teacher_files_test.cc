@@ -129,3 +129,50 @@ TEST(TeacherFileTest, DuplicateKeysAndHugeOrLooseNumbersAreRefused) {
 
 }  // namespace
 }  // namespace ltt
+
+namespace ltt {
+namespace {
+
+// The afterstate form with its tiles, f4 one-hot and the candidates' validation scores are
+// written, read back and checked (the weight count is the afterstate value's).
+TEST(TeacherFileTest, AfterstateTeachersRoundTripWithTheirCandidates) {
+  TeacherFile f;
+  f.config = DefaultTeachingConfig(TeacherKind::kQTeachOn);
+  f.config.intention_known = true;
+  f.config.intention_one_hot = true;
+  f.config.gap_scale = 47.5;
+  f.config.acting_features = 7;
+  f.validation_scores = {1800.5, 1850.25, 1700.0};
+  f.chosen = 1;
+  f.weights.assign(static_cast<std::size_t>(f.config.num_weights()), 0.25);
+  // x: f1, f3, f4 one-hot (4), gap, mistake, 7 acting features; 16 tiles of (1 + |x|)
+  EXPECT_EQ(f.config.num_weights(), 16 * (1 + 2 + 4 + 2 + 7));
+  const std::string text = FormatTeacherFile(f);
+  EXPECT_NE(text.find("value-form afterstate\n"), std::string::npos);
+  EXPECT_NE(text.find("budget-tiles 16\n"), std::string::npos);
+  EXPECT_NE(text.find("intention-feature one-hot\n"), std::string::npos);
+  EXPECT_NE(text.find("validation 1800.5 1850.25 1700\nchosen 1\n"), std::string::npos);
+  const TeacherFile back = ParseTeacherFile(text, "mem");
+  EXPECT_TRUE(back.config.afterstate());
+  EXPECT_TRUE(back.config.intention_one_hot);
+  EXPECT_EQ(back.validation_scores, f.validation_scores);
+  EXPECT_EQ(back.chosen, 1);
+  const LearnedTeacher t = back.MakeTeacher();
+  EXPECT_EQ(std::vector<double>(t.weights().begin(), t.weights().end()), f.weights);
+  // a chosen candidate beyond the scores, or f4 one-hot without the intention, is refused
+  std::string bad = text;
+  bad.replace(bad.find("chosen 1"), 8, "chosen 3");
+  EXPECT_THROW(ParseTeacherFile(bad, "mem"), Error);
+  LearnedTeacherConfig c = f.config;
+  c.intention_known = false;
+  EXPECT_THROW(c.Validate(), Error);
+  // Zimmer cannot take the afterstate form: its reward is not known when it decides
+  c = DefaultTeachingConfig(TeacherKind::kZimmer);
+  c.intention_known = true;
+  c.value_form = TeachingValueForm::kAfterstate;
+  c.budget_tiles = 4;
+  EXPECT_THROW(c.Validate(), Error);
+}
+
+}  // namespace
+}  // namespace ltt

@@ -226,11 +226,11 @@ TeacherFile TrainSelectedTeacher(const TeacherTrainingConfig& c, const TeacherSe
   std::vector<double> scores;
   for (int k = 0; k < selection.candidates; ++k) {
     // candidate 0 is the teacher a single training with this seed gives
-    const std::uint64_t candidate_seed = k == 0 ? seed : DeriveSeed(seed, static_cast<std::uint64_t>(k), 61);
-    const ProgressFn each = progress ? ProgressFn([&, k](int done) {
-      progress(k * c.setup.sessions + done);
-    })
-                                     : ProgressFn{};
+    const std::uint64_t candidate_seed =
+        k == 0 ? seed : DeriveSeed(seed, static_cast<std::uint64_t>(k), 61);
+    const ProgressFn each =
+        progress ? ProgressFn([&, k](int done) { progress(k * c.setup.sessions + done); })
+                 : ProgressFn{};
     files.push_back(TrainLearnedTeacher(c, candidate_seed, each));
     TrialConfig trial;
     trial.domain = c.domain;

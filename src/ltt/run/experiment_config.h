@@ -46,8 +46,8 @@ struct TeacherBlock {  // [[teacher]]: a learned teacher trained before the arms
   bool budget_feature = true;  // the budget left in the teaching state (the paper's f2)
   std::string value_form = "separate";  // separate | shared (Q(advise) = V + A)
   int budget_tiles = 0;                 // > 0: f2 as that many + 1 hat functions over b / B
-  bool intention_one_hot = false;  // f4 as the announced action one-hot (else the indicator)
-  int candidates = 5;         // teachers trained, the best by validation kept
+  bool intention_one_hot = false;       // f4 as the announced action one-hot (else the indicator)
+  int candidates = 5;                   // teachers trained, the best by validation kept
   int validation_trials = 3;  // validation students per candidate (the protocol's episodes)
 };
 

@@ -61,9 +61,9 @@ struct LearnedTeacherConfig {
   // f4 as the announced action, one-hot over the kMaxActions action ids, instead of the
   // indicator "the announced action is not the acting policy's"
   bool intention_one_hot = false;
-  int budget = 1000;             // B, normaliser of f2
-  int horizon = 500;             // H, normaliser of f3 (Zimmer: episodes per session)
-  int acting_features = 7;       // size of phi_Sigma (a dense view's, up to kMaxActingFeatures)
+  int budget = 1000;        // B, normaliser of f2
+  int horizon = 500;        // H, normaliser of f3 (Zimmer: episodes per session)
+  int acting_features = 7;  // size of phi_Sigma (a dense view's, up to kMaxActingFeatures)
   LearnerParams params = Defaults();
   // Beyond the paper's teaching state (each off by default, so the paper's state is kept):
   // gap_scale > 0 adds the acting policy's importance gap / gap_scale as a feature, so a
@@ -97,8 +97,8 @@ struct LearnedTeacherConfig {
   }
   // |x|: the teaching features of one action block, without its bias
   int state_size() const {
-    return 2 + budget_size() + intention_size() +
-           (gap_scale > 0 ? (intention_known ? 2 : 1) : 0) + (acting_state ? acting_features : 0);
+    return 2 + budget_size() + intention_size() + (gap_scale > 0 ? (intention_known ? 2 : 1) : 0) +
+           (acting_state ? acting_features : 0);
   }
   bool afterstate() const { return value_form == TeachingValueForm::kAfterstate; }
   int intention_size() const { return intention_known ? (intention_one_hot ? kMaxActions : 1) : 0; }

@@ -199,8 +199,7 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
   } catch (const Error& e) {
     Fail(source, last, e.what());
   }
-  if (!f.validation_scores.empty() &&
-      f.chosen >= static_cast<int>(f.validation_scores.size()))
+  if (!f.validation_scores.empty() && f.chosen >= static_cast<int>(f.validation_scores.size()))
     Fail(source, last,
          "chosen " + std::to_string(f.chosen) + ": expected below the " +
              std::to_string(f.validation_scores.size()) + " validation scores");
