@@ -1,5 +1,5 @@
 // ltt gaps: the distribution of an acting policy's importance gaps
-// gap(s) = max_a Q(s,a) - min_a Q(s,a) (spec/teaching.md §1) over the states a student visits
+// gap(s) = max_a Q(s,a) - min_a Q(s,a) over the states a student visits
 // while it trains (advised or not), or over the acting policy's own greedy games. The gaps
 // are what every threshold of Importance Advising and Mistake Correcting is compared with.
 #include <fmt/core.h>

@@ -2,7 +2,8 @@
 # ltt gaps on both shipped acting policies: the text and JSON output have their shape (count,
 # mean, min, p10 ... p99, max, one share per --over threshold), and over the states a
 # no-advice depth-feature student visits, the paper's acting policy has a larger share of
-# states with gap > 200 than the project's trained one (spec/teaching.md G7).
+# states with gap > 200 than the project's trained one (docs/decisions.md: the shared acting
+# policy).
 set -euo pipefail
 ltt="$1"
 root="$(cd "$(dirname "$0")/../.." && pwd)"

@@ -1,4 +1,5 @@
-// The features' worked example (spec/features.md §3) and properties that need no reference.
+// The features' worked example (the initial state, move RIGHT) and properties that need no
+// reference.
 #include <gtest/gtest.h>
 
 #include <vector>

@@ -1,4 +1,4 @@
-// The feature sets as first written: a node-by-node transcription of spec/features.md with
+// The feature sets as first written: a node-by-node transcription of the reference code with
 // no precomputation. Test-only: the equivalence test holds the fast sets in src/ltt/features
 // to these, bit for bit.
 #pragma once

@@ -1,4 +1,4 @@
-// Facts of maze A (spec/pacman-engine.md §1), checked on the built-in maze.
+// Facts of maze A (the reference framework's maze), checked on the built-in maze.
 #include "ltt/game/maze.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// One engine rule per test, on tiny mazes written inline (spec/pacman-engine.md §4).
+// One engine rule per test (the reference engine's step, game.h), on tiny mazes written inline.
 #include <gtest/gtest.h>
 
 #include "ltt/core/error.h"

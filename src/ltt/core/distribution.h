@@ -1,6 +1,6 @@
 // The distribution of a sample: quantiles and the share of values above thresholds. What
 // `ltt gaps` prints and the acting records store about the importance gaps
-// gap(s) = max_a Q(s,a) - min_a Q(s,a) of the states an agent visits (spec/teaching.md §1).
+// gap(s) = max_a Q(s,a) - min_a Q(s,a) of the states an agent visits.
 #pragma once
 
 #include <span>

@@ -76,7 +76,7 @@ void CorridorMap::BuildReach() {
   }
 }
 
-// The corridor walk step of spec/features.md §2, from `from` with first move m.
+// The corridor walk step of the custom features (corridor_map.h), from `from` with first move m.
 int CorridorMap::AddCorridor(const Maze& maze, int from, Move m) {
   Corridor c;
   c.begin = static_cast<int>(nodes_.size());

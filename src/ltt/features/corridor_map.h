@@ -1,4 +1,4 @@
-// The corridors the custom features walk (spec/features.md §2, "corridor walk step"): from a
+// The corridors the custom features walk (their "corridor walk step"): from a
 // node, step after step, turning at corners, up to the first junction. Worked out once per
 // maze, so an exploration takes a whole corridor at once and visits single nodes only where
 // a ghost or a power pill is.

@@ -1,6 +1,7 @@
-// The three explorations of the custom features (spec/features.md §2.1-2.3), corridor by
+// The three explorations of the custom features (junction, feast, enemy), corridor by
 // corridor. On a corridor only the nodes with a ghost or a power pill can stop a walk or
-// change its result, so those are the only nodes looked at, in the spec's order of checks.
+// change its result, so those are the only nodes looked at, in the reference code's order of
+// checks.
 #include <algorithm>
 
 #include "ltt/features/custom_features.h"

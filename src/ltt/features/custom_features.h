@@ -1,4 +1,4 @@
-// The 7 "custom" features (the paper's high-asymptote student; spec/features.md §2):
+// The 7 "custom" features (the paper's high-asymptote student):
 // safety of the junctions ahead at depths 0..3, how soon a pill is reached, the value of
 // chasing edible ghosts (feast) and of ghosts that may be eaten after the next power pill
 // (future feast).

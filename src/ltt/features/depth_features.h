@@ -1,4 +1,4 @@
-// The 16 "depth" features (the paper's low-asymptote student; spec/features.md §1): counts
+// The 16 "depth" features (the paper's low-asymptote student): counts
 // of pills, power pills, ghosts and edible ghosts reachable from Pac-Man's move, by the
 // number of straight segments (turns, not junctions) needed to reach them, depth 0..3.
 // The walks depend on the maze alone and are looked up (DepthReach); extraction only counts

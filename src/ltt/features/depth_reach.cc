@@ -13,7 +13,8 @@ bool Straight(const Maze& maze, int n) {
   return !maze.is_junction(n) && legal.size() == 2 && legal[1] == Opposite(legal[0]);
 }
 
-// spec/features.md §1, count(n, m, k), keeping only each node's smallest depth.
+// The depth features' count(n, m, k) walk (depth_features.h), keeping only each node's smallest
+// depth.
 void Walk(const Maze& maze, int node, Move move, int depth, std::vector<int>& best,
           std::vector<int>& reached) {
   if (depth >= DepthReach::kDepth) return;

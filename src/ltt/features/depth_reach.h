@@ -1,4 +1,4 @@
-// Where the depth features' walks go (spec/features.md §1). The walks depend on the maze
+// Where the depth features' walks go. The walks depend on the maze
 // alone, so for every Pac-Man node and first move the smallest depth of each node reached is
 // worked out once: the pills and power pills by depth, and a compact node -> depth lookup
 // for the ghosts. Extraction then only asks which of those objects a state still has.

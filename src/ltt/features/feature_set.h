@@ -1,5 +1,5 @@
 // Action-specific feature sets: (state, move) -> a fixed-length vector. A learner's value of
-// a move is bias + weights . features (spec/features.md). Extraction writes into buffers the
+// a move is bias + weights . features. Extraction writes into buffers the
 // caller owns and allocates nothing; an instance keeps scratch space, so give each thread
 // its own.
 #pragma once

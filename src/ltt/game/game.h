@@ -1,6 +1,7 @@
 // The rules of Ms. Pac-Man as one immutable object: a maze plus constants. A Game makes
-// initial states and advances a state by one step (spec/pacman-engine.md §4, in exactly
-// that order). It holds nothing mutable, so one Game serves every thread.
+// initial states and advances a state by one step in the reference engine's order (Pac-Man's
+// move, pill, power pill, ghosts, contacts, lair times, clock, level end). It holds nothing
+// mutable, so one Game serves every thread.
 #pragma once
 
 #include <memory>

@@ -1,6 +1,6 @@
 // Everything that changes during a game, as a plain value: copying a state is cheap and
-// stepping one never allocates. Fields follow spec/pacman-engine.md §3 and the reference
-// state string (§8), so a state prints and parses back exactly.
+// stepping one never allocates. Fields follow the reference framework's game state and its
+// state string (state_string.h), so a state prints and parses back exactly.
 #pragma once
 
 #include <array>

@@ -3,8 +3,8 @@
 // ghost no-reversal distance of the reference framework and the greedy ghost moves.
 //
 // Nodes are the corridor cells of the maze text in row-major order, then the lair (a node
-// with no neighbours). Specification: spec/pacman-engine.md §1 and
-// spec/distances-and-ghosts.md; the text format is documented in data/mazes/a.maze.
+// with no neighbours). Maze A, its distances and move lists are the reference framework's;
+// the text format is documented in data/mazes/a.maze.
 #pragma once
 
 #include <array>

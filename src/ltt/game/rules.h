@@ -1,5 +1,6 @@
-// The game's constants (spec/pacman-engine.md §5). The defaults are the paper-era
-// configuration the project reproduces ("USE" column); HumanStudy() is the later fork.
+// The game's constants (the reference code's values; docs/decisions.md, "Game rules"). The
+// defaults are the paper-era configuration the project reproduces; HumanStudy() is the later
+// fork.
 #pragma once
 
 #include <array>

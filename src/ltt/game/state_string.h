@@ -1,5 +1,5 @@
-// The reference framework's state string (spec/pacman-engine.md §8): 28 comma-separated
-// fields. Printing and parsing round-trip exactly; the game-over flag is not part of it.
+// The reference framework's state string: 28 comma-separated fields. Printing and parsing
+// round-trip exactly; the game-over flag is not part of it.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Linear learners over action-specific features (spec/learners.md). A learner sees
+// Linear learners over action-specific features. A learner sees
 // observations and rewards, never the game.
 //
 // The protocol mirrors the reference code, whose update is delayed by one step so that

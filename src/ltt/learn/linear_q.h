@@ -1,5 +1,5 @@
 // A linear action-value function shared by all actions: Q(f) = b + f0 w0 + f1 w1 + ...,
-// with accumulating eligibility traces (the bias feature is 1). spec/learners.md §1.
+// with accumulating eligibility traces (the bias feature is 1).
 // Arithmetic order is part of the contract: replays of the reference match bit for bit.
 //
 // Rows may also be binary sparse (FeatureRow::active): Q = b + the sum of the active

@@ -1,4 +1,4 @@
-// Watkins's Q(lambda) (spec/learners.md §4): traces are cut whenever the executed action
+// Watkins's Q(lambda) (the reference "Q" learner): traces are cut whenever the executed action
 // was not the greedy one (exploration or advice). Accumulating traces; defaults alpha
 // 0.001, epsilon 0.05, gamma 0.999, lambda 0.7; lambda 0 is one-step Q-learning.
 // Sutton & Barto (1998) §7.6.

@@ -1,5 +1,6 @@
 // R-learning, average-reward control (Schwartz 1993; Sutton & Barto 1998 §6.7), with the
-// linear action-specific representation (spec/learners.md §6). Not in the reference code.
+// linear action-specific representation. Not in the reference code (docs/decisions.md,
+// "Learners").
 //   delta = r - rho + max_a' Q(s', a') - Q(s, a)        (bootstrap 0 at game over)
 //   w    += alpha * delta * e                           (e = f(s, a) when lambda = 0)
 //   rho  += beta * (r - rho + max_a' Q(s', a') - max_a Q(s, a))   after greedy actions

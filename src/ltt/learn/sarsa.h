@@ -1,4 +1,4 @@
-// Sarsa(lambda) with the reference's delayed update (spec/learners.md §3): a transition is
+// Sarsa(lambda) with the reference's delayed update: a transition is
 // learned one step late, once the next executed action is known, so that an advised move
 // is what Sarsa bootstraps on. Accumulating traces; defaults alpha 0.001, epsilon 0.05,
 // gamma 0.999, lambda 0.9. Sutton & Barto (1998) §7.5.

@@ -1,5 +1,6 @@
 // Episodes, evaluation and the paper's training protocol, for any Agent and Environment.
-// Protocol (spec/teaching.md §3): evaluate before training, then after every `eval_every`
+// Protocol (the paper's, as its reference harness runs it): evaluate before training, then
+// after every `eval_every`
 // training episodes, each evaluation being `eval_games` greedy, non-learning episodes.
 #pragma once
 
@@ -59,7 +60,8 @@ using ProgressFn = std::function<void(int done)>;
 TrainingResult Train(Environment& env, Agent& agent, const TrainingProtocol& protocol,
                      const RunSeeds& seeds, Rng& rng, const ProgressFn& progress = {});
 
-// Greedy evaluation of a learner (spec/learners.md §7).
+// Greedy evaluation of a learner: the paper's model-selection statistics (mean, SD, CV,
+// TD-error %; docs/decisions.md, "Learners").
 struct EvaluationStats {
   int episodes = 0;
   double mean = 0, sd = 0, median = 0, cv = 0;
@@ -69,7 +71,7 @@ struct EvaluationStats {
 };
 
 // With `gaps`, the importance gap max_a Q(s,a) - min_a Q(s,a) over the legal moves of every
-// state the games visit is appended to it (spec/teaching.md §1).
+// state the games visit is appended to it.
 EvaluationStats Evaluate(Environment& env, Learner& learner, int view, int episodes,
                          std::uint64_t seed, std::vector<double>* gaps = nullptr);
 

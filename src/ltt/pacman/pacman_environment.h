@@ -1,6 +1,6 @@
 // Ms. Pac-Man as an Environment: Pac-Man's legal moves are the actions (their Move index is
 // the action id), each feature set is a view, the reward is the score difference. Per step,
-// the ghosts decide on the same pre-step state as Pac-Man (spec/teaching.md §3).
+// the ghosts decide on the same pre-step state as Pac-Man (as in the reference harness).
 #pragma once
 
 #include <memory>
@@ -32,7 +32,7 @@ class PacmanEnvironment final : public Environment {
   }
   // cut off by the level's time limit, neither caught nor the maze cleared
   bool truncated() const override { return state_.game_over && last_.time_limit && !last_.caught; }
-  // The reference framework's 28-field state string (spec/pacman-engine.md §8); the engine's
+  // The reference framework's 28-field state string (state_string.h); the engine's
   // and the ghosts' random numbers after a load come from the seed given.
   std::string SaveState() const override;
   void LoadState(std::string_view text, std::uint64_t episode_seed) override;

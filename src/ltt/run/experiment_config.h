@@ -25,7 +25,8 @@ struct ActingBlock {  // [[acting]]: an acting policy, trained or given
   int count = 1;         // independent instances (different seeds)
   int eval_games = 500;  // greedy games for mean / SD / CV / TD-error %
   // "each": every instance is a policy of its own; "best": the instance with the highest
-  // evaluation mean (ties: the lowest index) is the one every user gets (spec/teaching.md §3)
+  // evaluation mean (ties: the lowest index) is the one every user gets (the reference
+  // harness's "find best teacher"; docs/experiments.md, "Selecting the best instance")
   std::string select = "each";
   double alpha = 0.001, epsilon = 0.05, gamma = 0.999, lambda = 0.0, beta = 0.0001;
 };
