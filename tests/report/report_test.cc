@@ -12,6 +12,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -181,7 +182,7 @@ TEST(ReportTest, SmallStoreIsNotComparableAndCountsNoClaims) {
   EXPECT_NE(md.find("Not comparable with the paper"), std::string::npos);
   EXPECT_NE(md.find("trials 3 (paper: 30)"), std::string::npos);
   EXPECT_NE(md.find("not tested at this scale"), std::string::npos);
-  for (const char* verdict : {"**held**", "**not held**", "**underpowered**"})
+  for (const char* verdict : {"**held**", "**not held**", "**not shown**", "**underpowered**"})
     EXPECT_EQ(md.find(verdict), std::string::npos) << verdict;
   EXPECT_EQ(r.claims_held, 0);
   EXPECT_EQ(r.claims_not_at_paper_sizes, r.claims_total);
@@ -269,6 +270,181 @@ TEST(ReportTest, TeacherTableFromTheAdviceQualityStore) {
   EXPECT_NE(LineWith(md, "the gamma 0.9 Q-learner is the best actor").find("**held**"),
             std::string::npos);
   EXPECT_NE(LineWith(md, "came up second").find("**held**"), std::string::npos);
+}
+
+// An advice-quality store at the paper's sizes: the six teachers' acting records (gamma 0.9 the
+// best actor by far) and 30 trials of every student with each teacher and without advice. A
+// teacher's score is no advice + its gain + a jitter of size amp that differs by teacher,
+// student and trial.
+std::string WriteAdviceQualityStore(const TempDir& dir, const std::map<std::string, double>& gain,
+                                    double amp) {
+  const std::vector<std::pair<std::string, double>> teachers = {
+      {"q-gamma-0.05", 2700}, {"q-gamma-0.2", 2650},   {"q-gamma-0.6", 2600},
+      {"q-gamma-0.9", 3600},  {"q-gamma-0.999", 2550}, {"r-learning", 2500}};
+  const std::vector<std::string> students = {"0.05", "0.2", "0.6", "0.9", "0.999"};
+  Manifest m;
+  m.config_text = "[experiment]\nname = \"advice-quality\"\nseed = 2013\ntrials = 30\n";
+  for (const auto& [name, mean] : teachers)
+    m.config_text += "\n[[acting]]\nname = \"" + name + "\"\n";
+  m.config_hash = "test";
+  const std::string path = dir.File("q.db");
+  ResultStore store = ResultStore::Open(path, m);
+  for (const auto& [name, mean] : teachers) {
+    TrialRecord r;
+    r.arm = "acting/" + name;
+    r.summary = {{"kind", "acting"}, {"mean", mean}, {"sd", mean / 4},
+                 {"cv", 0.25},       {"games", 500}, {"td_error_pct", 1.0}};
+    store.Put(r);
+  }
+  for (std::size_t s = 0; s < students.size(); ++s)
+    for (int t = 0; t < 30; ++t) {
+      const double base = 2000 + ((t * 37) % 11 - 5) * 10.0 + 100.0 * static_cast<double>(s);
+      for (std::size_t k = 0; k <= teachers.size(); ++k) {
+        TrialRecord r;
+        r.trial = t;
+        const bool none = k == teachers.size();
+        r.arm = "student-" + students[s] + "/" + (none ? "none" : teachers[k].first);
+        const double jitter =
+            ((t * 11 + static_cast<int>(k) * 13 + static_cast<int>(s * s) * 3) % 7) - 3;
+        const auto g = none ? gain.end() : gain.find(teachers[k].first);
+        const double score = base + (none ? 0 : jitter * amp + (g == gain.end() ? 0 : g->second));
+        r.summary = {{"kind", "trial"}, {"average_score", score}};
+        store.Put(r);
+      }
+    }
+  return path;
+}
+
+const char* const kBestPerformer = "RLearning: \"the best performer is not the best teacher\"";
+
+// The best actor a few points behind another teacher in noise of +-150: the data do not show that
+// it is the worse teacher. Before: "held" on the order of the means alone.
+TEST(ReportTest, BestPerformerNotBestTeacherNeedsASignificantDifference) {
+  TempDir dir;
+  ReportResult r;
+  const std::string md =
+      Report(dir, {WriteAdviceQualityStore(dir, {{"q-gamma-0.999", 5}}, 50)}, &r);
+  const std::string line = LineWith(md, "the best performer is not the best teacher");
+  EXPECT_NE(line.find("**not shown**"), std::string::npos) << line;
+  EXPECT_NE(line.find("paired t over 30 trial indices, Bonferroni over 5"), std::string::npos)
+      << line;
+  EXPECT_NE(LineWith(md, kBestPerformer).find("**not shown**"), std::string::npos);
+  EXPECT_EQ(r.claims_not_shown, 1);
+  EXPECT_NE(md.find(", 1 not shown"), std::string::npos) << md;
+}
+
+TEST(ReportTest, BestPerformerNotBestTeacherHeldOnASignificantDifference) {
+  TempDir dir;
+  const std::string md = Report(dir, {WriteAdviceQualityStore(dir, {{"q-gamma-0.999", 100}}, 5)});
+  EXPECT_NE(LineWith(md, kBestPerformer).find("**held**"), std::string::npos) << md;
+  TempDir other;  // the best actor significantly the best teacher: the claim is contradicted
+  const std::string contra =
+      Report(other, {WriteAdviceQualityStore(other, {{"q-gamma-0.9", 100}}, 5)});
+  EXPECT_NE(LineWith(contra, kBestPerformer).find("**not held**"), std::string::npos) << contra;
+}
+
+// 30 teachers whose mean and student score correlate at r = 0.285 (one-tailed p 0.064) and
+// whose TD-error % does not correlate with the student score (r = -0.01).
+std::string WriteSelectionStore(const TempDir& dir) {
+  Manifest m;
+  m.config_text =
+      "[experiment]\nname = \"teacher-selection\"\nseed = 1\ntrials = 30\n\n[[acting]]\nname = "
+      "\"q-teacher\"\ncount = 30\n";
+  m.config_hash = "test";
+  const std::string path = dir.File("sel.db");
+  ResultStore store = ResultStore::Open(path, m);
+  for (int i = 0; i < 30; ++i) {
+    TrialRecord a;
+    a.arm = "acting/q-teacher";
+    a.trial = i;
+    const double mean = 2500 + 10.0 * i;
+    a.summary = {{"kind", "acting"},   {"mean", mean}, {"sd", 800.0},
+                 {"cv", 800.0 / mean}, {"games", 500}, {"td_error_pct", (i * 2) % 31}};
+    store.Put(a);
+    TrialRecord s;
+    s.arm = "every-4";
+    s.trial = i;
+    s.summary = {{"kind", "trial"}, {"average_score", 3000.0 + i + 6 * ((7 * i) % 30)}};
+    store.Put(s);
+  }
+  return path;
+}
+
+// "insignificant on the limit" and "no correlation" reproduced: held by equivalence (the
+// paper's r inside our CI, ours not significant). Before: "underpowered", which no test at the
+// paper's 30 teachers could escape.
+TEST(ReportTest, InsignificantCorrelationsAreJudgedByEquivalence) {
+  TempDir dir;
+  ReportResult r;
+  const std::string md = Report(dir, {WriteSelectionStore(dir)}, &r);
+  const std::string limit = LineWith(md, "- teacher mean vs student score");
+  EXPECT_NE(limit.find("**held**"), std::string::npos) << limit;
+  EXPECT_NE(limit.find("r = 0.28 ["), std::string::npos) << limit;
+  EXPECT_NE(limit.find("the paper's 0.3 is inside our CI"), std::string::npos) << limit;
+  const std::string none = LineWith(md, "- teacher TD-error % vs student score");
+  EXPECT_NE(none.find("**held**"), std::string::npos) << none;
+  EXPECT_NE(none.find("the paper's -0.05 is inside our CI"), std::string::npos) << none;
+  EXPECT_NE(LineWith(md, "| RLearningCor: teacher mean vs student score")
+                .find("equivalence: not significant (p >= 0.05) and the paper's r inside our 95% "
+                      "CI"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(r.claims_underpowered, 0);
+}
+
+// The same r of 0.285 with the paper's value outside our CI, or a significant r, is not held.
+TEST(ReportTest, EquivalenceNeedsThePapersValueInsideOurCi) {
+  TempDir dir;
+  Manifest m;
+  m.config_text =
+      "[experiment]\nname = \"teacher-selection\"\nseed = 1\ntrials = 30\n\n[[acting]]\nname = "
+      "\"q-teacher\"\ncount = 30\n";
+  m.config_hash = "test";
+  const std::string path = dir.File("sel.db");
+  {
+    ResultStore store = ResultStore::Open(path, m);
+    for (int i = 0; i < 30; ++i) {
+      TrialRecord a;
+      a.arm = "acting/q-teacher";
+      a.trial = i;
+      a.summary = {{"kind", "acting"}, {"mean", 2500.0 + i}, {"sd", 800.0},
+                   {"cv", 0.3},        {"games", 500},       {"td_error_pct", 1.0 + i}};
+      store.Put(a);
+      TrialRecord s;  // student score rising with the teacher's mean: r = 1, significant
+      s.arm = "every-4";
+      s.trial = i;
+      s.summary = {{"kind", "trial"}, {"average_score", 3000.0 + i}};
+      store.Put(s);
+    }
+  }
+  const std::string md = Report(dir, {path});
+  EXPECT_NE(LineWith(md, "- teacher mean vs student score").find("**not held**"), std::string::npos)
+      << md;
+  EXPECT_NE(LineWith(md, "- teacher TD-error % vs student score").find("**not held**"),
+            std::string::npos)
+      << md;
+}
+
+// Each significance mark names the family it is corrected over, and each claim its rule.
+TEST(ReportTest, MarksNameTheirFamilyAndClaimsTheirRule) {
+  TempDir dir;
+  const std::string md = Report(dir, {WriteStore(dir, "s.db", 30, LowPanel())});
+  EXPECT_NE(md.find("A known-intention method's family: Zimmer; Off-student Q-Teaching; Mistake "
+                    "Correcting; On-student Q-Teaching; No advice (10 pairs)."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Any other method's family: Off-student Q-Teaching; Importance Advising; "
+                    "Early Advising; No advice (6 pairs)."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| claim | rule | result |"), std::string::npos);
+  EXPECT_NE(LineWith(md, "| perf (low): intention known: Zimmer above off-student")
+                .find("| significant: paired t, Bonferroni over the pairs of the paper's figure |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(LineWith(md, "| perf (low): intention known: \"Zimmer's method performs best")
+                .find("| order of the means (no test) |"),
+            std::string::npos);
 }
 
 TEST(ReportTest, PaperSizesFromTheStoredConfig) {

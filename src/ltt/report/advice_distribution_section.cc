@@ -259,13 +259,27 @@ void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWrit
       w.md << " " << F(PaperScore(p.name, a.method) - PaperScore(p.name, "none"), 1) << " |";
     w.md << "\n";
   }
+  // the family each mark is corrected over, by name: this panel's arms of the method's
+  // intention and no advice
+  auto members = [&](bool known_intention) {
+    std::string out;
+    for (const auto& a : p.arms)
+      if (d.Arm(a.arm) && (a.none || (a.intention == "known") == known_intention))
+        out += (out.empty() ? "" : "; ") + Label(a);
+    return out;
+  };
   w.md << fmt::format(
       "\nLearning curves: `figures/curves_{0}.png`, `figures/curves_{4}.png`. "
       "↑/↓: significantly above/below no advice by a paired t-test over {1} trials, "
-      "Bonferroni-corrected over the pairs of the method's own figure of the paper ({2} pairs "
-      "among the known-intention methods and no advice, {3} among the others and no advice).\n\n",
+      "Bonferroni-corrected over every pair of the method's family in this panel. A "
+      "known-intention method's family: {5} ({2} pairs). Any other method's family: {6} ({3} "
+      "pairs).{7}\n\n",
       FitFileStem(p.name + "_known"), known.n(), known.pairs(), unknown.pairs(),
-      FitFileStem(p.name + "_unknown"));
+      FitFileStem(p.name + "_unknown"), members(true), members(false),
+      paper_panel ? " The claims below are tested within the paper's own methods of each figure, "
+                    "so a claim's family can be smaller than a mark's; each claim says how many "
+                    "pairs it is corrected over."
+                  : "");
 }
 
 }  // namespace

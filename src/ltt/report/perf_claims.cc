@@ -41,8 +41,8 @@ void PerfClaims(const StoreData& d, const std::string& level, ReportWriter& w) {
       d, {L + "zimmer", L + "qteach-off-known", L + "mistake", L + "qteach-on", L + "none"});
   const Family unknown(d, {L + "qteach-off-unknown", L + "importance", L + "early", L + "none"});
   const std::string section = "perf (" + level + ")";
-  auto claim = [&](const std::string& text, Verdict v, const std::string& ev) {
-    w.AddClaim(section, {text, v, ev}, d.paper_sizes());
+  auto claim = [&](const std::string& text, Verdict v, const std::string& ev, const char* rule) {
+    w.AddClaim(section, {text, v, ev, rule}, d.paper_sizes());
   };
   // the paper's difference a - b, the effect a test of "no difference" must be able to find
   auto effect = [&](const std::string& a, const std::string& b) {
@@ -67,9 +67,8 @@ void PerfClaims(const StoreData& d, const std::string& level, ReportWriter& w) {
     }
     return std::pair{AllOf(v), ev};
   };
-  auto add = [&](const std::string& text, const std::pair<Verdict, std::string>& r) {
-    claim(text, r.first, r.second);
-  };
+  auto add = [&](const std::string& text, const std::pair<Verdict, std::string>& r,
+                 const char* rule) { claim(text, r.first, r.second, rule); };
   std::string ev;
   if (level == "low") {
     ev.clear();
@@ -77,51 +76,55 @@ void PerfClaims(const StoreData& d, const std::string& level, ReportWriter& w) {
         "intention known: \"Zimmer's method performs best and off-student's policy Q-Teaching "
         "comes second\", Mistake Correcting \"comes third\", on-student Q-Teaching fourth "
         "(order of the means)",
-        InOrder(d, level, {"zimmer", "qteach-off-known", "mistake", "qteach-on"}, ev), ev);
+        InOrder(d, level, {"zimmer", "qteach-off-known", "mistake", "qteach-on"}, ev), ev,
+        rule::kOrder);
     add("intention known: Zimmer above off-student Q-Teaching \"with a statistically "
         "significant difference (p<0.05)\"",
-        greater(known, "zimmer", "qteach-off-known"));
+        greater(known, "zimmer", "qteach-off-known"), rule::kPaired);
     add("intention known: on-student Q-Teaching below Mistake Correcting with a \"non-significant "
         "difference\"",
-        at_least(known, "mistake", "qteach-on"));
+        at_least(known, "mistake", "qteach-on"), rule::kNoDifference);
     add("intention known: \"all methods performed statistically significantly better (p<0.05) "
         "than not advising\"",
         all({greater(known, "zimmer", "none"), greater(known, "qteach-off-known", "none"),
-             greater(known, "mistake", "none"), greater(known, "qteach-on", "none")}));
+             greater(known, "mistake", "none"), greater(known, "qteach-on", "none")}),
+        rule::kPaired);
     add("intention not known: \"off-student-policy Q-Teaching performs best while Importance "
         "Advising follows with a small performance difference (n.s.)\"",
-        at_least(unknown, "qteach-off-unknown", "importance"));
+        at_least(unknown, "qteach-off-unknown", "importance"), rule::kNoDifference);
     add("intention not known: Early Advising \"performs statistically significantly worse (at "
         "p<0.05)\" than off-student Q-Teaching",
-        greater(unknown, "qteach-off-unknown", "early"));
+        greater(unknown, "qteach-off-unknown", "early"), rule::kPaired);
     add("intention not known: Early Advising \"performs statistically significantly worse (at "
         "p<0.05)\" than Importance Advising",
-        greater(unknown, "importance", "early"));
+        greater(unknown, "importance", "early"), rule::kPaired);
   } else {
     add("intention known: \"Mistake Correcting performed statistically significantly better "
         "(p<0.05) than all methods\"",
         all({greater(known, "mistake", "zimmer"), greater(known, "mistake", "qteach-off-known"),
-             greater(known, "mistake", "qteach-on"), greater(known, "mistake", "none")}));
+             greater(known, "mistake", "qteach-on"), greater(known, "mistake", "none")}),
+        rule::kPaired);
     ev.clear();
     claim(
         "intention known: \"Q-Teaching methods coming second and third (respectively) and "
         "Zimmer's method coming next\" (order of the means)",
-        InOrder(d, level, {"qteach-off-known", "qteach-on", "zimmer"}, ev), ev);
+        InOrder(d, level, {"qteach-off-known", "qteach-on", "zimmer"}, ev), ev, rule::kOrder);
     add("intention known: off-student, on-student Q-Teaching and Zimmer \"having non significant "
         "differences between them\"",
         all({at_least(known, "qteach-off-known", "qteach-on"),
              at_least(known, "qteach-on", "zimmer"),
-             at_least(known, "qteach-off-known", "zimmer")}));
+             at_least(known, "qteach-off-known", "zimmer")}),
+        rule::kNoDifference);
     add("intention not known: Q-Teaching second \"with the heuristic-based method importance "
         "advising performing better (non significant)\"",
-        at_least(unknown, "importance", "qteach-off-unknown"));
+        at_least(unknown, "importance", "qteach-off-unknown"), rule::kNoDifference);
     std::vector<std::pair<Verdict, std::string>> parts;
     for (const std::string m : {"importance", "qteach-off-unknown", "early"})
       parts.push_back({unknown.NotSignificantlyWorse(L + "none", L + m, effect("none", m)),
                        power(unknown, "none", m)});
     add("intention not known: \"no advising did not perform significantly worse compared to the "
         "rest of the methods\"",
-        all(parts));
+        all(parts), rule::kNoDifference);
   }
   // the table: every known-intention method above every method that does not know it
   std::vector<std::pair<double, std::string>> known_means, unknown_means;
@@ -145,7 +148,7 @@ void PerfClaims(const StoreData& d, const std::string& level, ReportWriter& w) {
   claim(
       "table: \"All methods knowing the student's intention performed better than those not\" "
       "(every known-intention mean above every other advising method's)",
-      v, ev);
+      v, ev, rule::kOrder);
 }
 
 }  // namespace ltt::report

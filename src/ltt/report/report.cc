@@ -85,18 +85,29 @@ void Header(const std::vector<StoreData>& stores, const std::string& note, bool 
 }
 
 void Summary(report::ReportWriter& w, ReportResult& result) {
-  w.md << "## Claims\n\nEach claim quotes the paper and is tested as the text says: \"held\" "
-          "needs the paper's direction and, where the paper says significant, a significant "
-          "test; a claim of no significant difference also needs the direction and a test "
-          "with power "
+  w.md << "## Claims\n\nEach claim quotes the paper and is tested as the text says; the "
+          "\"rule\" column says what \"held\" needs for each. Where the paper says one method "
+          "or correlation is significantly better, held needs the paper's direction and a "
+          "significant test. A claim of no significant difference between methods also needs "
+          "the direction and a test with power "
        << report::kPowerNeeded
-       << " to find the paper's difference, else it is \"underpowered\".\n\n| claim | result "
-          "|\n|---|---|\n";
+       << " to find the paper's difference, else it is \"underpowered\". A claim that a "
+          "correlation is not significant is judged by equivalence instead: ours must not be "
+          "significant either and the paper's r must lie inside our 95% CI (with the paper's 30 "
+          "teachers no test has power "
+       << report::kPowerNeeded
+       << " to find an r the paper itself calls insignificant, so a power rule could never "
+          "pass). \"Not shown\": a difference the claim needs is not significant, so the data "
+          "neither show nor contradict it. Rules marked \"no test\" compare means only.\n\n"
+          "| claim | rule | result |\n|---|---|---|\n";
   for (const report::Claim& c : w.claims) {
     ++result.claims_total;
     switch (c.verdict) {
       case Verdict::kHeld:
         ++result.claims_held;
+        break;
+      case Verdict::kNotShown:
+        ++result.claims_not_shown;
         break;
       case Verdict::kUnderpowered:
         ++result.claims_underpowered;
@@ -110,7 +121,8 @@ void Summary(report::ReportWriter& w, ReportResult& result) {
       case Verdict::kNotHeld:
         break;
     }
-    w.md << "| " << c.text << " | " << report::VerdictText(c.verdict) << " |\n";
+    w.md << "| " << c.text << " | " << (c.rule.empty() ? "–" : c.rule) << " | "
+         << report::VerdictText(c.verdict) << " |\n";
   }
   w.md << "\n" << ClaimsLine(result) << "\n";
 }
@@ -172,6 +184,7 @@ std::string ClaimsLine(const ReportResult& r) {
         r.claims_not_at_paper_sizes);
   std::string line =
       fmt::format("{} of {} claims tested at the paper's sizes held", r.claims_held, tested);
+  if (r.claims_not_shown) line += fmt::format(", {} not shown", r.claims_not_shown);
   if (r.claims_underpowered) line += fmt::format(", {} underpowered", r.claims_underpowered);
   if (r.claims_not_at_paper_sizes)
     line += fmt::format("; {} not tested at this scale", r.claims_not_at_paper_sizes);

@@ -222,6 +222,8 @@ std::string VerdictText(Verdict v) {
       return "**held**";
     case Verdict::kNotHeld:
       return "**not held**";
+    case Verdict::kNotShown:
+      return "**not shown**";
     case Verdict::kUnderpowered:
       return "**underpowered**";
     case Verdict::kNotAtPaperSizes:
@@ -237,7 +239,8 @@ Verdict FromBool(const std::optional<bool>& held) {
 }
 
 Verdict AllOf(const std::vector<Verdict>& parts) {
-  for (const Verdict v : {Verdict::kNotTested, Verdict::kNotHeld, Verdict::kUnderpowered})
+  for (const Verdict v :
+       {Verdict::kNotTested, Verdict::kNotHeld, Verdict::kNotShown, Verdict::kUnderpowered})
     for (const Verdict p : parts)
       if (p == v) return v;
   return Verdict::kHeld;

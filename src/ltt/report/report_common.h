@@ -80,7 +80,9 @@ std::vector<double> Values(const std::map<int, double>& m);
 // Paired differences a - b over the trial indices both have.
 std::vector<double> Differences(const std::map<int, double>& a, const std::map<int, double>& b);
 
-enum class Verdict { kHeld, kNotHeld, kUnderpowered, kNotTested, kNotAtPaperSizes };
+// kNotShown: the data neither show the claim nor contradict it (a difference the claim needs
+// is not significant).
+enum class Verdict { kHeld, kNotHeld, kNotShown, kUnderpowered, kNotTested, kNotAtPaperSizes };
 std::string VerdictText(Verdict v);
 Verdict FromBool(const std::optional<bool>& held);
 
@@ -88,7 +90,29 @@ struct Claim {
   std::string text;
   Verdict verdict = Verdict::kNotTested;
   std::string evidence;
+  std::string rule;  // what "held" needs for this claim (the claims table's "rule" column)
 };
+
+// The rules the claims are judged by, as the claims table names them.
+namespace rule {
+inline constexpr const char* kOrder = "order of the means (no test)";
+inline constexpr const char* kSign = "sign of the means (no test)";
+inline constexpr const char* kCiBelowZero = "95% CI of the paired differences below 0";
+inline constexpr const char* kWelch = "significant: one-sided Welch, Bonferroni over the five";
+inline constexpr const char* kPaired =
+    "significant: paired t, Bonferroni over the pairs of the paper's figure";
+inline constexpr const char* kNoDifference =
+    "no difference: the paper's sign, not significant (paired t, Bonferroni over the figure's "
+    "pairs), power 0.8 to find the paper's difference";
+inline constexpr const char* kBestTeacher =
+    "significant: the best actor above the second (one-sided Welch) and another teacher's "
+    "five-student mean improvement above the best actor's (paired t over trial indices, "
+    "Bonferroni over the five); else not shown";
+inline constexpr const char* kPattern = "sign of Spearman r (no test)";
+inline constexpr const char* kCorrelation = "significant: one-tailed Spearman p < 0.05";
+inline constexpr const char* kEquivalent =
+    "equivalence: not significant (p >= 0.05) and the paper's r inside our 95% CI (Fisher z)";
+}  // namespace rule
 
 // The power a "no significant difference" claim needs before it counts as held.
 constexpr double kPowerNeeded = 0.8;
@@ -130,7 +154,7 @@ class Family {
 };
 
 // Combines verdicts of a claim made of parts: not tested if any part is, else not held if any
-// part is, else underpowered if any part is, else held.
+// part is, else not shown if any part is, else underpowered if any part is, else held.
 Verdict AllOf(const std::vector<Verdict>& parts);
 
 class ReportWriter {

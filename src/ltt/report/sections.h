@@ -24,5 +24,8 @@ struct ActingStats {
   int games = 0;
 };
 std::map<std::string, ActingStats> TeacherActing(const StoreData& d);
+// Welch's t from two summaries (mean, SD, games): the one-sided p of "a below b"; NaN without
+// two games each or any spread.
+double WelchLessP(const ActingStats& a, const ActingStats& b);
 
 }  // namespace ltt::report

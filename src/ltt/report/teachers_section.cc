@@ -28,9 +28,6 @@ std::map<std::string, ActingStats> TeacherActing(const StoreData& d) {
   return out;
 }
 
-namespace {
-
-// Welch's t from two summaries (mean, SD, n): the one-sided p of "a below b".
 double WelchLessP(const ActingStats& a, const ActingStats& b) {
   const double va = a.sd * a.sd / a.games, vb = b.sd * b.sd / b.games;
   const double se = std::sqrt(va + vb);
@@ -38,8 +35,6 @@ double WelchLessP(const ActingStats& a, const ActingStats& b) {
   const double df = (va + vb) * (va + vb) / (va * va / (a.games - 1) + vb * vb / (b.games - 1));
   return StudentTCdf((a.mean - b.mean) / se, df);
 }
-
-}  // namespace
 
 void TeachersSection(const StoreData& d, const StoreData* other, ReportWriter& w) {
   const auto acting = TeacherActing(d);
@@ -96,15 +91,17 @@ void TeachersSection(const StoreData& d, const StoreData* other, ReportWriter& w
   std::sort(by_mean.begin(), by_mean.end());
   std::sort(by_cv.begin(), by_cv.end());
   w.md << "\nPaper claims (the text's, and the order of its table):\n";
-  auto claim = [&](const std::string& text, Verdict v, const std::string& ev) {
-    w.AddClaim("teacherperf", {text, v, ev}, d.paper_sizes());
+  auto claim = [&](const std::string& text, Verdict v, const std::string& ev, const char* rule) {
+    w.AddClaim("teacherperf", {text, v, ev, rule}, d.paper_sizes());
   };
   const bool all = by_mean.size() == paper::kTeacherQuality.size();
   auto ranked = [&](std::size_t i) { return all ? by_mean[i].second : std::string("n/a"); };
   claim("table: the gamma 0.9 Q-learner is the best actor",
-        all ? FromBool(ranked(0) == "q-gamma-0.9") : Verdict::kNotTested, "best: " + ranked(0));
+        all ? FromBool(ranked(0) == "q-gamma-0.9") : Verdict::kNotTested, "best: " + ranked(0),
+        rule::kOrder);
   claim("\"a very low gamma value (0.05) came up second\"",
-        all ? FromBool(ranked(1) == "q-gamma-0.05") : Verdict::kNotTested, "second: " + ranked(1));
+        all ? FromBool(ranked(1) == "q-gamma-0.05") : Verdict::kNotTested, "second: " + ranked(1),
+        rule::kOrder);
   // R-learning against each Q-learner: one-sided Welch on the evaluation games, Bonferroni
   // over the five comparisons
   std::vector<Verdict> parts;
@@ -122,14 +119,15 @@ void TeachersSection(const StoreData& d, const StoreData* other, ReportWriter& w
   claim(
       "\"R-Learning had significantly worse average acting performance than all versions of "
       "Q-Learning\" (one-sided Welch, Bonferroni over the five)",
-      parts.empty() ? Verdict::kNotTested : AllOf(parts), evidence.empty() ? "n/a" : evidence);
+      parts.empty() ? Verdict::kNotTested : AllOf(parts), evidence.empty() ? "n/a" : evidence,
+      rule::kWelch);
   const bool two = by_cv.size() >= 2;
   auto low_cv = [&](std::size_t i) { return by_cv[i].second; };
   claim("table: gamma 0.999 and R-learning have the two lowest CVs",
         two ? FromBool((low_cv(0) == "q-gamma-0.999" || low_cv(0) == "r-learning") &&
                        (low_cv(1) == "q-gamma-0.999" || low_cv(1) == "r-learning"))
             : Verdict::kNotTested,
-        two ? "lowest: " + low_cv(0) + ", " + low_cv(1) : "n/a");
+        two ? "lowest: " + low_cv(0) + ", " + low_cv(1) : "n/a", rule::kOrder);
   w.md << "\n";
 }
 
