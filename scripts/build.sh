@@ -14,5 +14,6 @@ while [ "$#" -gt 0 ]; do
     shift
   fi
 done
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${configure[@]}"
+source scripts/compiler-cache.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${cache_flags[@]}" "${configure[@]}"
 cmake --build build -j "$(nproc)" "${targets[@]}"

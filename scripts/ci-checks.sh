@@ -9,16 +9,18 @@ cd "$(dirname "$0")/.."
 jobs="$(nproc)"
 
 stage() { echo; echo "=== $* ($(date +%T))"; }
+source scripts/compiler-cache.sh
 
 stage "AddressSanitizer + UndefinedBehaviorSanitizer: the unit tests"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLTT_SANITIZE=address,undefined \
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLTT_SANITIZE=address,undefined "${cache_flags[@]}" \
   -DLTT_WITH_MPI=OFF -DLTT_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-asan -j "$jobs" --target ltt_unit_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -L unit
 
 stage "ThreadSanitizer: the runner's and the vector environment's tests"
-cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLTT_SANITIZE=thread -DLTT_WITH_MPI=OFF >/dev/null
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLTT_SANITIZE=thread "${cache_flags[@]}" \
+  -DLTT_WITH_MPI=OFF >/dev/null
 cmake --build build-tsan -j "$jobs" --target ltt ltt_run_test ltt_vec_test
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/run/ltt_run_test
 # the vector environment's worker threads hand rounds over through atomics (round_sync.h)

@@ -34,6 +34,17 @@ double ParseFiniteNumber(const std::string& source, int line, const std::string&
   FailAt(source, line, what + " '" + Shorten(text) + "' " + StrictNumberProblem(text));
 }
 
+double ParseWeight(const std::string& source, int line, const std::string& what,
+                   const std::string& text) {
+  const double v = ParseFiniteNumber(source, line, what, text);
+  if (std::fabs(v) > kMaxWeightMagnitude)
+    FailAt(source, line,
+           what + " '" + Shorten(text) +
+               "' is out of range: expected a magnitude of at most 1e100 (larger ones "
+               "overflow the Q-values)");
+  return v;
+}
+
 std::string ExactNumber(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);

@@ -22,6 +22,15 @@ std::string Trim(const std::string& s);
 double ParseFiniteNumber(const std::string& source, int line, const std::string& what,
                          const std::string& text);
 
+// The largest bias or weight a policy or teacher file may hold: beyond any trained one's, and
+// small enough that the Q-values stay finite.
+inline constexpr double kMaxWeightMagnitude = 1e100;
+
+// A weight, bias or rho of a policy or teacher file: ParseFiniteNumber, and no larger in
+// magnitude than kMaxWeightMagnitude, else ltt::Error "source:line: what '...' is out of range".
+double ParseWeight(const std::string& source, int line, const std::string& what,
+                   const std::string& text);
+
 // Enough digits to read back the same double (%.17g).
 std::string ExactNumber(double v);
 

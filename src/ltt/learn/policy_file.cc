@@ -23,11 +23,6 @@ namespace {
 
 constexpr long kMaxSparseWeights = 10'000'000;
 
-// The largest weight (or bias, or rho) a file may hold: far beyond any trained policy's, and
-// far enough below the largest double that a Q-value (a sum of weights times feature values)
-// stays finite; 1e308 would read as a number and then give inf and nan Q-values.
-constexpr double kMaxMagnitude = 1e100;
-
 // Domain and view names: lower-case letters, digits and '-', as the registry spells them.
 bool IsName(const std::string& s) {
   if (s.empty() || s.size() > 64) return false;
@@ -40,18 +35,6 @@ bool IsName(const std::string& s) {
 double ParseNumber(const std::string& source, int line, const std::string& what,
                    const std::string& text) {
   return ParseFiniteNumber(source, line, what, text);
-}
-
-// A weight, the bias or rho: a number no larger in magnitude than kMaxMagnitude.
-double ParseWeight(const std::string& source, int line, const std::string& what,
-                   const std::string& text) {
-  const double v = ParseFiniteNumber(source, line, what, text);
-  if (std::fabs(v) > kMaxMagnitude)
-    Fail(source, line,
-         what + " '" + Shorten(text) +
-             "' is out of range: expected a magnitude of at most 1e100 (larger ones overflow "
-             "the Q-values)");
-  return v;
 }
 
 std::string FeatureSetForCount(std::size_t n) {

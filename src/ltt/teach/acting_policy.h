@@ -1,6 +1,6 @@
 // The teacher's acting policy Q_Sigma: what to advise. A frozen linear Q-function over its
 // own feature view; advice is its greedy action (first maximum). It also gives the
-// importance gap max_a Q - min_a Q used by the heuristics (spec/teaching.md §1).
+// importance gap max_a Q - min_a Q used by the heuristics (the paper's state importance).
 // Optional: one-step Q-learning updates of Q_Sigma during teaching (off by default: every
 // method shares one frozen acting policy).
 #pragma once

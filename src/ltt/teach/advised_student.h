@@ -1,4 +1,4 @@
-// A student wrapped by a teacher: the Agent that teaching runs drive (spec/teaching.md §1).
+// A student wrapped by a teacher: the Agent that teaching runs drive.
 // At each training decision while budget is left it shows the teacher the state under the
 // acting policy's features (computed only then), the acting values, the budget and, only
 // when the student announces it, the intended action. Advice is the acting policy's greedy

@@ -2,7 +2,7 @@
 // learns to predict the student's move from the acting features and advises important
 // states (gap > t) where the prediction differs from its own move, so it needs no
 // announced intention at decision time but does watch the student's actual choices
-// (spec/teaching.md §2; not used in the paper's experiments).
+// (Torrey & Taylor 2013; not used in the paper's experiments).
 //  * Each state where no advice is given becomes a query group: one row per legal move
 //    (its acting feature vector), target 2 where the vector equals the student's choice's,
 //    1 elsewhere. A binary sparse acting view (tiles, a table) gives its rows as the

@@ -25,20 +25,6 @@ double Number(const std::string& source, int line, const std::string& key, const
   return ParseFiniteNumber(source, line, key, v);
 }
 
-// The largest bias or weight a teacher file may hold (as for policy files): beyond any
-// trained teacher's, and small enough that its Q-values stay finite.
-constexpr double kMaxMagnitude = 1e100;
-
-double Weight(const std::string& source, int line, const std::string& key, const std::string& v) {
-  const double x = Number(source, line, key, v);
-  if (std::fabs(x) > kMaxMagnitude)
-    Fail(source, line,
-         key + " '" + Shorten(v) +
-             "' is out of range: expected a magnitude of at most 1e100 (larger ones overflow "
-             "the Q-values)");
-  return x;
-}
-
 int WholeNumber(const std::string& source, int line, const std::string& key, const std::string& v,
                 int lo) {
   const double x = Number(source, line, key, v);
@@ -172,7 +158,7 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
     } else if (key == "chosen") {
       f.chosen = WholeNumber(source, line, key, v, 0);
     } else if (key == "bias") {
-      f.bias = Weight(source, line, key, v);
+      f.bias = ParseWeight(source, line, key, v);
       have_bias = true;
     } else if (key == "weights") {
       weight_count = WholeNumber(source, line, key, v, 0);
@@ -181,8 +167,8 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
           Fail(source, static_cast<int>(lines.size()),
                "file ends after " + std::to_string(k) + " of " + std::to_string(weight_count) +
                    " weights (truncated?)");
-        f.weights.push_back(Weight(source, static_cast<int>(i) + 1,
-                                   "weight " + std::to_string(k + 1), Trim(lines[i])));
+        f.weights.push_back(ParseWeight(source, static_cast<int>(i) + 1,
+                                        "weight " + std::to_string(k + 1), Trim(lines[i])));
       }
     } else if (key == "end") {
       ended = true;
