@@ -20,13 +20,9 @@ void Replay(const std::string& file, long expected_steps) {
   EXPECT_GT(r.weight_checks, 30);
 }
 
-TEST(LearnerReplayTest, SarsaCustom) {
-  Replay("sarsa-custom.txt", 1075);
-}
+TEST(LearnerReplayTest, SarsaCustom) { Replay("sarsa-custom.txt", 1075); }
 
-TEST(LearnerReplayTest, QLambdaCustom) {
-  Replay("qlambda-custom.txt", 890);
-}
+TEST(LearnerReplayTest, QLambdaCustom) { Replay("qlambda-custom.txt", 890); }
 
 }  // namespace
 }  // namespace ltt
