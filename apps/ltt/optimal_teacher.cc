@@ -106,8 +106,8 @@ void RunTask(TaskOptions o) {
   const OptimalTeaching best = SolveOptimalTeaching(gaps, o.setup.budget, o.teacher.params.gamma);
   std::vector<double> shares, finishes, lasted;
   for (int k = 0; k < o.seeds; ++k) {
-    LearnedTeacher teacher(o.teacher);
-    const GapTaskResult r = TrainOnGapTask(teacher, gaps, o.setup,
+    const std::unique_ptr<LearnedTeacher> teacher = MakeLearnedTeacher(o.teacher);
+    const GapTaskResult r = TrainOnGapTask(*teacher, gaps, o.setup,
                                            DeriveSeed(o.seed, static_cast<std::uint64_t>(k), 41));
     shares.push_back(r.mean_return / best.optimal_return);
     finishes.push_back(r.mean_finish_decisions / best.finish_decisions);

@@ -73,7 +73,7 @@ TEST(LearnedTeachersOnDenseViewsTest, AnAbsurdActingSizeIsRefusedBeforeAnythingI
   LearnedTeacherConfig config;
   config.acting_features = 1'000'000'000;
   try {
-    LearnedTeacher teacher(config);
+    const std::unique_ptr<LearnedTeacher> teacher = MakeLearnedTeacher(config);
     ADD_FAILURE() << "built";
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), "acting features 1000000000: expected 1..4096");

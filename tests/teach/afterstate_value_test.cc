@@ -87,7 +87,8 @@ TEST(TeachingOnlyTaskTest, AfterstateTeacherReachesTheOptimum) {
       c.value_form = form;
       c.params.gamma = gamma;
       c.params.alpha = form == TeachingValueForm::kAfterstate ? 0.02 : 0.002;
-      LearnedTeacher teacher(c);
+      const std::unique_ptr<LearnedTeacher> teacher_owner = MakeLearnedTeacher(c);
+      LearnedTeacher& teacher = *teacher_owner;
       const GapTaskResult r = TrainOnGapTask(teacher, gaps, setup, 5);
       const double share = r.mean_return / best.optimal_return;
       const double finish = r.mean_finish_decisions / best.finish_decisions;

@@ -35,25 +35,26 @@ struct Scripted {
 };
 
 // A teacher whose Q_T makes `advise` (or not) the greedy teaching action.
-LearnedTeacher Forced(TeacherKind kind, bool intention, bool advise) {
+std::unique_ptr<LearnedTeacher> Forced(TeacherKind kind, bool intention, bool advise) {
   LearnedTeacherConfig c;
   c.kind = kind;
   c.intention_known = intention;
-  LearnedTeacher t(c);
+  std::unique_ptr<LearnedTeacher> t = MakeLearnedTeacher(c);
   std::vector<double> w(static_cast<std::size_t>(c.num_weights()), 0.0);
   const int block = c.state_size() + 1;
   w[static_cast<std::size_t>((advise ? 1 : 0) * block + c.state_size())] =
       10.0;  // that action's bias
-  t.q_learner().q().SetWeights(0.0, w);
-  t.SetTraining(false, 0.0);
-  t.BeginSession();
+  t->q_learner().q().SetWeights(0.0, w);
+  t->SetTraining(false, 0.0);
+  t->BeginSession();
   return t;
 }
 
 Rng rng(2);
 
 TEST(LearnedTeacherTest, OffStudentRewardIsTheGap) {
-  LearnedTeacher t = Forced(TeacherKind::kQTeachOff, false, true);
+  const std::unique_ptr<LearnedTeacher> t_owner = Forced(TeacherKind::kQTeachOff, false, true);
+  LearnedTeacher& t = *t_owner;
   const Scripted s;
   EXPECT_FALSE(t.needs_intention());
   EXPECT_TRUE(t.ShouldAdvise(s.Context(std::nullopt), rng));
@@ -61,7 +62,8 @@ TEST(LearnedTeacherTest, OffStudentRewardIsTheGap) {
 }
 
 TEST(LearnedTeacherTest, OnStudentRewardComparesWithTheIntention) {
-  LearnedTeacher t = Forced(TeacherKind::kQTeachOn, true, true);
+  const std::unique_ptr<LearnedTeacher> t_owner = Forced(TeacherKind::kQTeachOn, true, true);
+  LearnedTeacher& t = *t_owner;
   const Scripted s;
   EXPECT_TRUE(t.needs_intention());
   EXPECT_TRUE(t.ShouldAdvise(s.Context(0), rng));
@@ -71,14 +73,16 @@ TEST(LearnedTeacherTest, OnStudentRewardComparesWithTheIntention) {
 }
 
 TEST(LearnedTeacherTest, NoAdviceEarnsNothing) {
-  LearnedTeacher t = Forced(TeacherKind::kQTeachOff, false, false);
+  const std::unique_ptr<LearnedTeacher> t_owner = Forced(TeacherKind::kQTeachOff, false, false);
+  LearnedTeacher& t = *t_owner;
   const Scripted s;
   EXPECT_FALSE(t.ShouldAdvise(s.Context(std::nullopt), rng));
   EXPECT_DOUBLE_EQ(t.pending_reward(), 0.0);
 }
 
 TEST(LearnedTeacherTest, ZimmerRewardIsScaledStudentRewardPlusImprovementBonus) {
-  LearnedTeacher t = Forced(TeacherKind::kZimmer, true, false);
+  const std::unique_ptr<LearnedTeacher> t_owner = Forced(TeacherKind::kZimmer, true, false);
+  LearnedTeacher& t = *t_owner;
   const Scripted s;
   t.ShouldAdvise(s.Context(0), rng);
   t.AfterStudentStep(50.0, false);
@@ -91,7 +95,8 @@ TEST(LearnedTeacherTest, ZimmerRewardIsScaledStudentRewardPlusImprovementBonus) 
 }
 
 TEST(LearnedTeacherTest, ZimmerBonusComparesWithTheLastTenEpisodesOnly) {
-  LearnedTeacher t = Forced(TeacherKind::kZimmer, true, false);
+  const std::unique_ptr<LearnedTeacher> t_owner = Forced(TeacherKind::kZimmer, true, false);
+  LearnedTeacher& t = *t_owner;
   const Scripted s;
   // two poor episodes, then ten at 1000: the two have left the window by the 13th
   for (int e = 0; e < 12; ++e) {
@@ -106,7 +111,8 @@ TEST(LearnedTeacherTest, ZimmerBonusComparesWithTheLastTenEpisodesOnly) {
 // The weight on one teaching-state feature of the advise block, read back through Q_T:
 // with every other weight zero, Q_T(advise) is exactly that feature's value.
 double AdviseFeature(LearnedTeacherConfig c, int index, const AdviceContext& context) {
-  LearnedTeacher t(c);
+  const std::unique_ptr<LearnedTeacher> t_owner = MakeLearnedTeacher(c);
+  LearnedTeacher& t = *t_owner;
   std::vector<double> w(static_cast<std::size_t>(c.num_weights()), 0.0);
   w[static_cast<std::size_t>(c.state_size() + 1 + index)] = 1.0;
   t.q_learner().q().SetWeights(0.0, w);
@@ -145,7 +151,8 @@ TEST(LearnedTeacherTest, SharedValueGivesBothActionsTheValueBlock) {
   for (const bool shared : {false, true}) {
     LearnedTeacherConfig c;
     c.value_form = shared ? TeachingValueForm::kShared : TeachingValueForm::kSeparate;
-    LearnedTeacher t(c);
+    const std::unique_ptr<LearnedTeacher> t_owner = MakeLearnedTeacher(c);
+    LearnedTeacher& t = *t_owner;
     std::vector<double> w(static_cast<std::size_t>(c.num_weights()), 0.0);
     const int block = c.state_size() + 1;
     w[static_cast<std::size_t>(block - 1)] = 2.0;
@@ -164,9 +171,9 @@ TEST(LearnedTeacherTest, ConfigurationsThatNeedIntentionAreRefused) {
   LearnedTeacherConfig c;
   c.kind = TeacherKind::kQTeachOn;
   c.intention_known = false;
-  EXPECT_THROW(LearnedTeacher{c}, Error);
+  EXPECT_THROW(MakeLearnedTeacher(c), Error);
   c.kind = TeacherKind::kZimmer;
-  EXPECT_THROW(LearnedTeacher{c}, Error);
+  EXPECT_THROW(MakeLearnedTeacher(c), Error);
 }
 
 class SessionTest : public ::testing::Test {
@@ -185,7 +192,8 @@ class SessionTest : public ::testing::Test {
     c.intention_known = kind != TeacherKind::kQTeachOff;
     c.budget = budget;
     c.horizon = horizon;
-    LearnedTeacher teacher(c);
+    const std::unique_ptr<LearnedTeacher> teacher_owner = MakeLearnedTeacher(c);
+    LearnedTeacher& teacher = *teacher_owner;
     TeacherTrainingSetup setup;
     setup.sessions = sessions;
     setup.budget = budget;
@@ -254,7 +262,8 @@ TEST_F(SessionTest, TrainingIsDeterministicAndLearns) {
   auto weights = [&] {
     LearnedTeacherConfig c;
     c.budget = 50;
-    LearnedTeacher teacher(c);
+    const std::unique_ptr<LearnedTeacher> teacher_owner = MakeLearnedTeacher(c);
+    LearnedTeacher& teacher = *teacher_owner;
     TeacherTrainingSetup setup;
     setup.sessions = 2;
     setup.budget = 50;

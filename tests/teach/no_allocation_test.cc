@@ -93,7 +93,8 @@ TEST(TeachingNoAllocationTest, LearnedTeachersWhileTheyLearn) {
     config.kind = kind;
     config.intention_known = kind != TeacherKind::kQTeachOff;
     config.budget = 1'000'000;
-    LearnedTeacher teacher(config);
+    const std::unique_ptr<LearnedTeacher> teacher_owner = MakeLearnedTeacher(config);
+    LearnedTeacher& teacher = *teacher_owner;
     teacher.SetTraining(true, 0.3);  // exploring and learning: the path of train-teacher
     teacher.BeginSession();
     const Counted c = AdvisedRun(teacher, config.intention_known, 2, 20);

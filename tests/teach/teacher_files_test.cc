@@ -46,7 +46,8 @@ TEST(TeacherFileTest, RoundTrip) {
   EXPECT_EQ(back.seed, 42u);
   EXPECT_EQ(back.mean_session_episodes, 25.5);
   EXPECT_EQ(FormatTeacherFile(back), FormatTeacherFile(f));
-  const LearnedTeacher t = back.MakeTeacher();
+  const std::unique_ptr<LearnedTeacher> t_owner = back.MakeTeacher();
+  const LearnedTeacher& t = *t_owner;
   const auto weights = t.q_learner().q().weights();
   EXPECT_EQ(std::vector<double>(weights.begin(), weights.end()), f.weights);
 }
@@ -157,7 +158,8 @@ TEST(TeacherFileTest, AfterstateTeachersRoundTripWithTheirCandidates) {
   EXPECT_TRUE(back.config.intention_one_hot);
   EXPECT_EQ(back.validation_scores, f.validation_scores);
   EXPECT_EQ(back.chosen, 1);
-  const LearnedTeacher t = back.MakeTeacher();
+  const std::unique_ptr<LearnedTeacher> t_owner = back.MakeTeacher();
+  const LearnedTeacher& t = *t_owner;
   EXPECT_EQ(std::vector<double>(t.weights().begin(), t.weights().end()), f.weights);
   // a chosen candidate beyond the scores, or f4 one-hot without the intention, is refused
   std::string bad = text;

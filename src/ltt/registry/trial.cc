@@ -177,9 +177,11 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
   tc.budget = c.setup.budget;
   tc.horizon = tc.kind == TeacherKind::kZimmer ? c.setup.zimmer_span : c.setup.horizon;
   tc.acting_features = env->ViewSize(acting.view());
-  // a sparse view's thousands of binary features do not fit a teaching state: the teacher
-  // then sees the run (budget, episode, advice) and, when asked, the gap
-  if (acting_view.sparse) tc.acting_state = false;
+  // a sparse view's thousands of binary features do not fit a linear teaching state: the
+  // teacher then sees the run (budget, episode, advice) and, when asked, the gap. Zimmer's
+  // tiled state takes them as its tiles.
+  tc.acting_sparse = acting_view.sparse;
+  if (acting_view.sparse && !tc.tiled()) tc.acting_state = false;
   const StudentSpec student = c.student;
   const int size = env->ViewSize(0);
   if (tc.gap_scale == kAutoGapScale) {
@@ -197,13 +199,14 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
     for (const double g : gaps) sum += g;
     tc.gap_scale = gaps.empty() || sum <= 0 ? 1.0 : sum / static_cast<double>(gaps.size());
   }
-  LearnedTeacher teacher(tc);
-  teacher.set_domain(domain.get());
+  if (tc.tiled()) tc.tiling_seed = DeriveSeed(seed, 0, 24);
+  const std::unique_ptr<LearnedTeacher> teacher = MakeLearnedTeacher(tc);
+  teacher->set_domain(domain.get());
   const TeacherTrainingResult r = TrainTeacher(
       *env,
       [&] { return MakeRegisteredLearner(student.algorithm, size, student.params, student.form); },
-      0, acting, teacher, c.setup, seed, progress);
-  TeacherFile file = TeacherFile::FromTeacher(teacher, c.acting->features);
+      0, acting, *teacher, c.setup, seed, progress);
+  TeacherFile file = TeacherFile::FromTeacher(*teacher, c.acting->features);
   file.domain = domain->name();
   file.sessions = c.setup.sessions;
   file.seed = seed;

@@ -40,10 +40,13 @@ void AdvisedStudent::StartEpisode(Environment& env, bool test, Rng& rng) {
 int AdvisedStudent::Act(Environment& env, Rng& rng) {
   consulted_step_ = false;
   const bool advising = !test_ && teaching_ && !budget_.exhausted();
-  if (advising || (!test_ && gaps_ != nullptr)) {
+  // a teacher that keeps stepping after the budget ran out sees those decisions too
+  const bool observing = !advising && !test_ && teaching_ && !session_ended_ &&
+                         teacher_.observes_decisions_after_budget();
+  if (advising || observing || (!test_ && gaps_ != nullptr)) {
     // the acting policy's view is computed only while advice is possible (or its gaps are
-    // recorded), and not at all when it is the student's own view (the student has just
-    // extracted it)
+    // recorded, or the teacher observes), and not at all when it is the student's own view (the
+    // student has just extracted it)
     if (acting_.view() == view_)
       acting_obs_.CopyFrom(student_.current());
     else
@@ -51,6 +54,13 @@ int AdvisedStudent::Act(Environment& env, Rng& rng) {
     LTT_DCHECK(acting_obs_.num_actions() == student_.current().num_actions());
   }
   if (!advising && !test_ && gaps_ != nullptr) gaps_->push_back(acting_.Evaluate(acting_obs_).gap);
+  if (observing) {
+    const ActingValues values = acting_.Evaluate(acting_obs_);
+    std::optional<int> intended;
+    if (intention_known_) intended = student_.chosen();
+    teacher_.ObserveDecision(AdviceContext{acting_obs_, values, intended, 0, budget_.total(),
+                                           episode_, step_, student_.cached_qs()});
+  }
   if (advising) {
     if (acting_pending_) acting_.Learn(acting_prev_, acting_action_, acting_reward_, &acting_obs_);
     const ActingValues values = acting_.Evaluate(acting_obs_);

@@ -30,15 +30,9 @@ bool AfterstateValue::AllFinite() const {
   return std::all_of(weights_.begin(), weights_.end(), [](double w) { return std::isfinite(w); });
 }
 
-AfterstateValue::Hat AfterstateValue::HatAt(int budget_left) const {
-  const double at = std::clamp(static_cast<double>(budget_left) / budget_, 0.0, 1.0) * tiles_;
-  const int lower = std::min(static_cast<int>(at), tiles_ - 1);
-  return {lower, at - lower};
-}
-
 double AfterstateValue::Value(int budget_left, std::span<const double> x) const {
   if (budget_left <= 0) return 0.0;
-  const Hat h = HatAt(budget_left);
+  const BudgetHat h = HatAt(budget_left);
   const std::size_t block = static_cast<std::size_t>(features_) + 1;
   // the block of knot k (1..K) starts at (k - 1) * block
   auto knot_value = [&](int knot) {
@@ -59,7 +53,7 @@ void AfterstateValue::Begin() {
 
 void AfterstateValue::AddToTrace(int budget_left, std::span<const double> x) {
   if (budget_left <= 0) return;  // W(0, x) = 0 has no weights
-  const Hat h = HatAt(budget_left);
+  const BudgetHat h = HatAt(budget_left);
   const std::size_t block = static_cast<std::size_t>(features_) + 1;
   auto add = [&](int knot, double share) {
     double* e = trace_.data() + static_cast<std::size_t>(knot - 1) * block;

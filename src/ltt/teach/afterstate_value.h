@@ -35,6 +35,8 @@
 #include <span>
 #include <vector>
 
+#include "ltt/teach/budget_hat.h"
+
 namespace ltt {
 
 class AfterstateValue {
@@ -60,12 +62,8 @@ class AfterstateValue {
   void LearnTerminal();
 
  private:
-  // the weights' index of tile k (1-based knot) and the hat values at a budget
-  struct Hat {
-    int lower = 0;  // knot below (0 means the weightless knot 0)
-    double upper_share = 0;
-  };
-  Hat HatAt(int budget_left) const;
+  // the hat values at a budget (knot 0 is weightless; knot k >= 1 has block k - 1)
+  BudgetHat HatAt(int budget_left) const { return BudgetHatAt(budget_left, budget_, tiles_); }
   void Update(double delta);
   void AddToTrace(int budget_left, std::span<const double> x);
 

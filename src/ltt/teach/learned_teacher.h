@@ -1,53 +1,43 @@
-// Learned teachers: Q-Teaching (the paper's Algorithm 1, off-student and on-student) and
-// Zimmer et al.'s teacher adapted to Pac-Man. Both learn WHEN to advise over teaching
-// actions {no-advise, advise}; the acting policy Q_Sigma says WHAT.
-//
-// Teaching state (the paper's S_T = <student state, b, Q_Sigma>, with its f1..f4):
-//   x = [f1 advised last decision, f2 budget left / B, f3 student episode / H,
-//        (f4, known-intention variants only: intended != greedy, or the announced action
-//         one-hot over the action ids),
-//        (gap / S, and with a known intention (Q(a*) - Q(intended)) / S), phi_Sigma(s, a*)]
-// Two forms of Q_T:
-//   - action values (value_form separate or shared): Q_T linear in x with one weight block
-//     (x, 1) per teaching action, learned by Watkins Q(lambda). The paper's reading; its
-//     value is linear in b, and fails to learn when to advise (docs/results/learned-teachers.md).
-//   - afterstate (Q-Teaching only): Q_T(s, advise) = r_T + gamma_T W(b - 1, x),
-//     Q_T(s, no-advise) = gamma_T W(b, x), with W tiled over b / B (afterstate_value.h);
-//     x then holds everything but f2, which the tiles replace.
-// Rewards: Q-Teaching r_T = Q_Sigma(s, a*) - Q_Sigma(s, a^) on advice, 0 otherwise, with
-// a^ = argmin Q_Sigma (off-student) or the announced intention (on-student). Zimmer: the
-// domain's measure of the student's progress (Domain::ZimmerStepReward and
-// ZimmerEpisodeReward; on Pac-Man, our stand-in: the step reward / 100, plus at each episode
-// end max(0, (G_e - mean of the previous 10 episodes' scores) / 100); on Mountain Car,
-// Zimmer's own: -1 a step and a bonus at the goal).
-// A session is one student's training; the teacher's episode ends when the budget runs
-// out or at the horizon. Learner: alpha 0.002, lambda 0.9, gamma 0.999 (the paper gives
-// alpha and lambda; gamma is our choice). docs/decisions.md explains each choice.
+// Learned teachers: what Q-Teaching (the paper's Algorithm 1, q_teaching.h) and Zimmer et
+// al.'s teacher (zimmer_teacher.h) share. Both learn WHEN to advise over the teaching
+// actions {no-advise, advise}; the acting policy Q_Sigma says WHAT. This file holds their
+// settings (one config, read and written by teacher files), the settings each kind is
+// trained with by default, and the interface training, teacher files and trials use.
+// docs/decisions.md explains each choice.
 #pragma once
 
-#include <array>
+#include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
-#include <vector>
 
 #include "ltt/learn/domain.h"
+#include "ltt/learn/learner.h"
 #include "ltt/learn/q_lambda.h"
-#include "ltt/teach/afterstate_value.h"
 #include "ltt/teach/teacher.h"
 
 namespace ltt {
 
 enum class TeacherKind { kQTeachOff, kQTeachOn, kZimmer };
-enum class TeachingValueForm { kSeparate, kShared, kAfterstate };
-// separate | shared | afterstate
+// How Q_T is represented (and learned):
+//   separate   linear in the teaching state x, one block (x, 1) per teaching action,
+//              Watkins Q(lambda): the paper's reading (linear_teaching_value.h)
+//   shared     linear, a value block both actions share plus an advise-only block
+//   afterstate Q-Teaching only: Q_T(advise) = r_T + gamma W(b - 1, x), W tiled over the
+//              budget (afterstate_value.h)
+//   tiled      Zimmer only: Zimmer's own tile-coded state and Sarsa(lambda) with replacing
+//              traces (zimmer_state_tiles.h, sparse_sarsa.h)
+enum class TeachingValueForm { kSeparate, kShared, kAfterstate, kTiled };
 TeachingValueForm ParseTeachingValueForm(const std::string& name);
 std::string TeachingValueFormName(TeachingValueForm form);
 TeacherKind ParseTeacherKind(const std::string& name);  // qteach-off, qteach-on, zimmer
 std::string TeacherKindName(TeacherKind kind);
 
-// The most acting features a teaching state takes: any dense view (Pac-Man's 16 depth
-// features, the gridworld's 20 coordinates); sparse views leave phi_Sigma out.
+// The most acting features a linear teaching state takes: any dense view (Pac-Man's 16 depth
+// features, the gridworld's 20 coordinates); sparse views leave phi_Sigma out of it. The
+// tiled form takes a sparse view's tiles, up to kMaxTiledStateFeatures.
 inline constexpr int kMaxActingFeatures = 4096;
+inline constexpr int kMaxTiledStateFeatures = 1 << 16;
 // gap_scale's "measure it": training sets the scale to the mean gap over the first
 // kGapScaleEpisodes episodes of a student learning without advice.
 inline constexpr double kAutoGapScale = -1.0;
@@ -75,17 +65,21 @@ struct LearnedTeacherConfig {
   bool acting_state = true;
   // budget_feature = false leaves f2 (budget left / B) out of the teaching state
   bool budget_feature = true;
-  // budget_tiles = K > 0 gives f2 as K + 1 hat functions over b / B (knots at 0, 1/K, ..., 1;
-  // at most two are non-zero, and they sum to 1) instead of one linear feature, so Q_T can
-  // follow the concave value of the budget left and its slope, on which the decision turns
-  // (docs/results/learned-teachers.md). 0 keeps the single linear f2.
+  // budget_tiles = K > 0 gives f2 as K + 1 hat functions over b / B (budget_hat.h) instead
+  // of one linear feature. 0 keeps the single linear f2.
   int budget_tiles = 0;
-  // value_form shared: Q_T(no-advise) = V(x) and Q_T(advise) = V(x) + A(x), one value block
-  // both actions share plus an advise-only block, instead of one independent block per
-  // action (the same number of weights), so the small difference between the two is learned
-  // directly rather than as the difference of two large, separately learned values.
-  // afterstate: the afterstate value W of afterstate_value.h over budget_tiles tiles.
   TeachingValueForm value_form = TeachingValueForm::kSeparate;
+  // The tiled form (Zimmer's): tilings, the episode's and the advice's bins, the seed of
+  // the tilings' offsets, and whether phi_Sigma is a sparse view's tiles.
+  int tilings = 8;
+  int episode_bins = 30;
+  int advice_bins = 16;
+  std::uint64_t tiling_seed = 1;
+  bool acting_sparse = false;
+  // Training keeps the best teacher: after each learning session a greedy session, and the
+  // weights whose greedy session earned the most teaching reward are the ones kept
+  // (Zimmer's protocol; theirs keeps ties' later one).
+  bool keep_best = false;
 
   static LearnerParams Defaults() {
     LearnerParams p;
@@ -95,16 +89,16 @@ struct LearnedTeacherConfig {
     p.epsilon = 0.0;
     return p;
   }
-  // |x|: the teaching features of one action block, without its bias
+  // |x|: the teaching features of one action block, without its bias (linear and
+  // afterstate forms)
   int state_size() const {
     return 2 + budget_size() + intention_size() + (gap_scale > 0 ? (intention_known ? 2 : 1) : 0) +
            (acting_state ? acting_features : 0);
   }
   bool afterstate() const { return value_form == TeachingValueForm::kAfterstate; }
+  bool tiled() const { return value_form == TeachingValueForm::kTiled; }
   int intention_size() const { return intention_known ? (intention_one_hot ? kMaxActions : 1) : 0; }
-  int num_weights() const {
-    return afterstate() ? budget_tiles * (state_size() + 1) : 2 * (state_size() + 1);
-  }
+  int num_weights() const;
   // the features f2 takes in x: none, one linear, or budget_tiles + 1 hats (afterstate:
   // none, the budget is W's tiling)
   int budget_size() const {
@@ -118,11 +112,12 @@ struct LearnedTeacherConfig {
 // train-teacher's and [[teacher]] blocks' defaults). Q-Teaching: the afterstate value over 16
 // budget tiles, the gap feature at its measured scale, alpha 0.01, lambda 0.9, gamma_T
 // 0.9999 (chosen on the teaching-only task and Pac-Man: docs/results/learned-teachers.md).
-// Zimmer's teacher: action values linear in the teaching state, alpha 0.002, lambda 0.9,
-// gamma 0.999.
+// Zimmer's teacher: Zimmer's own (smile's defaults): the tiled form, 8 tilings, alpha 0.02
+// (0.02 / 8 a tile), lambda 0.999, gamma 0.999, epsilon 0.0001, the best of its greedy
+// sessions kept.
 LearnedTeacherConfig DefaultTeachingConfig(TeacherKind kind);
 
-class LearnedTeacher final : public Teacher {
+class LearnedTeacher : public Teacher {
  public:
   explicit LearnedTeacher(const LearnedTeacherConfig& config);
 
@@ -130,57 +125,41 @@ class LearnedTeacher final : public Teacher {
   bool needs_intention() const override {
     return config_.kind != TeacherKind::kQTeachOff || config_.intention_known;
   }
-  // Zimmer's reward is the student's progress, so it sees the episodes after the budget too
-  bool observes_whole_run() const override { return config_.kind == TeacherKind::kZimmer; }
   const LearnedTeacherConfig& config() const { return config_; }
   // The domain whose measure of the student's progress is Zimmer's reward (not owned; the
-  // Pac-Man measure when none is set).
+  // Pac-Man measure when none is set). Q-Teaching ignores it.
   void set_domain(const Domain* domain) { domain_ = domain; }
 
-  // Training: epsilon-greedy teaching actions and learning; otherwise greedy and frozen.
-  void SetTraining(bool training, double epsilon);
+  // Training: exploring and learning; otherwise greedy and frozen. `epsilon` is the
+  // session's exploration rate (Zimmer's tiled teacher explores at its own constant
+  // params.epsilon instead).
+  virtual void SetTraining(bool training, double epsilon) = 0;
   // Forget the session in progress (a new student begins).
-  void BeginSession();
+  virtual void BeginSession() = 0;
 
-  bool ShouldAdvise(const AdviceContext& context, Rng& rng) override;
-  void AfterStudentStep(double reward, bool episode_end) override;
-  void EndStudentEpisode(double score) override;
-  void EndSession() override;
+  // The learned weights, whichever the form (the bias is the linear forms' own; 0 for the
+  // others), and setting them (sizes as config().num_weights()).
+  virtual double bias() const { return 0.0; }
+  virtual std::span<const double> weights() const = 0;
+  virtual void SetWeights(double bias, std::span<const double> weights) = 0;
+  virtual bool AllFinite() const = 0;
 
-  // The action-value forms' learner (separate or shared value forms).
-  QLambda& q_learner() { return learner_; }
-  const QLambda& q_learner() const { return learner_; }
-  // The learned weights, whichever the form (the bias is the action values' own; 0 for
-  // the afterstate form), and setting them (sizes as num_weights()).
-  double bias() const;
-  std::span<const double> weights() const;
-  void SetWeights(double bias, std::span<const double> weights);
-  bool AllFinite() const;
+  // The linear forms' learner; fails for the others.
+  virtual QLambda& q_learner();
+  const QLambda& q_learner() const { return const_cast<LearnedTeacher*>(this)->q_learner(); }
   // The reward of the last consulted decision (what the next transition will carry).
   double pending_reward() const { return pending_reward_; }
+  // The teaching reward earned in the session so far, undiscounted (keep_best's measure).
+  double session_return() const { return session_return_; }
 
- private:
-  void BuildTeachingState(const AdviceContext& c);
-  void BuildTeachingObservation();
-  // r_T of advising now: Q_Sigma(a*) - Q_Sigma(baseline) (Q-Teaching; 0 for Zimmer)
-  double AdviceReward(const AdviceContext& c) const;
-  bool ShouldAdviseAfterstate(const AdviceContext& c, Rng& rng);
-
+ protected:
   LearnedTeacherConfig config_;
-  std::vector<double> state_;  // x, sized once to state_size()
-  QLambda learner_;
-  AfterstateValue afterstate_;
-  bool training_ = false;
-  double epsilon_ = 0.0;
-  bool started_ = false, ended_ = false;
-  bool advised_last_ = false;
-  double pending_reward_ = 0.0;
-  // Zimmer: the session's last kRecent episode scores, a ring (no allocation per episode)
-  static constexpr int kRecent = 10;
   const Domain* domain_ = nullptr;
-  std::array<double, kRecent> recent_scores_{};
-  int recent_count_ = 0, recent_next_ = 0;  // scores held; slot the next one goes to
-  Observation teaching_obs_;
+  double pending_reward_ = 0.0;
+  double session_return_ = 0.0;
 };
+
+// A learned teacher of config.kind in config.value_form, with zero weights.
+std::unique_ptr<LearnedTeacher> MakeLearnedTeacher(const LearnedTeacherConfig& config);
 
 }  // namespace ltt

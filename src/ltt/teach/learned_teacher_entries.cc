@@ -29,7 +29,7 @@ TeacherEntry LearnedEntry(TeacherKind kind, std::string summary) {
     if (TeacherKindName(learned->config.kind) != name)
       throw Error("teacher '" + name + "': the teacher file holds a " +
                   TeacherKindName(learned->config.kind) + " teacher");
-    return std::make_unique<LearnedTeacher>(learned->MakeTeacher());
+    return learned->MakeTeacher();
   };
   return e;
 }

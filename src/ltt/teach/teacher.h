@@ -43,6 +43,11 @@ class Teacher {
   // Teachers that compare with the student's intended action refuse to run without it.
   virtual bool needs_intention() const { return false; }
   virtual bool observes_whole_run() const { return false; }
+  // A teacher that also takes a step at each training decision after the budget ran out
+  // (Zimmer's, while it learns: "no advice" is then its one action) is shown those
+  // decisions through ObserveDecision, until its session ends.
+  virtual bool observes_decisions_after_budget() const { return false; }
+  virtual void ObserveDecision(const AdviceContext& /*context*/) {}
   virtual void BeginStudentEpisode(int /*episode*/) {}
   virtual bool ShouldAdvise(const AdviceContext& context, Rng& rng) = 0;
   virtual void AfterStudentStep(double /*reward*/, bool /*episode_end*/) {}

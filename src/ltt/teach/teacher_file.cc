@@ -35,10 +35,10 @@ int WholeNumber(const std::string& source, int line, const std::string& key, con
 
 }  // namespace
 
-LearnedTeacher TeacherFile::MakeTeacher() const {
-  LearnedTeacher teacher(config);
-  teacher.SetWeights(bias, weights);
-  teacher.SetTraining(false, 0.0);
+std::unique_ptr<LearnedTeacher> TeacherFile::MakeTeacher() const {
+  std::unique_ptr<LearnedTeacher> teacher = MakeLearnedTeacher(config);
+  teacher->SetWeights(bias, weights);
+  teacher->SetTraining(false, 0.0);
   return teacher;
 }
 
@@ -135,6 +135,28 @@ TeacherFile ParseTeacherFile(const std::string& text, const std::string& source)
       } catch (const Error& e) {
         Fail(source, line, e.what());
       }
+    } else if (key == "tilings") {
+      f.config.tilings = WholeNumber(source, line, key, v, 1);
+    } else if (key == "episode-bins") {
+      f.config.episode_bins = WholeNumber(source, line, key, v, 1);
+    } else if (key == "advice-bins") {
+      f.config.advice_bins = WholeNumber(source, line, key, v, 1);
+    } else if (key == "tiling-seed") {
+      char* end = nullptr;
+      errno = 0;
+      f.config.tiling_seed = std::strtoull(v.c_str(), &end, 10);
+      if (!IsStrictInteger(v, false) || *end != '\0' || errno == ERANGE)
+        Fail(source, line,
+             "tiling-seed '" + Shorten(v) + "': expected a whole number in 0..2^64-1");
+    } else if (key == "acting-sparse") {
+      if (v != "yes" && v != "no")
+        Fail(source, line, "acting-sparse '" + v + "': expected yes or no");
+      f.config.acting_sparse = v == "yes";
+    } else if (key == "epsilon") {
+      f.config.params.epsilon = Number(source, line, key, v);
+    } else if (key == "keep-best") {
+      if (v != "yes" && v != "no") Fail(source, line, "keep-best '" + v + "': expected yes or no");
+      f.config.keep_best = v == "yes";
     } else if (key == "sessions") {
       f.sessions = WholeNumber(source, line, key, v, 0);
     } else if (key == "seed") {
@@ -229,6 +251,14 @@ std::string FormatTeacherFile(const TeacherFile& f) {
   if (!f.config.budget_feature) out << "budget-feature no\n";
   if (f.config.budget_tiles > 0) out << "budget-tiles " << f.config.budget_tiles << "\n";
   if (f.config.intention_one_hot) out << "intention-feature one-hot\n";
+  if (f.config.tiled())
+    out << "tilings " << f.config.tilings << "\n"
+        << "episode-bins " << f.config.episode_bins << "\n"
+        << "advice-bins " << f.config.advice_bins << "\n"
+        << "tiling-seed " << f.config.tiling_seed << "\n"
+        << "acting-sparse " << (f.config.acting_sparse ? "yes" : "no") << "\n";
+  if (f.config.params.epsilon != 0) out << "epsilon " << num(f.config.params.epsilon) << "\n";
+  if (f.config.keep_best) out << "keep-best yes\n";
   out << "sessions " << f.sessions << "\n"
       << "session-episodes " << num(f.mean_session_episodes) << "\n"
       << "budget-finish " << num(f.mean_budget_finish) << "\n"

@@ -7,6 +7,8 @@
 //   budget 1000  horizon 500  acting-features custom  acting-size 7
 //   alpha 0.002  lambda 0.9  gamma 0.999
 //   gap-feature 100  acting-state no      (only when they differ from the paper's state)
+//   value-form tiled  tilings 8  episode-bins 30  advice-bins 16  tiling-seed 1
+//   acting-sparse yes  epsilon 0.0001  keep-best yes     (Zimmer's tiled form)
 //   sessions 500  session-episodes 5.3  budget-finish 2.1  seed 1  command ltt train-teacher ...
 //   validation 1980.5 2012.3 1950.0  chosen 1   (optional: candidates' validation scores)
 //   bias 0.5
@@ -15,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,7 +42,7 @@ struct TeacherFile {
   std::vector<double> weights;
 
   // A frozen teacher with these weights.
-  LearnedTeacher MakeTeacher() const;
+  std::unique_ptr<LearnedTeacher> MakeTeacher() const;
   static TeacherFile FromTeacher(const LearnedTeacher& teacher, const std::string& acting_features);
 };
 

@@ -1,5 +1,8 @@
 #include "ltt/teach/teaching_run.h"
 
+#include <optional>
+#include <vector>
+
 #include "ltt/core/summary.h"
 
 namespace ltt {
@@ -77,6 +80,39 @@ TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int stu
   return result;
 }
 
+namespace {
+
+// One session of teacher training or of its greedy check: a fresh student, a full budget.
+struct SessionOutcome {
+  int episodes = 0;
+  std::optional<int> finish;  // 0-based episode the budget ran out in
+};
+
+SessionOutcome RunTeachingSession(Environment& env, const StudentFactory& make_student,
+                                  int student_view, ActingPolicy& acting, LearnedTeacher& teacher,
+                                  const TeacherTrainingSetup& setup, int span,
+                                  const RunSeeds& seeds) {
+  const bool zimmer = teacher.config().kind == TeacherKind::kZimmer;
+  teacher.BeginSession();
+  std::unique_ptr<Learner> student = make_student();
+  Budget budget(setup.budget);
+  AdvisedStudent advised(*student, student_view, acting, teacher, budget, setup.intention_known);
+  Rng rng(seeds.Exploration());
+  SessionOutcome out;
+  for (int e = 0; e < span; ++e) {
+    advised.set_episode(e);
+    RunEpisode(env, advised, /*test=*/false, seeds.TrainingEpisode(e), rng);
+    out.episodes = e + 1;
+    // Q-Teaching sessions end with the budget; Zimmer's span the whole run
+    if (budget.exhausted() && !zimmer) break;
+  }
+  advised.StopTeaching();
+  out.finish = advised.budget_finish_episode();
+  return out;
+}
+
+}  // namespace
+
 TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_student,
                                    int student_view, ActingPolicy& acting, LearnedTeacher& teacher,
                                    const TeacherTrainingSetup& setup, std::uint64_t seed,
@@ -84,32 +120,41 @@ TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_
   TeacherTrainingResult result;
   const bool zimmer = teacher.config().kind == TeacherKind::kZimmer;
   const int span = zimmer ? setup.zimmer_span : setup.horizon;
+  // keep_best (Zimmer's protocol): after each learning session a greedy one, and the
+  // weights whose greedy session earned the most teaching reward are kept (ties: the later)
+  const bool keep_best = teacher.config().keep_best;
+  std::vector<double> best_weights;
+  double best_bias = 0.0, best_return = 0.0;
+  bool have_best = false;
   long total = 0, active = 0;
   for (int k = 0; k < setup.sessions; ++k) {
     // one session: a fresh student, a full budget, decaying exploration of the teacher
     const double epsilon = setup.epsilon_start * (1.0 - static_cast<double>(k) / setup.sessions);
     teacher.SetTraining(true, epsilon);
-    teacher.BeginSession();
-    std::unique_ptr<Learner> student = make_student();
-    Budget budget(setup.budget);
-    AdvisedStudent advised(*student, student_view, acting, teacher, budget, setup.intention_known);
-    const RunSeeds seeds{DeriveSeed(seed, static_cast<std::uint64_t>(k), 21)};
-    Rng rng(seeds.Exploration());
-    int episodes = 0;
-    for (int e = 0; e < span; ++e) {
-      advised.set_episode(e);
-      RunEpisode(env, advised, /*test=*/false, seeds.TrainingEpisode(e), rng);
-      episodes = e + 1;
-      // Q-Teaching sessions end with the budget; Zimmer's span the whole run
-      if (budget.exhausted() && !zimmer) break;
+    const SessionOutcome s =
+        RunTeachingSession(env, make_student, student_view, acting, teacher, setup, span,
+                           RunSeeds{DeriveSeed(seed, static_cast<std::uint64_t>(k), 21)});
+    active += s.finish ? *s.finish + 1 : s.episodes;
+    result.session_episodes.push_back(s.episodes);
+    result.budget_finish.push_back(s.finish ? *s.finish + 1 : 0);
+    total += s.episodes;
+    if (keep_best) {
+      teacher.SetTraining(false, 0.0);
+      RunTeachingSession(env, make_student, student_view, acting, teacher, setup, span,
+                         RunSeeds{DeriveSeed(seed, static_cast<std::uint64_t>(k), 22)});
+      if (!have_best || teacher.session_return() >= best_return) {
+        best_return = teacher.session_return();
+        best_bias = teacher.bias();
+        const auto w = teacher.weights();
+        best_weights.assign(w.begin(), w.end());
+        have_best = true;
+      }
     }
-    advised.StopTeaching();
-    active += advised.budget_finish_episode() ? *advised.budget_finish_episode() + 1 : episodes;
-    result.session_episodes.push_back(episodes);
-    result.budget_finish.push_back(
-        advised.budget_finish_episode() ? *advised.budget_finish_episode() + 1 : 0);
-    total += episodes;
     if (progress) progress(k + 1);
+  }
+  if (have_best) {
+    teacher.SetWeights(best_bias, best_weights);
+    result.best_greedy_return = best_return;
   }
   teacher.SetTraining(false, 0.0);
   if (setup.sessions > 0) {

@@ -63,6 +63,7 @@ struct TeacherTrainingResult {
   double mean_session_episodes = 0;   // the paper's "session time" (Zimmer: the span)
   double mean_active_episodes = 0;    // episodes until the teacher's last decision
   double mean_budget_finish = 0;      // over the sessions whose budget ran out (0: none did)
+  double best_greedy_return = 0;      // keep_best: the kept teacher's greedy session's reward
 };
 
 using StudentFactory = std::function<std::unique_ptr<Learner>()>;
