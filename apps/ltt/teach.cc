@@ -156,6 +156,14 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   if (given("--intention-feature")) c.options.intention_one_hot = o.intention_feature == "one-hot";
   if (given("--value-form")) c.options.value_form = ParseTeachingValueForm(o.value_form);
   if (o.shared_value) c.options.value_form = TeachingValueForm::kShared;
+  if (given("--tilings")) c.options.tilings = o.options.tilings;
+  if (given("--episode-bins")) c.options.episode_bins = o.options.episode_bins;
+  if (given("--advice-bins")) c.options.advice_bins = o.options.advice_bins;
+  if (given("--keep-best")) c.options.keep_best = o.options.keep_best;
+  // the tiled form explores at a constant rate (its own default unless --epsilon is given);
+  // the others from --epsilon down to 0
+  if (c.options.tiled() && given("--epsilon")) c.options.params.epsilon = o.epsilon;
+  if (!c.options.tiled()) c.options.params.epsilon = 0.0;
   if (given("--gap-feature"))
     c.options.gap_scale = o.gap_feature == "auto" ? kAutoGapScale : std::stod(o.gap_feature);
   // the afterstate form needs tiles: a user who chose it with --budget-tiles 0 is told so
@@ -316,19 +324,22 @@ void AddTrainTeacher(CLI::App& app) {
                   "Training episodes of each validation student")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
-  cmd->add_option("--epsilon", o->epsilon, "Initial teaching exploration (decays linearly to 0)")
+  cmd->add_option("--epsilon", o->epsilon,
+                  "Teaching exploration: Q-Teaching's at the first session, decaying linearly to "
+                  "0; the tiled form's constant rate (its default 0.0001)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--teacher-alpha", o->options.params.alpha,
-                  "Teacher's learning rate (default: Q-Teaching 0.01, Zimmer 0.002)")
+                  "Teacher's learning rate (default: Q-Teaching 0.01, Zimmer 0.02, shared by its "
+                  "tilings)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--teacher-gamma", o->options.params.gamma,
                   "Teacher's discount per student decision (default: Q-Teaching 0.9999, "
                   "Zimmer 0.999)")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--teacher-lambda", o->options.params.lambda, "Teacher's trace decay")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  cmd->add_option("--teacher-lambda", o->options.params.lambda,
+                  "Teacher's trace decay (default: Q-Teaching 0.9, Zimmer 0.999)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--gap-feature", o->gap_feature,
                   "Add the acting policy's importance gap / SCALE to the teaching state: "
                   "auto (SCALE = the mean gap over an unadvised student's first episodes), "
@@ -346,8 +357,21 @@ void AddTrainTeacher(CLI::App& app) {
                   "Q_T's form: afterstate (Q_T = r_T + gamma W(b', x), W tiled over the "
                   "budget; Q-Teaching only), separate (a linear block per teaching action, "
                   "the paper's reading) or shared (Q_T(advise) = V + A, Q_T(no-advise) = V) "
-                  "(default: Q-Teaching afterstate, Zimmer separate)")
-      ->check(CLI::IsMember({"afterstate", "separate", "shared"}));
+                  "or tiled (Zimmer's own: its tile-coded state and Sarsa(lambda); Zimmer only) "
+                  "(default: Q-Teaching afterstate, Zimmer tiled)")
+      ->check(CLI::IsMember({"afterstate", "separate", "shared", "tiled"}));
+  cmd->add_option("--tilings", o->options.tilings, "The tiled form's tilings (default 8)")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--episode-bins", o->options.episode_bins,
+                  "The tiled form's bins over the session's episodes (default 30)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--advice-bins", o->options.advice_bins,
+                  "The tiled form's bins over the advice given in an episode (default 16)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--keep-best", o->options.keep_best,
+                  "After each learning session run a greedy one and keep the teacher whose "
+                  "greedy session earned the most (true/false; default: Zimmer true, "
+                  "Q-Teaching false)");
   cmd->add_flag("--shared-value", o->shared_value, "The same as --value-form shared");
   cmd->add_option("--intention-feature", o->intention_feature,
                   "f4 with the intention known: indicator (the announced move is not the "

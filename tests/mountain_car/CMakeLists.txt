@@ -8,3 +8,6 @@ ltt_test(ltt_mountain_car_learning_test
 ltt_test(ltt_mountain_car_teaching_test
   SOURCES mountain_car_teaching_test.cc
   DEPS ltt_mountain_car ltt_teach)
+ltt_test(ltt_mountain_car_timeout_test
+  SOURCES mountain_car_timeout_test.cc
+  DEPS ltt_mountain_car ltt_learn ltt_registry)

@@ -1,7 +1,8 @@
 ltt_test(ltt_teach_test
   SOURCES heuristic_teachers_test.cc advised_student_test.cc learned_teacher_test.cc
           teacher_files_test.cc teaching_end_to_end_test.cc predictive_advising_test.cc
-          optimal_teaching_test.cc afterstate_value_test.cc
+          optimal_teaching_test.cc afterstate_value_test.cc sparse_sarsa_test.cc
+          zimmer_state_tiles_test.cc zimmer_teacher_test.cc
   DEPS ltt_teach ltt_pacman ltt_registry)
 target_compile_definitions(ltt_teach_test PRIVATE
   LTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -12,3 +13,4 @@ ltt_test(ltt_teach_alloc_test
   DEPS ltt_teach ltt_pacman ltt_registry)
 target_compile_definitions(ltt_teach_alloc_test PRIVATE
   LTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(ltt_teach_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)

@@ -31,7 +31,7 @@ class Student final : public Agent {
     return learner_.current().action(learner_.executed());
   }
   void AfterStep(Environment& env, double reward, Rng& rng) override {
-    if (env.terminal()) {
+    if (EndsForLearner(env)) {
       learner_.AfterStep(reward, nullptr, rng);
       return;
     }

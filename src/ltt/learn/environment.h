@@ -12,6 +12,11 @@
 
 namespace ltt {
 
+class Environment;
+// Whether the step just taken ended the episode for the learner's update: terminal, and not
+// a truncation the environment bootstraps through.
+bool EndsForLearner(const Environment& env);
+
 class Environment {
  public:
   virtual ~Environment() = default;
@@ -38,6 +43,10 @@ class Environment {
   // task (Gymnasium's truncation): terminal() holds in both cases, and the training loop stops
   // either way, but a learner bootstrapping on the last state would want to tell them apart.
   virtual bool truncated() const { return false; }
+  // Whether a learner bootstraps through a truncation, as through any other step (the
+  // episode stops, but its last state is valued as a state the task goes on from), instead
+  // of treating it as terminal. Zimmer's Mountain Car students do (a domain option there).
+  virtual bool bootstraps_at_truncation() const { return false; }
 
   // The current state as one line of text that LoadState restores exactly: what the task is
   // in (positions, clocks, score so far), not the random numbers still to come, which after a
@@ -50,5 +59,9 @@ class Environment {
     throw Error("this environment does not load states");
   }
 };
+
+inline bool EndsForLearner(const Environment& env) {
+  return env.terminal() && !(env.truncated() && env.bootstraps_at_truncation());
+}
 
 }  // namespace ltt

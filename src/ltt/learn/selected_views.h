@@ -40,6 +40,7 @@ class SelectedViews final : public Environment {
     return inner_->FeatureName(Inner(view), i);
   }
   bool truncated() const override { return inner_->truncated(); }
+  bool bootstraps_at_truncation() const override { return inner_->bootstraps_at_truncation(); }
   std::string SaveState() const override { return inner_->SaveState(); }
   void LoadState(std::string_view text, std::uint64_t episode_seed) override {
     inner_->LoadState(text, episode_seed);

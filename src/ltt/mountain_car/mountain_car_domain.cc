@@ -52,10 +52,14 @@ DomainEntry MountainCarDomainEntry() {
   e.score_unit = "return: -1 a step";
   e.params = {ParamSpec::Whole("tiling_seed", 1, 0, 1e15,
                                "the seed of the tilings' random offsets (a policy is only valid "
-                               "with its own)")};
+                               "with its own)"),
+              ParamSpec::Text("timeout", "terminal", {"terminal", "bootstrap"},
+                              "the 500-step time-out: terminal for the student's update, or "
+                              "bootstrapped through (Zimmer's students)")};
   e.make = [](const ParamValues& p) {
     MountainCarTiling t;
     t.seed = static_cast<std::uint64_t>(p.Number("tiling_seed"));
+    t.bootstrap_timeout = p.Text("timeout") == "bootstrap";
     return std::make_unique<MountainCarDomain>(t);
   };
   return e;

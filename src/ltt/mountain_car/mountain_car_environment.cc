@@ -22,7 +22,7 @@ TileCoder MakeCoder(const MountainCarTiling& t) {
 }  // namespace
 
 MountainCarEnvironment::MountainCarEnvironment(MountainCarTiling tiling)
-    : coder_(MakeCoder(tiling)) {}
+    : coder_(MakeCoder(tiling)), bootstrap_timeout_(tiling.bootstrap_timeout) {}
 
 int MountainCarEnvironment::ViewSize(int view) const {
   LTT_CHECK(view == 0);

@@ -19,6 +19,9 @@ struct MountainCarTiling {
   int tilings = 8;
   int tiles = 16;
   std::uint64_t seed = 1;  // the tilings' offsets; a policy is only valid with its own
+  // Zimmer's students bootstrap through the 500-step time-out rather than treating it as
+  // terminal (the domain's timeout=bootstrap); off by default, as the runs recorded so far
+  bool bootstrap_timeout = false;
 };
 
 class MountainCarEnvironment final : public Environment {
@@ -35,6 +38,7 @@ class MountainCarEnvironment final : public Environment {
   int episode_steps() const override { return steps_; }
   std::string DescribeState() const override;  // "x=... v=..." in full precision
   bool truncated() const override;
+  bool bootstraps_at_truncation() const override { return bootstrap_timeout_; }
   // "x=-0.5 v=0 steps=0": position, velocity and the steps taken, numbers exact.
   std::string SaveState() const override;
   void LoadState(std::string_view text, std::uint64_t episode_seed) override;
@@ -46,6 +50,7 @@ class MountainCarEnvironment final : public Environment {
   TileCoder coder_;
   MountainCarState state_;
   int steps_ = 0;
+  bool bootstrap_timeout_ = false;
   std::array<int, 64> cells_{};  // one cell per tiling, reused every step
 };
 

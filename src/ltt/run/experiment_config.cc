@@ -74,6 +74,10 @@ void ApplyKindDefaults(TeacherBlock& b) {
   b.budget_feature = d.budget_feature;
   b.value_form = TeachingValueFormName(d.value_form);
   b.budget_tiles = d.budget_tiles;
+  b.tilings = d.tilings;
+  b.episode_bins = d.episode_bins;
+  b.advice_bins = d.advice_bins;
+  b.keep_best = d.keep_best;
 }
 
 class Reader {
@@ -482,8 +486,15 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.DoubleOrAuto("gap_feature", b.gap_feature, 0, 1e9, kAutoGapScale);
     r.Bool("acting_state", b.acting_state);
     r.Bool("budget_feature", b.budget_feature);
-    r.String("value_form", b.value_form, {"separate", "shared", "afterstate"});
+    r.String("value_form", b.value_form, {"separate", "shared", "afterstate", "tiled"});
     r.Int("budget_tiles", b.budget_tiles, 0, kMaxBudgetTiles);
+    r.Int("tilings", b.tilings, 1, 64);
+    r.Int("episode_bins", b.episode_bins, 1, 100000);
+    r.Int("advice_bins", b.advice_bins, 1, 100000);
+    r.Bool("keep_best", b.keep_best);
+    // Zimmer's tiled teacher explores at a constant rate, its own default
+    if (b.value_form == "tiled" && !t.contains("epsilon"))
+      b.epsilon = DefaultTeachingConfig(TeacherKind::kZimmer).params.epsilon;
     std::string intention_feature = b.intention_one_hot ? "one-hot" : "indicator";
     r.String("intention_feature", intention_feature, {"indicator", "one-hot"});
     b.intention_one_hot = intention_feature == "one-hot";

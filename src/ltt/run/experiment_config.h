@@ -38,6 +38,8 @@ struct TeacherBlock {  // [[teacher]]: a learned teacher trained before the arms
   std::string student = "sarsa:depth";
   std::string acting;  // an [[acting]] name (instance 0, or the selected one)
   int sessions = 500, horizon = 500, span = 1000, budget = 1000;
+  // exploration: Q-Teaching's (and the linear forms') rate at the first session, decaying
+  // linearly to 0; the tiled form's constant rate (default 0.0001)
   double epsilon = 0.5;
   // the teacher's own learner; every field below starts from the kind's training defaults
   // (DefaultTeachingConfig, applied when the block is read)
@@ -48,7 +50,9 @@ struct TeacherBlock {  // [[teacher]]: a learned teacher trained before the arms
   std::string value_form = "separate";  // separate | shared (Q(advise) = V + A)
   int budget_tiles = 0;                 // > 0: f2 as that many + 1 hat functions over b / B
   bool intention_one_hot = false;       // f4 as the announced action one-hot (else the indicator)
-  int candidates = 5;                   // teachers trained, the best by validation kept
+  int tilings = 8, episode_bins = 30, advice_bins = 16;  // the tiled form's (Zimmer's) state
+  bool keep_best = false;     // the best of greedy sessions after each learning one is kept
+  int candidates = 5;         // teachers trained, the best by validation kept
   int validation_trials = 3;  // validation students per candidate (the protocol's episodes)
 };
 

@@ -161,6 +161,11 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
   training.options.value_form = ParseTeachingValueForm(t.value_form);
   training.options.budget_tiles = t.budget_tiles;
   training.options.intention_one_hot = t.intention_one_hot;
+  training.options.tilings = t.tilings;
+  training.options.episode_bins = t.episode_bins;
+  training.options.advice_bins = t.advice_bins;
+  training.options.keep_best = t.keep_best;
+  if (training.options.tiled()) training.options.params.epsilon = t.epsilon;
   TeacherSelection selection;
   selection.candidates = t.candidates;
   selection.validation_trials = t.validation_trials;

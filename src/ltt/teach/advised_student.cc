@@ -88,7 +88,7 @@ int AdvisedStudent::Act(Environment& env, Rng& rng) {
 }
 
 void AdvisedStudent::AfterStep(Environment& env, double reward, Rng& rng) {
-  if (env.terminal()) {
+  if (EndsForLearner(env)) {
     student_.AfterStep(reward, nullptr, rng);
   } else {
     env.Observe(view_, obs_);

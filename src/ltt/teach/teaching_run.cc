@@ -80,14 +80,6 @@ TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int stu
   return result;
 }
 
-namespace {
-
-// One session of teacher training or of its greedy check: a fresh student, a full budget.
-struct SessionOutcome {
-  int episodes = 0;
-  std::optional<int> finish;  // 0-based episode the budget ran out in
-};
-
 SessionOutcome RunTeachingSession(Environment& env, const StudentFactory& make_student,
                                   int student_view, ActingPolicy& acting, LearnedTeacher& teacher,
                                   const TeacherTrainingSetup& setup, int span,
@@ -111,7 +103,9 @@ SessionOutcome RunTeachingSession(Environment& env, const StudentFactory& make_s
   return out;
 }
 
-}  // namespace
+std::uint64_t GreedySessionSeed(std::uint64_t seed, int k) {
+  return DeriveSeed(seed, static_cast<std::uint64_t>(k), 22);
+}
 
 TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_student,
                                    int student_view, ActingPolicy& acting, LearnedTeacher& teacher,
@@ -141,7 +135,8 @@ TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_
     if (keep_best) {
       teacher.SetTraining(false, 0.0);
       RunTeachingSession(env, make_student, student_view, acting, teacher, setup, span,
-                         RunSeeds{DeriveSeed(seed, static_cast<std::uint64_t>(k), 22)});
+                         RunSeeds{GreedySessionSeed(seed, k)});
+      result.greedy_returns.push_back(teacher.session_return());
       if (!have_best || teacher.session_return() >= best_return) {
         best_return = teacher.session_return();
         best_bias = teacher.bias();

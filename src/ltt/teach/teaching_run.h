@@ -58,15 +58,29 @@ struct TeacherTrainingSetup {
 };
 
 struct TeacherTrainingResult {
-  std::vector<int> session_episodes;  // student episodes per session
-  std::vector<int> budget_finish;     // 1-based episode the budget ran out, 0 if it lasted
-  double mean_session_episodes = 0;   // the paper's "session time" (Zimmer: the span)
-  double mean_active_episodes = 0;    // episodes until the teacher's last decision
-  double mean_budget_finish = 0;      // over the sessions whose budget ran out (0: none did)
-  double best_greedy_return = 0;      // keep_best: the kept teacher's greedy session's reward
+  std::vector<int> session_episodes;   // student episodes per session
+  std::vector<int> budget_finish;      // 1-based episode the budget ran out, 0 if it lasted
+  double mean_session_episodes = 0;    // the paper's "session time" (Zimmer: the span)
+  double mean_active_episodes = 0;     // episodes until the teacher's last decision
+  double mean_budget_finish = 0;       // over the sessions whose budget ran out (0: none did)
+  std::vector<double> greedy_returns;  // keep_best: each greedy session's teaching reward
+  double best_greedy_return = 0;       // keep_best: the kept teacher's
 };
 
 using StudentFactory = std::function<std::unique_ptr<Learner>()>;
+
+// One session of teacher training, or of its greedy check: a fresh student, a full budget,
+// `span` student episodes (Q-Teaching's session ends with the budget, Zimmer's does not).
+struct SessionOutcome {
+  int episodes = 0;
+  std::optional<int> finish;  // 0-based episode the budget ran out in
+};
+SessionOutcome RunTeachingSession(Environment& env, const StudentFactory& make_student,
+                                  int student_view, ActingPolicy& acting, LearnedTeacher& teacher,
+                                  const TeacherTrainingSetup& setup, int span,
+                                  const RunSeeds& seeds);
+// The seed of the greedy session after learning session k (keep_best).
+std::uint64_t GreedySessionSeed(std::uint64_t seed, int k);
 
 TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_student,
                                    int student_view, ActingPolicy& acting, LearnedTeacher& teacher,
