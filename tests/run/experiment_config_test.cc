@@ -85,7 +85,7 @@ TEST_F(ConfigErrorTest, UnknownSection) {
   EXPECT_EQ(
       ErrorFor("[experiment]\nname = \"x\"\n[protcol]\nepisodes = 3\n[[arm]]\nname = \"a\"\n"),
       "FILE:3: protcol: unknown section (expected experiment, protocol, acting, teacher, arm, "
-      "scale)");
+      "matrix, scale)");
 }
 
 TEST_F(ConfigErrorTest, ExperimentAndItsNameAreRequired) {
@@ -93,7 +93,7 @@ TEST_F(ConfigErrorTest, ExperimentAndItsNameAreRequired) {
             "FILE:1: experiment.name: missing (required)");
   EXPECT_EQ(ErrorFor("[[arm]]\nname = \"a\"\n"), "FILE: [experiment]: missing (required)");
   EXPECT_EQ(ErrorFor("[experiment]\nname = \"x\"\n"),
-            "FILE: nothing to run: add [[arm]], [[acting]] or [[teacher]] tables");
+            "FILE: nothing to run: add [[arm]], [[matrix]], [[acting]] or [[teacher]] tables");
 }
 
 TEST_F(ConfigErrorTest, DuplicateNamesWithinAKind) {

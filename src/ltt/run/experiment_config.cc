@@ -16,6 +16,7 @@
 #include "ltt/registry/student_spec.h"
 #include "ltt/registry/teacher_spec.h"
 #include "ltt/registry/trial.h"
+#include "ltt/run/arm_matrix.h"
 #include "ltt/teach/learned_teacher.h"
 
 namespace ltt {
@@ -61,7 +62,6 @@ const ParamSpec* DomainParam(const std::string& spec, const std::string& key) {
   return nullptr;
 }
 
-// Reads one table's keys into a struct, checking names, types and ranges.
 // A [[teacher]] block starts from its kind's training defaults (DefaultTeachingConfig), the
 // same as ltt train-teacher's.
 void ApplyKindDefaults(TeacherBlock& b) {
@@ -76,21 +76,33 @@ void ApplyKindDefaults(TeacherBlock& b) {
   b.budget_tiles = d.budget_tiles;
 }
 
+// Reads one table's keys into a struct, checking names, types and ranges.
 class Reader {
  public:
-  Reader(const std::string& file, const toml::table& table, std::string prefix)
-      : file_(file), table_(table), prefix_(std::move(prefix)) {}
+  // `source`: where an [[arm]] table came from, when a [[matrix]] made it (its values have
+  // no source positions of their own)
+  Reader(const std::string& file, const toml::table& table, std::string prefix,
+         const ArmSource* source = nullptr)
+      : file_(file), table_(table), prefix_(std::move(prefix)), source_(source) {}
 
   [[noreturn]] void Fail(const toml::node* node, const std::string& key,
                          const std::string& what) const {
     std::string where = file_;
+    const int expanded = source_ ? source_->LineOf(node) : 0;
     if (node && node->source().begin.line > 0)
       where += ":" + std::to_string(node->source().begin.line);
+    else if (expanded > 0)
+      where += ":" + std::to_string(expanded);
     else if (!node && table_.source().begin.line > 0)
       where += ":" + std::to_string(table_.source().begin.line);
+    else if (!node && source_ && source_->line > 0)
+      where += ":" + std::to_string(source_->line);
     else
       where += ":(override)";
-    throw Error(where + ": " + prefix_ + key + ": " + what);
+    // an expanded arm's error names the arm: the block's line alone does not say which one
+    const std::string arm =
+        source_ && !source_->arm.empty() ? " (arm '" + Shorten(source_->arm) + "')" : "";
+    throw Error(where + ": " + prefix_ + key + ": " + what + arm);
   }
 
   void String(const char* key, std::string& out, const std::set<std::string>& allowed = {}) {
@@ -201,6 +213,7 @@ class Reader {
   std::string file_;
   const toml::table& table_;
   std::string prefix_;
+  const ArmSource* source_;
   std::set<std::string> seen_;
 };
 
@@ -318,19 +331,56 @@ const TeacherBlock* ExperimentConfig::FindTeacher(const std::string& n) const {
   return nullptr;
 }
 
-ExperimentConfig LoadExperiment(const std::string& path, const std::string& scale,
-                                const std::vector<std::string>& overrides) {
-  toml::table root = ParseFile(path);
+namespace {
 
-  // 1. the scale's overrides, then the command line's
-  if (!scale.empty()) {
-    const toml::table* scales = root["scale"].as_table();
-    const toml::table* chosen = scales ? (*scales)[scale].as_table() : nullptr;
+// The keys of an [[arm]] table; a [[matrix]] block sets any of them.
+const std::vector<std::string>& ArmKeys() {
+  static const std::vector<std::string> keys = {
+      "name",   "panel",     "student",          "teacher", "learned",
+      "acting", "intention", "acting_per_trial", "budget",  "update_acting"};
+  return keys;
+}
+
+// Loading, stage by stage: each stage reads the tree the one before left.
+class Loader {
+ public:
+  Loader(const std::string& path, const std::string& scale) : path_(path) { c_.scale = scale; }
+
+  ExperimentConfig Load(const std::vector<std::string>& overrides) {
+    root_ = ParseFile(path_);
+    sources_ = ExpandArmMatrices(root_, path_, ArmKeys(), kMaxJobs);
+    ApplyScale();
+    ApplyOverrides(overrides);
+    CheckSections();
+    ReadExperiment();
+    ReadProtocol();
+    Each("acting", [&](const toml::table& t, const std::string& prefix, std::size_t) {
+      ReadActing(t, prefix);
+    });
+    Each("teacher", [&](const toml::table& t, const std::string& prefix, std::size_t) {
+      ReadTeacher(t, prefix);
+    });
+    Each("arm", [&](const toml::table& t, const std::string& prefix, std::size_t i) {
+      // an expanded tree: hand-written arms keep their own index, expanded ones their block's
+      const ArmSource* source = i < sources_.size() ? &sources_[i] : nullptr;
+      ReadArm(t, source ? source->prefix : prefix, source);
+    });
+    CheckSize();
+    Resolve();
+    return std::move(c_);
+  }
+
+ private:
+  // 1. the scale's overrides
+  void ApplyScale() {
+    if (c_.scale.empty()) return;
+    const toml::table* scales = root_["scale"].as_table();
+    const toml::table* chosen = scales ? (*scales)[c_.scale].as_table() : nullptr;
     if (!chosen) {
       std::string names;
       if (scales)
         for (auto&& [k, _] : *scales) names += (names.empty() ? "" : ", ") + std::string(k.str());
-      throw Error(path + ": scale '" + scale +
+      throw Error(path_ + ": scale '" + c_.scale +
                   "' is not defined (defined: " + (names.empty() ? "none" : names) + ")");
     }
     // a table's keys come sorted, not in file order: apply section.key before section.NAME.key
@@ -339,89 +389,101 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
       for (auto&& [k, v] : *chosen) {
         const std::string dotted(k.str());
         if ((dotted.find('.') != dotted.rfind('.')) == named)
-          Assign(root, dotted, v, path + ":" + std::to_string(v.source().begin.line));
+          Assign(root_, dotted, v, path_ + ":" + std::to_string(v.source().begin.line));
       }
   }
-  for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw Error("override '" + Shorten(o) + "': expected key=value");
-    const std::string origin = "override '" + Shorten(o) + "'";
-    const toml::table value = OverrideValue(o.substr(eq + 1), origin);
-    Assign(root, o.substr(0, eq), *value.get("v"), origin);
-  }
-  root.erase("scale");
 
-  ExperimentConfig c;
-  c.scale = scale;
-  std::shared_ptr<const Domain> domain;
-  for (auto&& [k, v] : root) {
-    const std::string key(k.str());
-    if (key != "experiment" && key != "protocol" && key != "acting" && key != "teacher" &&
-        key != "arm")
-      Reader(path, root, "")
-          .Fail(&v, key,
-                "unknown section (expected experiment, protocol, acting, teacher, arm, scale)");
+  // 2. the command line's overrides, after the scale's
+  void ApplyOverrides(const std::vector<std::string>& overrides) {
+    for (const std::string& o : overrides) {
+      const auto eq = o.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw Error("override '" + Shorten(o) + "': expected key=value");
+      const std::string origin = "override '" + Shorten(o) + "'";
+      const toml::table value = OverrideValue(o.substr(eq + 1), origin);
+      Assign(root_, o.substr(0, eq), *value.get("v"), origin);
+    }
+    root_.erase("scale");
   }
-  const toml::table* exp = root["experiment"].as_table();
-  if (!exp) throw Error(path + ": [experiment]: missing (required)");
-  {
-    Reader r(path, *exp, "experiment.");
+
+  void CheckSections() const {
+    for (auto&& [k, v] : root_) {
+      const std::string key(k.str());
+      if (key != "experiment" && key != "protocol" && key != "acting" && key != "teacher" &&
+          key != "arm")
+        Reader(path_, root_, "")
+            .Fail(&v, key,
+                  "unknown section (expected experiment, protocol, acting, teacher, arm, matrix, "
+                  "scale)");
+    }
+  }
+
+  void ReadExperiment() {
+    const toml::table* exp = root_["experiment"].as_table();
+    if (!exp) throw Error(path_ + ": [experiment]: missing (required)");
+    Reader r(path_, *exp, "experiment.");
     r.Required("name");
-    r.Name("name", c.name);
-    r.Seed("seed", c.seed);
-    r.Int("trials", c.trials, 1, 100000);
-    r.String("domain", c.domain);
+    r.Name("name", c_.name);
+    r.Seed("seed", c_.seed);
+    r.Int("trials", c_.trials, 1, 100000);
+    r.String("domain", c_.domain);
     try {
-      domain = MakeDomain(c.domain);
+      domain_ = MakeDomain(c_.domain);
     } catch (const Error& e) {
       r.Fail(exp->get("domain"), "domain", e.what());
     }
     // rules is a parameter of the domain (Pac-Man's) given as a key of its own
-    if (const ParamSpec* rules = DomainParam(c.domain, "rules"))
-      r.String("rules", c.rules, {rules->choices.begin(), rules->choices.end()});
+    if (const ParamSpec* rules = DomainParam(c_.domain, "rules"))
+      r.String("rules", c_.rules, {rules->choices.begin(), rules->choices.end()});
     else if (exp->contains("rules"))
       r.Fail(exp->get("rules"), "rules",
-             "game rules are Pac-Man's; domain '" + c.domain + "' has none");
+             "game rules are Pac-Man's; domain '" + c_.domain + "' has none");
     r.NoOthers();
   }
-  if (const toml::table* p = root["protocol"].as_table()) {
-    Reader r(path, *p, "protocol.");
-    r.Int("episodes", c.episodes, 1, 100000000);
-    r.Int("eval_every", c.eval_every, 0, 100000000);
-    r.Int("eval_games", c.eval_games, 1, 100000);
+
+  void ReadProtocol() {
+    const toml::table* p = root_["protocol"].as_table();
+    if (!p) return;
+    Reader r(path_, *p, "protocol.");
+    r.Int("episodes", c_.episodes, 1, 100000000);
+    r.Int("eval_every", c_.eval_every, 0, 100000000);
+    r.Int("eval_games", c_.eval_games, 1, 100000);
     r.NoOthers();
   }
-  auto each = [&](const char* section, auto&& fn) {
-    const toml::node* n = root.get(section);
+
+  // fn(table, "section[i].", i) for every table of [[section]]
+  template <typename Fn>
+  void Each(const char* section, Fn&& fn) const {
+    const toml::node* n = root_.get(section);
     if (!n) return;
     const toml::array* arr = n->as_array();
     if (!arr)
-      Reader(path, root, "").Fail(n, section, std::string("expected [[") + section + "]] tables");
-    int index = 0;
+      Reader(path_, root_, "").Fail(n, section, std::string("expected [[") + section + "]] tables");
+    std::size_t index = 0;
     for (const auto& e : *arr) {
       const toml::table* t = e.as_table();
-      if (!t) Reader(path, root, "").Fail(&e, section, "expected a table");
-      fn(*t, std::string(section) + "[" + std::to_string(index++) + "].");
+      if (!t) Reader(path_, root_, "").Fail(&e, section, "expected a table");
+      fn(*t, std::string(section) + "[" + std::to_string(index) + "].", index);
+      ++index;
     }
-  };
-  std::set<std::string> names;
-  auto unique = [&](Reader& r, const toml::table& t, const std::string& kind,
-                    const std::string& name) {
-    if (!names.insert(kind + "/" + name).second)
+  }
+
+  void Unique(Reader& r, const toml::table& t, const std::string& kind, const std::string& name) {
+    if (!names_.insert(kind + "/" + name).second)
       r.Fail(t.get("name"), "name", "'" + name + "' is used twice");
-  };
-  each("acting", [&](const toml::table& t, const std::string& prefix) {
+  }
+
+  void ReadActing(const toml::table& t, const std::string& prefix) {
     ActingBlock a;
-    DomainDefaults(*domain, a);
-    Reader r(path, t, prefix);
+    DomainDefaults(*domain_, a);
+    Reader r(path_, t, prefix);
     r.Required("name");
     r.Name("name", a.name);
-    unique(r, t, "acting", a.name);
+    Unique(r, t, "acting", a.name);
     r.String("file", a.file);
     r.String("learner", a.learner, AsSet(LearnerNames()));
-    DomainLearnerDefaults(*domain, a);
-    r.String("features", a.features, AsSet(ViewNames(*domain)));
+    DomainLearnerDefaults(*domain_, a);
+    r.String("features", a.features, AsSet(ViewNames(*domain_)));
     r.Int("episodes", a.episodes, 1, 100000000);
     r.Int("count", a.count, 1, 100000);
     r.Int("eval_games", a.eval_games, 1, 1000000);
@@ -432,40 +494,43 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Double("lambda", a.lambda, 0, 1);
     r.Double("beta", a.beta, 0, 1);
     r.NoOthers();
-    if (!a.file.empty()) {
-      // relative to the experiment file, so experiments travel with their policies
-      std::filesystem::path f(a.file);
-      if (f.is_relative()) f = std::filesystem::path(path).parent_path() / f;
-      try {
-        a.file_text = ReadTextFile(f.string(), "policy file");
-      } catch (const Error& e) {
-        // "cannot open", or larger than ReadTextFile's cap: said after the key's own name
-        const std::string why = e.what();
-        r.Fail(t.get("file"), "file",
-               "'" + Shorten(a.file) + "': " +
-                   (why.find("larger than") != std::string::npos ? why.substr(why.rfind(": ") + 2)
-                                                                 : "cannot open the policy file"));
-      }
-      // its domain, view and size are checked now, once, not in every job that would use it
-      try {
-        const Policy given = ParsePolicy(a.file_text, a.file);
-        CheckPolicyFits(*domain, given, a.file);
-        a.features = given.features;
-      } catch (const Error& e) {
-        r.Fail(t.get("file"), "file", e.what());
-      }
-      a.count = 1;
+    if (!a.file.empty()) ReadGivenPolicy(r, t, a);
+    c_.acting.push_back(a);
+  }
+
+  void ReadGivenPolicy(Reader& r, const toml::table& t, ActingBlock& a) const {
+    // relative to the experiment file, so experiments travel with their policies
+    std::filesystem::path f(a.file);
+    if (f.is_relative()) f = std::filesystem::path(path_).parent_path() / f;
+    try {
+      a.file_text = ReadTextFile(f.string(), "policy file");
+    } catch (const Error& e) {
+      // "cannot open", or larger than ReadTextFile's cap: said after the key's own name
+      const std::string why = e.what();
+      r.Fail(t.get("file"), "file",
+             "'" + Shorten(a.file) + "': " +
+                 (why.find("larger than") != std::string::npos ? why.substr(why.rfind(": ") + 2)
+                                                               : "cannot open the policy file"));
     }
-    c.acting.push_back(a);
-  });
-  each("teacher", [&](const toml::table& t, const std::string& prefix) {
+    // its domain, view and size are checked now, once, not in every job that would use it
+    try {
+      const Policy given = ParsePolicy(a.file_text, a.file);
+      CheckPolicyFits(*domain_, given, a.file);
+      a.features = given.features;
+    } catch (const Error& e) {
+      r.Fail(t.get("file"), "file", e.what());
+    }
+    a.count = 1;
+  }
+
+  void ReadTeacher(const toml::table& t, const std::string& prefix) {
     TeacherBlock b;
-    b.student = domain->default_student();
-    Reader r(path, t, prefix);
+    b.student = domain_->default_student();
+    Reader r(path_, t, prefix);
     r.Required("name");
     r.Required("acting");
     r.Name("name", b.name);
-    unique(r, t, "teacher", b.name);
+    Unique(r, t, "teacher", b.name);
     r.String("kind", b.kind, AsSet(LearnedTeacherNames()));
     ApplyKindDefaults(b);
     r.String("intention", b.intention, {"known", "unknown"});
@@ -491,24 +556,25 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.Int("validation_trials", b.validation_trials, 1, 1000);
     r.NoOthers();
     try {
-      StudentSpec::Parse(b.student, domain.get());
+      StudentSpec::Parse(b.student, domain_.get());
     } catch (const Error& e) {
       r.Fail(t.get("student"), "student", e.what());
     }
-    if (!c.FindActing(b.acting))
+    if (!c_.FindActing(b.acting))
       r.Fail(t.get("acting"), "acting", "'" + b.acting + "': no [[acting]] with that name");
     if (FindTeacherEntry(b.kind, "kind").needs_intention && b.intention != "known")
       r.Fail(t.get("intention"), "intention",
              b.kind + " needs the student's intended action: use \"known\"");
-    c.teachers.push_back(b);
-  });
-  each("arm", [&](const toml::table& t, const std::string& prefix) {
+    c_.teachers.push_back(b);
+  }
+
+  void ReadArm(const toml::table& t, const std::string& prefix, const ArmSource* source) {
     ArmBlock a;
-    a.student = domain->default_student();
-    Reader r(path, t, prefix);
+    a.student = domain_->default_student();
+    Reader r(path_, t, prefix, source);
     r.Required("name");
     r.Name("name", a.name);
-    unique(r, t, "arm", a.name);
+    Unique(r, t, "arm", a.name);
     // the store keys prerequisite jobs as acting/NAME, select/NAME and teacher/NAME: an arm
     // must not collide
     if (a.name.rfind("acting/", 0) == 0 || a.name.rfind("teacher/", 0) == 0 ||
@@ -525,8 +591,14 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
     r.String("intention", a.intention, {"known", "unknown"});
     r.Bool("update_acting", a.update_acting);
     r.NoOthers();
+    CheckArm(r, t, a);
+    c_.arms.push_back(a);
+  }
+
+  // what an arm names exists and fits together
+  void CheckArm(const Reader& r, const toml::table& t, const ArmBlock& a) const {
     try {
-      StudentSpec::Parse(a.student, domain.get());
+      StudentSpec::Parse(a.student, domain_.get());
     } catch (const Error& e) {
       r.Fail(t.get("student"), "student", e.what());
     }
@@ -540,18 +612,18 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
       r.Fail(t.get("teacher"), "acting",
              "missing: teacher '" + a.teacher + "' needs an acting policy");
     // checked for every teacher: a trial loads the named policy even when it gives no advice
-    if (!a.acting.empty() && !c.FindActing(a.acting))
+    if (!a.acting.empty() && !c_.FindActing(a.acting))
       r.Fail(t.get("acting"), "acting", "'" + a.acting + "': no [[acting]] with that name");
-    if (const ActingBlock* ab = c.FindActing(a.acting);
+    if (const ActingBlock* ab = c_.FindActing(a.acting);
         ab && a.acting_per_trial && ab->select == "best")
       r.Fail(t.get("acting_per_trial"), "acting_per_trial",
              "true: [[acting]] '" + a.acting +
                  "' has select = \"best\", one policy for every trial (set acting_per_trial = "
                  "false, or select = \"each\" there)");
-    if (!spec.learned() && !a.learned.empty() && !c.FindTeacher(a.learned))
+    if (!spec.learned() && !a.learned.empty() && !c_.FindTeacher(a.learned))
       r.Fail(t.get("learned"), "learned", "'" + a.learned + "': no [[teacher]] with that name");
     if (spec.learned()) {
-      const TeacherBlock* tb = c.FindTeacher(a.learned);
+      const TeacherBlock* tb = c_.FindTeacher(a.learned);
       if (!tb)
         r.Fail(t.get("learned"), "learned",
                "'" + a.learned + "': teacher '" + a.teacher +
@@ -565,41 +637,62 @@ ExperimentConfig LoadExperiment(const std::string& path, const std::string& scal
       r.Fail(t.get("teacher"), "intention",
              "teacher '" + a.teacher +
                  "' needs the student's intended action: set intention = \"known\"");
-    const ActingBlock* acting_block = c.FindActing(a.acting);
-    const ViewInfo* acting_view = acting_block ? domain->FindView(acting_block->features) : nullptr;
+    const ActingBlock* acting_block = c_.FindActing(a.acting);
+    const ViewInfo* acting_view =
+        acting_block ? domain_->FindView(acting_block->features) : nullptr;
     if (acting_view && spec.entry->dense_acting && acting_view->sparse)
       r.Fail(t.get("teacher"), "teacher",
              "'" + a.teacher + "' reads the acting policy's feature values, and view '" +
-                 acting_view->name + "' of " + domain->name() +
+                 acting_view->name + "' of " + domain_->name() +
                  " is sparse: use a teacher that reads only Q-values");
-    c.arms.push_back(a);
-  });
-  if (c.arms.empty() && c.acting.empty() && c.teachers.empty())
-    throw Error(path + ": nothing to run: add [[arm]], [[acting]] or [[teacher]] tables");
+  }
+
   // every job is planned (and later stored) as a record: bounded, so a typo in a size is an
   // error naming it, not an exhausted memory
-  const auto trials =
-      static_cast<std::int64_t>(c.trials) * static_cast<std::int64_t>(c.arms.size());
-  std::int64_t jobs = trials + static_cast<std::int64_t>(c.teachers.size());
-  for (const ActingBlock& a : c.acting) jobs += a.count;
-  if (jobs > kMaxJobs)
-    throw Error(path + ": " + std::to_string(jobs) + " jobs (experiment.trials " +
-                std::to_string(c.trials) + " x " + std::to_string(c.arms.size()) +
-                " [[arm]] tables, and the [[acting]] and [[teacher]] jobs): expected at most " +
-                std::to_string(kMaxJobs) + "; split the experiment or use fewer trials");
+  void CheckSize() const {
+    if (c_.arms.empty() && c_.acting.empty() && c_.teachers.empty())
+      throw Error(path_ +
+                  ": nothing to run: add [[arm]], [[matrix]], [[acting]] or [[teacher]] "
+                  "tables");
+    const auto trials =
+        static_cast<std::int64_t>(c_.trials) * static_cast<std::int64_t>(c_.arms.size());
+    std::int64_t jobs = trials + static_cast<std::int64_t>(c_.teachers.size());
+    for (const ActingBlock& a : c_.acting) jobs += a.count;
+    if (jobs > kMaxJobs)
+      throw Error(path_ + ": " + std::to_string(jobs) + " jobs (experiment.trials " +
+                  std::to_string(c_.trials) + " x " + std::to_string(c_.arms.size()) +
+                  " [[arm]] tables, and the [[acting]] and [[teacher]] jobs): expected at most " +
+                  std::to_string(kMaxJobs) + "; split the experiment or use fewer trials");
+  }
 
-  // the resolved config, as stored with the results; policy files enter by content
-  toml::table resolved = root;
-  if (auto* arr = resolved["acting"].as_array())
-    for (std::size_t i = 0; i < arr->size(); ++i)
-      if (auto* t = (*arr)[i].as_table(); t && t->contains("file"))
-        t->insert_or_assign("file_digest", HexDigest(c.acting[i].file_text));
-  if (!scale.empty()) resolved["experiment"].as_table()->insert_or_assign("scale", scale);
-  std::ostringstream text;
-  text << resolved;
-  c.resolved_text = text.str() + "\n";
-  c.hash = HexDigest(c.resolved_text);
-  return c;
+  // the resolved config, as stored with the results; policy files enter by content, and
+  // [[matrix]] blocks as the arms they made
+  void Resolve() {
+    toml::table resolved = root_;
+    if (auto* arr = resolved["acting"].as_array())
+      for (std::size_t i = 0; i < arr->size(); ++i)
+        if (auto* t = (*arr)[i].as_table(); t && t->contains("file"))
+          t->insert_or_assign("file_digest", HexDigest(c_.acting[i].file_text));
+    if (!c_.scale.empty()) resolved["experiment"].as_table()->insert_or_assign("scale", c_.scale);
+    std::ostringstream text;
+    text << resolved;
+    c_.resolved_text = text.str() + "\n";
+    c_.hash = HexDigest(c_.resolved_text);
+  }
+
+  std::string path_;
+  toml::table root_;
+  std::vector<ArmSource> sources_;  // one per [[arm]] when the file has [[matrix]] blocks
+  ExperimentConfig c_;
+  std::shared_ptr<const Domain> domain_;
+  std::set<std::string> names_;  // "kind/name" of every block read, for duplicates
+};
+
+}  // namespace
+
+ExperimentConfig LoadExperiment(const std::string& path, const std::string& scale,
+                                const std::vector<std::string>& overrides) {
+  return Loader(path, scale).Load(overrides);
 }
 
 }  // namespace ltt
