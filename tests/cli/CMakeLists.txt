@@ -4,6 +4,9 @@ add_test(NAME cli.experiments_validate
                  ${PROJECT_SOURCE_DIR}/experiments)
 add_test(NAME cli.reproduce_tiny
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_tiny_test.sh $<TARGET_FILE:ltt>)
+add_test(NAME cli.arm_matrix_stores
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/arm_matrix_stores_test.sh $<TARGET_FILE:ltt>
+                 ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.bad_inputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.curve_files
@@ -26,7 +29,8 @@ add_test(NAME cli.watch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/watch_test.sh $<TARG
 add_test(NAME cli.install
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
                  ${PROJECT_VERSION})
-set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.bad_inputs cli.curve_files
+set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.arm_matrix_stores
+                     cli.bad_inputs cli.curve_files
                      cli.gaps cli.install cli.dump_states cli.playthrough cli.progress cli.plot cli.watch
                      cli.pacman_unchanged cli.learned_teaching
                      PROPERTIES LABELS cli TIMEOUT 600)

@@ -229,6 +229,19 @@ toml nothing.toml <<'EOF'
 [experiment]
 name = "bad"
 EOF
+toml matrix-unknown-key.toml <<'EOF'
+[experiment]
+name = "bad"
+[[matrix]]
+name = "{teacher}"
+teacher = ["none"]
+budgt = 5
+EOF
+sed 's/^teacher = \["none"\]$/teacher = []/' matrix-unknown-key.toml >matrix-empty-list.toml
+sed 's/^name = "{teacher}"$/name = "{studnt}-{teacher}"/' matrix-unknown-key.toml |
+  grep -v budgt >matrix-pattern-key.toml
+sed 's/^name = "{teacher}"$/name = "same"/; s/^teacher = \["none"\]$/budget = [1, 2]/' \
+  matrix-unknown-key.toml | grep -v budgt >matrix-duplicate-name.toml
 toml rules-chess.toml <<'EOF'
 [experiment]
 name = "bad"
@@ -458,6 +471,16 @@ bad "arm name used twice" error "'a' is used twice" --absent e.db -- run duplica
 bad "unknown acting policy name" error "'nobody'" --absent e.db -- run unknown-acting.toml --store e.db
 bad "unknown section" error "results" --absent e.db -- run unknown-section.toml --store e.db
 bad "nothing to run" error "nothing to run" --absent e.db -- run nothing.toml --store e.db
+bad "unknown matrix key" error "matrix-unknown-key.toml:6: matrix[0].budgt: unknown key" \
+  --absent e.db -- run matrix-unknown-key.toml --store e.db
+bad "empty matrix list" error "matrix-empty-list.toml:5: matrix[0].teacher: an empty list" \
+  --absent e.db -- run matrix-empty-list.toml --store e.db
+bad "matrix pattern of an absent key" \
+  error "matrix-pattern-key.toml:4: matrix[0].name: '{studnt}-{teacher}' names studnt" \
+  -- run matrix-pattern-key.toml --dry-run
+bad "matrix making a name twice" \
+  error "matrix-duplicate-name.toml:4: matrix[0].name: 'same' is made twice by this block" \
+  --absent e.db -- run matrix-duplicate-name.toml --store e.db
 bad "unknown rules" error "chess" --absent e.db -- run rules-chess.toml --store e.db
 bad "experiment without a name" error "experiment.name" --absent e.db -- run no-name.toml --store e.db
 bad "empty experiment name" error "empty-experiment-name.toml:2: experiment.name: '': a name may not be empty" \
