@@ -1,6 +1,7 @@
 // Pac-Man's environment through the state strings: a saved state loads back exactly, two
 // environments loaded with the same state and seed play on alike, a bad string names its
-// field, and the level's time limit counts as truncation while a capture does not.
+// field, the level's time limit counts as truncation while a capture does not, and a saved
+// end loads as an end.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -83,6 +84,38 @@ TEST(PacmanStateTest, TheTimeLimitTruncatesAndACaptureTerminates) {
   while (!env.terminal()) env.Step(RandomLegal(env, obs, rng));
   EXPECT_LT(env.episode_steps(), 2000);
   EXPECT_FALSE(env.truncated());
+}
+
+// The state string has no game-over flag: a saved end (a capture, the time limit) must load
+// as an end, not as a game that plays on, and say the same of truncation.
+TEST(PacmanStateTest, ASavedEndLoadsAsAnEnd) {
+  PacmanEnvironment env = MakeEnv(), copy = MakeEnv();
+  Observation obs;
+  Rng rng(2);
+  env.Reset(2);
+  EXPECT_FALSE(env.terminal());
+  copy.LoadState(env.SaveState(), 1);
+  EXPECT_FALSE(copy.terminal());
+  while (!env.terminal()) env.Step(RandomLegal(env, obs, rng));
+  ASSERT_FALSE(env.truncated());  // a capture
+  copy.LoadState(env.SaveState(), 1);
+  EXPECT_TRUE(copy.terminal());
+  EXPECT_FALSE(copy.truncated());
+  EXPECT_EQ(copy.SaveState(), env.SaveState());
+  // one step before the limit, then the limit
+  env.Reset(1);
+  env.LoadState(WithField(WithField(env.SaveState(), 1, "1999"), 3, "1999"), 1);
+  env.Observe(0, obs);
+  env.Step(obs.action(0));
+  ASSERT_TRUE(env.truncated());
+  copy.LoadState(env.SaveState(), 1);
+  EXPECT_TRUE(copy.terminal());
+  EXPECT_TRUE(copy.truncated());
+  // and a game loaded from the start plays again
+  env.Reset(1);
+  copy.LoadState(env.SaveState(), 1);
+  EXPECT_FALSE(copy.terminal());
+  EXPECT_FALSE(copy.truncated());
 }
 
 TEST(PacmanStateTest, BadStringsNameTheFieldAndChangeNothing) {

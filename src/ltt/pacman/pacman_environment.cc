@@ -51,7 +51,21 @@ void PacmanEnvironment::Observe(int view, Observation& out) {
 std::string PacmanEnvironment::SaveState() const { return FormatState(game_->maze(), state_); }
 
 void PacmanEnvironment::LoadState(std::string_view text, std::uint64_t episode_seed) {
-  ResetTo(ParseState(game_->maze(), text), episode_seed);
+  GameState state = ParseState(game_->maze(), text);
+  // The state string has no game-over flag (the reference framework's format), but a state
+  // in which the game has ended says so itself: no life left, the level cleared or its time
+  // used up (what Game::Step ends a game on). Without this a saved end loads as a game still
+  // running, and the next step plays on past the end.
+  const bool cleared = state.pills_left() == 0 && state.power_pills_left() == 0;
+  const bool out_of_time = state.level_time >= game_->rules().level_limit;
+  state.game_over = state.lives <= 0 || cleared || out_of_time;
+  ResetTo(state, episode_seed);
+  // the end's events as the step that ended the game had them, so that truncated() (the
+  // time limit, without a capture) says of the loaded end what it said of the saved one
+  last_.caught = state.lives <= 0;
+  last_.level_cleared = cleared;
+  last_.time_limit = out_of_time && !cleared;
+  last_.game_over = state.game_over;
 }
 
 double PacmanEnvironment::Step(int action_id) {
