@@ -183,6 +183,10 @@ TEST(ArmMatrixTest, ScalesAndOverridesApplyToExpandedArms) {
   EXPECT_EQ(c.arms[0].budget, 9);
   EXPECT_EQ(c.arms[1].budget, 4);
   EXPECT_EQ(c.arms[1].name, "b2");  // names come from the file's values, before any override
+  EXPECT_EQ(ErrorOf([&] { LoadText(dir, text, "", {"matrix.budget=3"}); }),
+            "override 'matrix.budget=3': 'matrix.budget': a [[matrix]] is expanded into its arms "
+            "before scales and overrides apply: set the arms' keys instead (arm.KEY, or "
+            "arm.NAME.KEY for one arm)");
 }
 
 class ArmMatrixErrorTest : public ::testing::Test {

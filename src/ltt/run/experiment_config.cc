@@ -255,6 +255,11 @@ void Assign(toml::table& root, const std::string& dotted, const toml::node& valu
     throw Error(origin + ": " + quoted +
                 ": scales cannot be overridden (choose one with --scale NAME and override the "
                 "keys themselves, e.g. experiment.trials=3)");
+  // blocks are expanded before the scale and the overrides, which see only the arms made
+  if (section_name == "matrix")
+    throw Error(origin + ": " + quoted +
+                ": a [[matrix]] is expanded into its arms before scales and overrides apply: "
+                "set the arms' keys instead (arm.KEY, or arm.NAME.KEY for one arm)");
   toml::node* section = root.get(section_name);
   // [experiment] and [protocol] are optional tables: their keys can be set even when absent
   if (!section && !named && (section_name == "experiment" || section_name == "protocol"))
