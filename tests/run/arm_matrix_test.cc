@@ -263,11 +263,11 @@ TEST_F(ArmMatrixErrorTest, AnExpandedArmsErrorNamesTheLineOfItsValueAndTheArm) {
 
 TEST_F(ArmMatrixErrorTest, TooManyCombinationsAreRefusedBeforeAnyIsMade) {
   std::string list = "[";
-  for (int i = 0; i < 1000; ++i) list += std::to_string(i) + ",";
+  for (int i = 0; i < 100; ++i) list += std::to_string(i) + ",";
   list += "]";
   EXPECT_EQ(ErrorFor("[[matrix]]\nname = \"{a}-{b}-{c}\"\na = " + list + "\nb = " + list +
                      "\nc = " + list + "\n"),
-            "FILE:6: matrix[0].name: more than 1000000 combinations: split the sweep");
+            "FILE:6: matrix[0].name: more than 100000 combinations: split the sweep");
 }
 
 }  // namespace

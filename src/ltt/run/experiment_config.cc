@@ -346,6 +346,11 @@ const std::vector<std::string>& ArmKeys() {
   return keys;
 }
 
+// The most arms one [[matrix]] may make: its combinations are held in memory while it
+// expands, and the job limit (kMaxJobs) is checked only once the trials are known; at 30
+// trials an experiment has room for some 33,000 arms.
+constexpr long kMaxMatrixArms = 100000;
+
 // Loading, stage by stage: each stage reads the tree the one before left.
 class Loader {
  public:
@@ -353,7 +358,7 @@ class Loader {
 
   ExperimentConfig Load(const std::vector<std::string>& overrides) {
     root_ = ParseFile(path_);
-    sources_ = ExpandArmMatrices(root_, path_, ArmKeys(), kMaxJobs);
+    sources_ = ExpandArmMatrices(root_, path_, ArmKeys(), kMaxMatrixArms);
     ApplyScale();
     ApplyOverrides(overrides);
     CheckSections();
