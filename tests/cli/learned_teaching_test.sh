@@ -79,8 +79,17 @@ json=$("$ltt" teach --teacher qteach-off:policy=t.teacher --acting-policy "$pape
   --episodes 2 --eval-every 0 --json)
 [ -n "$(json_value "$json" advice_used)" ] || fail "teach with the trained teacher: $json"
 
-# Zimmer keeps its action values
+# Zimmer's teacher is Zimmer's own by default: the tiled form, its parameters, the best kept
+"$ltt" train-teacher --teacher zimmer --intention known --acting-policy "$paper" --sessions 2 \
+  --span 2 --budget 5 --teachers 1 --out z.teacher >/dev/null
+grep -qx "value-form tiled" z.teacher || fail "Zimmer's teacher is not the tiled form by default"
+grep -qx "lambda 0.999" z.teacher || fail "Zimmer's teacher does not take lambda 0.999"
+grep -qx "epsilon 0.0001" z.teacher || fail "Zimmer's teacher does not explore at 0.0001"
+grep -qx "keep-best yes" z.teacher || fail "Zimmer's teacher does not keep its best"
+"$ltt" teach --teacher zimmer:policy=z.teacher --intention known --acting-policy "$paper" \
+  --episodes 2 --budget 5 >/dev/null || fail "the tiled Zimmer teacher does not teach"
+# the paper's linear reading stays an option, and its files keep their old form
 "$ltt" train-teacher --teacher zimmer --intention known --acting-policy "$paper" --sessions 1 \
-  --span 1 --budget 5 --teachers 1 --out z.teacher >/dev/null
-! grep -q "^value-form" z.teacher || fail "Zimmer's teacher file names a value form"
+  --span 1 --budget 5 --teachers 1 --value-form separate --out zl.teacher >/dev/null
+! grep -q "^value-form" zl.teacher || fail "the linear Zimmer teacher file names a value form"
 echo "learned teaching commands ok"
