@@ -13,7 +13,9 @@
 #include "ltt/teach/gap_file.h"
 #include "ltt/teach/gap_stream_task.h"
 #include "ltt/teach/optimal_teaching.h"
+#include "ltt/teach/teaching_state.h"
 #include "seed_option.h"
+#include "teaching_flags.h"
 
 namespace ltt::cli {
 namespace {
@@ -83,18 +85,10 @@ void RunTask(TaskOptions o) {
   const std::vector<double> gaps = ReadGapFile(o.gaps);
   // ltt train-teacher's defaults for off-student Q-Teaching, unless a flag says otherwise
   LearnedTeacherConfig c = DefaultTeachingConfig(TeacherKind::kQTeachOff);
-  const auto given = [&](const char* flag) { return o.command->count(flag) > 0; };
-  if (given("--teacher-alpha")) c.params.alpha = o.teacher.params.alpha;
-  if (given("--teacher-gamma")) c.params.gamma = o.teacher.params.gamma;
-  if (given("--teacher-lambda")) c.params.lambda = o.teacher.params.lambda;
-  if (given("--budget-tiles")) c.budget_tiles = o.teacher.budget_tiles;
-  if (given("--value-form")) c.value_form = ParseTeachingValueForm(o.value_form);
-  if (!given("--budget-tiles") && !c.afterstate()) c.budget_tiles = 0;
+  ApplyGivenTeachingFlags(*o.command, o.teacher, o.value_form, c);
   if (o.gap_feature == "auto") {
     // as training measures it: the mean gap, here over the whole file
-    double sum = 0.0;
-    for (const double g : gaps) sum += g;
-    c.gap_scale = sum > 0 ? sum / static_cast<double>(gaps.size()) : 1.0;
+    c.gap_scale = MeanGapScale(gaps);
   } else {
     c.gap_scale = std::stod(o.gap_feature);
   }

@@ -16,6 +16,7 @@
 #include "ltt/registry/trial.h"
 #include "progress.h"
 #include "seed_option.h"
+#include "teaching_flags.h"
 
 namespace ltt::cli {
 namespace {
@@ -146,15 +147,11 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   c.setup.intention_known = o.intention == "known";
   c.setup.epsilon_start = o.epsilon;
   c.options = DefaultTeachingConfig(ParseTeacherKind(o.teacher));
+  ApplyGivenTeachingFlags(*o.command, o.options, o.value_form, c.options);
   const auto given = [&](const char* flag) { return o.command->count(flag) > 0; };
-  if (given("--teacher-alpha")) c.options.params.alpha = o.options.params.alpha;
-  if (given("--teacher-gamma")) c.options.params.gamma = o.options.params.gamma;
-  if (given("--teacher-lambda")) c.options.params.lambda = o.options.params.lambda;
-  if (given("--budget-tiles")) c.options.budget_tiles = o.options.budget_tiles;
   if (given("--no-acting-state")) c.options.acting_state = o.options.acting_state;
   if (given("--no-budget-feature")) c.options.budget_feature = o.options.budget_feature;
   if (given("--intention-feature")) c.options.intention_one_hot = o.intention_feature == "one-hot";
-  if (given("--value-form")) c.options.value_form = ParseTeachingValueForm(o.value_form);
   if (o.shared_value) c.options.value_form = TeachingValueForm::kShared;
   if (given("--tilings")) c.options.tilings = o.options.tilings;
   if (given("--episode-bins")) c.options.episode_bins = o.options.episode_bins;
@@ -166,9 +163,6 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   if (!c.options.tiled()) c.options.params.epsilon = 0.0;
   if (given("--gap-feature"))
     c.options.gap_scale = o.gap_feature == "auto" ? kAutoGapScale : std::stod(o.gap_feature);
-  // the afterstate form needs tiles: a user who chose it with --budget-tiles 0 is told so
-  // by the configuration check; one who chose another form keeps the paper's linear f2
-  if (!given("--budget-tiles") && !c.options.afterstate()) c.options.budget_tiles = 0;
   CheckWritable(o.out, "teacher file");
   CheckNotSameFile(o.out, "teacher file", {{o.acting_policy, "acting policy"}});
   Progress progress("train-teacher", o.sessions * o.selection.candidates);

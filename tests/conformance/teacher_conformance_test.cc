@@ -1,8 +1,7 @@
-// CheckTeacher: every registered teacher that is built without training (the learned ones
-// need a trained file: tests/registry/every_teacher_on_every_domain_test.cc trains them)
-// advises a student on every registered domain through the trial code the runner uses,
-// with evaluation games between the training episodes and budgets that do and do not run
-// out. A spy between the trial and the teacher sees every consultation and checks that
+// CheckTeacher: every registered teacher (a learned one trained for two sessions with its
+// kind's training defaults first) advises a student on every registered domain through the trial
+// code the runner uses, with evaluation games between the training episodes and budgets that do and
+// do not run out. A spy between the trial and the teacher sees every consultation and checks that
 //   - the teacher is consulted only inside training episodes, at each decision in order,
 //     while budget is left, with the budget it has truly left: evaluation games never
 //     reach it (an advised evaluation game would restart the decisions without a new
@@ -22,6 +21,7 @@
 #include "ltt/registry/registry.h"
 #include "ltt/registry/teacher_spec.h"
 #include "ltt/registry/trial.h"
+#include "ltt/teach/learned_teacher.h"
 #include "train_acting.h"
 
 namespace ltt {
@@ -35,6 +35,13 @@ class SpyTeacher final : public Teacher {
   std::string name() const override { return inner_->name(); }
   bool needs_intention() const override { return inner_->needs_intention(); }
   bool observes_whole_run() const override { return inner_->observes_whole_run(); }
+  bool observes_decisions_after_budget() const override {
+    return inner_->observes_decisions_after_budget();
+  }
+  void ObserveDecision(const AdviceContext& c) override {
+    if (c.budget_left != 0) Violation("shown a decision after the budget with budget left");
+    inner_->ObserveDecision(c);
+  }
   void BeginStudentEpisode(int episode) override {
     if (in_episode_) Violation("a training episode began inside another");
     if (episode <= episode_) Violation("training episode " + std::to_string(episode) + " again");
@@ -68,7 +75,10 @@ class SpyTeacher final : public Teacher {
     inner_->AfterStudentStep(reward, episode_end);
   }
   void EndStudentEpisode(double score) override {
-    if (!in_episode_) Violation("a training episode ended that had not begun");
+    // a teacher that observes the whole run hears of the episodes after its budget ran out
+    // too, which begin without it (teacher.h)
+    const bool after_budget = inner_->observes_whole_run() && given_ >= budget_;
+    if (!in_episode_ && !after_budget) Violation("a training episode ended that had not begun");
     in_episode_ = false;
     inner_->EndStudentEpisode(score);
   }
@@ -108,7 +118,6 @@ class TeacherConformanceTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TeacherConformanceTest, NeverExceedsTheBudgetNorAdvisesAnEvaluationGame) {
   const TeacherEntry& entry = FindTeacherEntry(GetParam(), "test");
-  if (entry.learned) GTEST_SKIP() << entry.name << " is built from a trained teacher file";
   int runs = 0;
   for (const DomainEntry& d : DomainEntries()) {
     const std::shared_ptr<const Domain> domain = MakeDomain(d.name);
@@ -129,7 +138,23 @@ TEST_P(TeacherConformanceTest, NeverExceedsTheBudgetNorAdvisesAnEvaluationGame) 
       c.setup.protocol.episodes = 6;
       c.setup.protocol.eval_every = 2;
       c.setup.protocol.eval_games = 2;
-      SpyTeacher spy(MakeTeacher(ParseTeacherSpec(entry.name)), budget);
+      TeacherFile learned;
+      if (entry.learned) {
+        TeacherTrainingConfig tc;
+        tc.domain = domain;
+        tc.student = c.student;
+        tc.kind = entry.name;
+        tc.acting = &acting;
+        tc.options = DefaultTeachingConfig(ParseTeacherKind(entry.name));
+        tc.setup.sessions = 2;
+        tc.setup.horizon = 2;
+        tc.setup.zimmer_span = 2;
+        tc.setup.budget = budget;
+        tc.setup.intention_known = entry.needs_intention;
+        learned = TrainLearnedTeacher(tc, 5);
+      }
+      SpyTeacher spy(MakeTeacher(ParseTeacherSpec(entry.name), entry.learned ? &learned : nullptr),
+                     budget);
       TrialParts parts;
       parts.teacher = &spy;
       const TeachingTrialResult r = RunTrial(c, 11, parts);

@@ -8,6 +8,7 @@
 #include "ltt/pacman/pacman_domain.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/teacher_spec.h"
+#include "ltt/teach/teaching_state.h"
 
 namespace ltt {
 namespace {
@@ -195,9 +196,7 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
     std::unique_ptr<Learner> learner =
         MakeRegisteredLearner(student.algorithm, size, student.params, student.form);
     RunTeachingTrial(*env, *learner, 0, &acting, nullptr, probe, RunSeeds{DeriveSeed(seed, 0, 23)});
-    double sum = 0.0;
-    for (const double g : gaps) sum += g;
-    tc.gap_scale = gaps.empty() || sum <= 0 ? 1.0 : sum / static_cast<double>(gaps.size());
+    tc.gap_scale = MeanGapScale(gaps);
   }
   if (tc.tiled()) tc.tiling_seed = DeriveSeed(seed, 0, 24);
   const std::unique_ptr<LearnedTeacher> teacher = MakeLearnedTeacher(tc);

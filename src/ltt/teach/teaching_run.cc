@@ -84,7 +84,8 @@ SessionOutcome RunTeachingSession(Environment& env, const StudentFactory& make_s
                                   int student_view, ActingPolicy& acting, LearnedTeacher& teacher,
                                   const TeacherTrainingSetup& setup, int span,
                                   const RunSeeds& seeds) {
-  const bool zimmer = teacher.config().kind == TeacherKind::kZimmer;
+  // Zimmer's teacher is rewarded by what follows the budget: its session is the whole span
+  const bool whole_run = teacher.observes_whole_run();
   teacher.BeginSession();
   std::unique_ptr<Learner> student = make_student();
   Budget budget(setup.budget);
@@ -96,7 +97,7 @@ SessionOutcome RunTeachingSession(Environment& env, const StudentFactory& make_s
     RunEpisode(env, advised, /*test=*/false, seeds.TrainingEpisode(e), rng);
     out.episodes = e + 1;
     // Q-Teaching sessions end with the budget; Zimmer's span the whole run
-    if (budget.exhausted() && !zimmer) break;
+    if (budget.exhausted() && !whole_run) break;
   }
   advised.StopTeaching();
   out.finish = advised.budget_finish_episode();
@@ -112,8 +113,7 @@ TeacherTrainingResult TrainTeacher(Environment& env, const StudentFactory& make_
                                    const TeacherTrainingSetup& setup, std::uint64_t seed,
                                    const ProgressFn& progress) {
   TeacherTrainingResult result;
-  const bool zimmer = teacher.config().kind == TeacherKind::kZimmer;
-  const int span = zimmer ? setup.zimmer_span : setup.horizon;
+  const int span = teacher.observes_whole_run() ? setup.zimmer_span : setup.horizon;
   // keep_best (Zimmer's protocol): after each learning session a greedy one, and the
   // weights whose greedy session earned the most teaching reward are kept (ties: the later)
   const bool keep_best = teacher.config().keep_best;

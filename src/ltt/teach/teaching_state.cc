@@ -7,6 +7,12 @@
 
 namespace ltt {
 
+double MeanGapScale(std::span<const double> gaps) {
+  double sum = 0.0;
+  for (const double g : gaps) sum += g;
+  return gaps.empty() || sum <= 0 ? 1.0 : sum / static_cast<double>(gaps.size());
+}
+
 void BuildTeachingState(const LearnedTeacherConfig& config, bool advised_last,
                         const AdviceContext& c, std::span<double> x) {
   const int n = config.state_size();

@@ -18,6 +18,10 @@
 
 namespace ltt {
 
+// The gap feature's scale S when it is measured ("auto"): the mean of these gaps, so the
+// feature is about 1 whatever the acting policy's Q-scale; 1 when there are none.
+double MeanGapScale(std::span<const double> gaps);
+
 // Writes x (config.state_size() values) for this decision.
 void BuildTeachingState(const LearnedTeacherConfig& config, bool advised_last,
                         const AdviceContext& context, std::span<double> x);
