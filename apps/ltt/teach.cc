@@ -146,7 +146,7 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   c.setup.zimmer_span = o.span;
   c.setup.intention_known = o.intention == "known";
   c.setup.epsilon_start = o.epsilon;
-  c.options = DefaultTeachingConfig(ParseTeacherKind(o.teacher));
+  c.options = FindTeacherEntry(o.teacher, "teacher").training_defaults();
   ApplyGivenTeachingFlags(*o.command, o.options, o.value_form, c.options);
   const auto given = [&](const char* flag) { return o.command->count(flag) > 0; };
   if (given("--no-acting-state")) c.options.acting_state = o.options.acting_state;

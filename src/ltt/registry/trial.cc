@@ -172,11 +172,14 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
   const ViewInfo& acting_view = ActingView(*domain, *c.acting);
   std::unique_ptr<Environment> env = domain->MakeEnvironment(Views(c.student.features, c.acting));
   ActingPolicy acting = MakeActing(*domain, *c.acting, *env);
+  const TeacherEntry& entry = FindTeacherEntry(c.kind, "teacher");
+  if (!entry.learned)
+    throw Error("teacher '" + c.kind + "' is not a learned teacher: it has nothing to train");
   LearnedTeacherConfig tc = c.options;
   tc.kind = ParseTeacherKind(c.kind);
   tc.intention_known = c.setup.intention_known;
   tc.budget = c.setup.budget;
-  tc.horizon = tc.kind == TeacherKind::kZimmer ? c.setup.zimmer_span : c.setup.horizon;
+  tc.horizon = entry.session_spans_whole_run ? c.setup.zimmer_span : c.setup.horizon;
   tc.acting_features = env->ViewSize(acting.view());
   // a sparse view's thousands of binary features do not fit a linear teaching state: the
   // teacher then sees the run (budget, episode, advice) and, when asked, the gap. Zimmer's
@@ -199,7 +202,7 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
     tc.gap_scale = MeanGapScale(gaps);
   }
   if (tc.tiled()) tc.tiling_seed = DeriveSeed(seed, 0, 24);
-  const std::unique_ptr<LearnedTeacher> teacher = MakeLearnedTeacher(tc);
+  const std::unique_ptr<LearnedTeacher> teacher = entry.make_untrained(tc);
   teacher->set_domain(domain.get());
   const TeacherTrainingResult r = TrainTeacher(
       *env,

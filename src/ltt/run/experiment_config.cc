@@ -65,7 +65,7 @@ const ParamSpec* DomainParam(const std::string& spec, const std::string& key) {
 // A [[teacher]] block starts from its kind's training defaults (DefaultTeachingConfig), the
 // same as ltt train-teacher's.
 void ApplyKindDefaults(TeacherBlock& b) {
-  const LearnedTeacherConfig d = DefaultTeachingConfig(ParseTeacherKind(b.kind));
+  const LearnedTeacherConfig d = FindTeacherEntry(b.kind, "kind").training_defaults();
   b.alpha = d.params.alpha;
   b.gamma = d.params.gamma;
   b.lambda = d.params.lambda;
@@ -569,7 +569,7 @@ class Loader {
     r.Bool("keep_best", b.keep_best);
     // Zimmer's tiled teacher explores at a constant rate, its own default
     if (b.value_form == "tiled" && !t.contains("epsilon"))
-      b.epsilon = DefaultTeachingConfig(TeacherKind::kZimmer).params.epsilon;
+      b.epsilon = FindTeacherEntry(b.kind, "kind").training_defaults().params.epsilon;
     std::string intention_feature = b.intention_one_hot ? "one-hot" : "indicator";
     r.String("intention_feature", intention_feature, {"indicator", "one-hot"});
     b.intention_one_hot = intention_feature == "one-hot";

@@ -15,6 +15,9 @@ TeacherEntry LearnedEntry(TeacherKind kind, std::string summary) {
   e.params = {ParamSpec::Text("policy", "", {}, "the teacher file (made by ltt train-teacher)")};
   e.needs_intention = kind != TeacherKind::kQTeachOff;
   e.learned = true;
+  e.training_defaults = [kind] { return DefaultTeachingConfig(kind); };
+  e.session_spans_whole_run = kind == TeacherKind::kZimmer;
+  e.make_untrained = [](const LearnedTeacherConfig& c) { return MakeLearnedTeacher(c); };
   const std::string name = e.name;
   e.make = [name](const ParamValues& p, const TeacherFile* learned) -> std::unique_ptr<Teacher> {
     TeacherFile from_disk;

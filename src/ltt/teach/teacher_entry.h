@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ltt/core/param_schema.h"
+#include "ltt/teach/learned_teacher.h"
 #include "ltt/teach/teacher.h"
 
 namespace ltt {
@@ -29,6 +30,15 @@ struct TeacherEntry {
   // their policy=FILE parameter)
   std::function<std::unique_ptr<Teacher>(const ParamValues& params, const TeacherFile* learned)>
       make;
+
+  // Learned teachers' training, so ltt train-teacher, [[teacher]] blocks and the training
+  // code ask the entry rather than branch on the kind: the settings it is trained with
+  // unless told otherwise, whether a training session spans the student's whole run (its
+  // reward is the student's later progress) or ends with the budget, and the untrained
+  // teacher (zero weights) a training starts from.
+  std::function<LearnedTeacherConfig()> training_defaults;
+  bool session_spans_whole_run = false;
+  std::function<std::unique_ptr<LearnedTeacher>(const LearnedTeacherConfig&)> make_untrained;
 };
 
 }  // namespace ltt
