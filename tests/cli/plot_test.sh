@@ -95,4 +95,13 @@ fi
 links=$(grep -o '](figures/[^)]*)' "$md" | sed 's/^](//; s/)$//')
 [ "$(echo "$links" | wc -l)" -ge 12 ] || fail "fewer than 12 figures linked: $links"
 for f in $links; do check_signature "rep/$f"; done
+# an experiment without evaluation games (scored on its training episodes) has no curves:
+# its report says so instead of failing on the missing AUC
+sed -e 's/^name = "tiny-plot"/name = "tiny-no-eval"/' -e 's/^eval_every = 2/eval_every = 0/' \
+  tiny.toml >no-eval.toml
+"$ltt" run no-eval.toml --store no-eval.db -j 2 >/dev/null 2>&1 || fail "run without evaluation"
+"$ltt" report no-eval.db --out rep2 >report2.log 2>&1 ||
+  { cat report2.log; fail "report of a store without curves failed"; }
+grep -q "no evaluation games: the mean score of its 4 training episodes" rep2/report.md ||
+  fail "the report of a store without curves does not say what its score is"
 echo "plot and report of a tiny experiment: ok"

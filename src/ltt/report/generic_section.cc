@@ -42,15 +42,20 @@ void GenericSection(const StoreData& d, const PlotStats& stats,
                     std::ostream& md) {
   const StoreStats& s = stats.score;
   md << "## Experiment \"" << d.name << "\"\n\n";
+  // without evaluation games (eval_every = 0) a trial's score is its training episodes' mean
+  const std::string metric =
+      d.eval_every() > 0
+          ? fmt::format("the mean of its evaluation points after training began, {} game{} each",
+                        d.eval_games(), d.eval_games() == 1 ? "" : "s")
+          : fmt::format("no evaluation games: the mean score of its {} training episodes",
+                        d.episodes());
   md << fmt::format(
-      "Store `{}`{}: {} records. Metric: the trial's average score (the mean of its "
-      "evaluation points after training began, {} game{} each); intervals {:g}%; IQM and "
-      "P(first>second) from {} stratified-bootstrap resamples (seed {}), as `ltt stats {}` "
+      "Store `{}`{}: {} records. Metric: the trial's average score ({}); intervals {:g}%; IQM "
+      "and P(first>second) from {} stratified-bootstrap resamples (seed {}), as `ltt stats {}` "
       "prints them.\n\n",
       std::filesystem::path(d.path).filename().string(),
-      d.scale.empty() ? std::string() : ", scale \"" + d.scale + "\"", s.records, d.eval_games(),
-      d.eval_games() == 1 ? "" : "s", s.level * 100, s.resamples, s.seed,
-      std::filesystem::path(d.path).filename().string());
+      d.scale.empty() ? std::string() : ", scale \"" + d.scale + "\"", s.records, metric,
+      s.level * 100, s.resamples, s.seed, std::filesystem::path(d.path).filename().string());
   if (s.panels.empty()) md << "This store has no student trials.\n\n";
   for (const PanelStats& ps : s.panels) {
     md << "### Panel \"" << ps.panel << "\"\n\n";

@@ -70,6 +70,11 @@ PlotStats ComputePlotStats(const std::string& store_path) {
   PlotStats s;
   StatsOptions o;
   s.score = StatsForStore(store_path, o);
+  // an experiment without evaluation games (eval_every = 0: Zimmer's Mountain Car, scored
+  // on its training episodes) has no learning curves, and so no AUC to report
+  const bool curves = std::all_of(s.score.arms.begin(), s.score.arms.end(),
+                                  [](const ArmStats& a) { return a.n == 0 || a.auc_mean; });
+  if (!curves) return s;
   o.metric = "auc";
   s.auc = StatsForStore(store_path, o);
   return s;
