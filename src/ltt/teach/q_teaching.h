@@ -1,18 +1,19 @@
 // Q-Teaching (Fachantidis, Taylor & Vlahavas, Algorithm 1): a teacher that learns when to
-// advise from the acting policy's own values. At each decision of the student's training,
-// while budget is left:
+// advise from the acting policy's own values. The algorithm's lines, and where they are:
 //
-//   observe the teaching state s_T (teaching_state.h)                     (lines 5-6)
-//   a_T = argmax_a Q_T(s_T, a), epsilon-greedy while training             (line 7)
-//   if a_T = advise: the student executes a* = argmax Q_Sigma(s, .)       (lines 8-10)
-//   r_T = Q_Sigma(s, a*) - Q_Sigma(s, a^) on advice, 0 otherwise          (line 11)
-//         a^ = argmin Q_Sigma (off-student) or the announced intention (on-student)
-//   update Q_T with (s_T, a_T, r_T, s_T')                                 (line 12)
-//
-// A session is one student's training; the teacher's episode ends when the budget runs out
-// or at the horizon H. Q_T is the afterstate value (afterstate_value.h, the default) or a
-// linear action value (linear_teaching_value.h, the paper's reading), per
-// config.value_form.
+//   3-4    a teaching episode is one student's training (teaching_run.h: TrainTeacher)
+//   6      a* = argmax_a Q_Sigma(s, a)                        (the advised student)
+//   7-11   a^ = argmin_a Q_Sigma(s, a) (off-student), or the action the student announced
+//          (on-student)                                        (AdviceReward)
+//   12     a_T from the teaching state s_T (teaching_state.h), epsilon-greedy while
+//          training                                            (ShouldAdvise)
+//   13-17  on advice the student executes a*                  (advised_student.h)
+//   19     Q_Sigma stays frozen unless update_acting is set   (acting_policy.h)
+//   20-24  r_T = Q_Sigma(s, a*) - Q_Sigma(s, a^) on advice, 0 otherwise
+//   25     Q_T(s, a_T) += alpha [r_T + gamma max_a' Q_T(s', a') - Q_T(s, a_T)]: the
+//          afterstate value (afterstate_value.h, the default) or a linear action value
+//          (linear_teaching_value.h, the paper's reading), per config.value_form
+//   27     the episode ends when the budget runs out or at the student's horizon episode H
 #pragma once
 
 #include <vector>
