@@ -20,6 +20,11 @@ add_test(NAME cli.progress
 add_test(NAME cli.pacman_unchanged
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pacman_unchanged_test.sh $<TARGET_FILE:ltt>
                  ${PROJECT_SOURCE_DIR}/tests/golden/pacman-small)
+# heuristic and learned teachers on both Pac-Man students, against the export made before
+# the speed work: every result must stay the same to the bit
+add_test(NAME cli.pacman_mixed_unchanged
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pacman_unchanged_test.sh $<TARGET_FILE:ltt>
+                 ${PROJECT_SOURCE_DIR}/tests/golden/pacman-mixed)
 add_test(NAME cli.plot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.watch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/watch_test.sh $<TARGET_FILE:ltt>
                               ${PROJECT_SOURCE_DIR}/data/policies/acting-custom-q.policy)
@@ -28,7 +33,7 @@ add_test(NAME cli.install
                  ${PROJECT_VERSION})
 set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.bad_inputs cli.curve_files
                      cli.gaps cli.install cli.dump_states cli.playthrough cli.progress cli.plot cli.watch
-                     cli.pacman_unchanged cli.learned_teaching
+                     cli.pacman_unchanged cli.pacman_mixed_unchanged cli.learned_teaching
                      PROPERTIES LABELS cli TIMEOUT 600)
 # The figure script's styles and a figure from synthetic data, with Debian's python3.
 find_program(LTT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -2,7 +2,8 @@
 # Pac-Man runs are unchanged by refactoring: a small experiment touching every kind of job
 # and teacher is run and exported, and its CSVs (without the wall-clock "seconds" column)
 # must equal the ones committed in tests/golden/pacman-small, which were made before the
-# domain registry replaced the Pac-Man-only code paths.
+# domain registry replaced the Pac-Man-only code paths. tests/golden/pacman-mixed is run the
+# same way, against an export made before the speed work.
 # Usage: pacman_unchanged_test.sh LTT GOLDEN_DIR [--regenerate]
 set -euo pipefail
 ltt="$1"
@@ -32,4 +33,4 @@ PY
     exit 1
   fi
 done
-echo "pacman-small: trials, curves and episodes equal the committed export"
+echo "$(basename "$golden"): trials, curves and episodes equal the committed export"
