@@ -174,11 +174,16 @@ void RunBench(const BenchOptions& o) {
   nlohmann::json j = {{"workloads", nlohmann::json::array()}};
   for (const Workload* w : chosen) {
     const double sps = w->run(o.seconds);
+    // ns per step beside the rate: what a change saves reads directly off it
+    const double ns = 1e9 / sps;
     if (o.json)
-      j["workloads"].push_back(
-          {{"name", w->name}, {"steps_per_second", sps}, {"description", w->description}});
+      j["workloads"].push_back({{"name", w->name},
+                                {"steps_per_second", sps},
+                                {"ns_per_step", ns},
+                                {"description", w->description}});
     else
-      fmt::print("{:<14} {:>14.0f} steps/s   ({})\n", w->name, sps, w->description);
+      fmt::print("{:<14} {:>14.0f} steps/s {:>9.1f} ns/step   ({})\n", w->name, sps, ns,
+                 w->description);
   }
   if (o.json) std::cout << j.dump(2) << "\n";
 }
