@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ltt/core/bits.h"
 #include "ltt/features/per_maze.h"
 
 namespace ltt {
@@ -24,9 +25,8 @@ void DepthFeatures::Extract(const GameState& state, Move move, std::span<double>
     ++counts[std::min(reach.DepthOf(row, node), kDepth)];
   }
   for (int k = 0; k < kDepth; ++k) {
-    int pills = 0, powers = 0;
-    for (const std::uint8_t p : reach.pills(row, k)) pills += state.pills.test(p);
-    for (const std::uint8_t p : reach.powers(row, k)) powers += state.power_pill_present(p);
+    const int pills = state.pills.CountCommon(reach.pills(row, k));
+    const int powers = PopCount8(state.power_pills & reach.powers(row, k));
     out[static_cast<std::size_t>(k)] = static_cast<double>(pills) / 220.0;
     out[static_cast<std::size_t>(4 + k)] = static_cast<double>(powers) / 2.0;
     out[static_cast<std::size_t>(8 + k)] = static_cast<double>(ghosts[k]) / 4.0;

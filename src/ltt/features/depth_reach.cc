@@ -77,18 +77,16 @@ void DepthReach::BuildRow(const Maze& maze, int node, Move m, Scratch& scratch) 
   Row& r = rows_[static_cast<std::size_t>(node) * 4 + static_cast<std::size_t>(Index(m))];
 
   // objects by depth
-  r.pills[0] = static_cast<int>(pill_indices_.size());
-  r.powers[0] = static_cast<int>(power_indices_.size());
-  for (int k = 0; k < kDepth; ++k) {
-    for (int x : scratch.reached) {
-      if (depth[static_cast<std::size_t>(x)] != k) continue;
-      if (maze.pill_index(x) >= 0)
-        pill_indices_.push_back(static_cast<std::uint8_t>(maze.pill_index(x)));
-      if (maze.power_pill_index(x) >= 0)
-        power_indices_.push_back(static_cast<std::uint8_t>(maze.power_pill_index(x)));
+  r.pills = static_cast<int>(pill_sets_.size());
+  pill_sets_.resize(pill_sets_.size() + kDepth);
+  for (int x : scratch.reached) {
+    const auto k = static_cast<std::size_t>(depth[static_cast<std::size_t>(x)]);
+    if (maze.pill_index(x) >= 0)
+      pill_sets_[static_cast<std::size_t>(r.pills) + k].set(maze.pill_index(x));
+    if (const int p = maze.power_pill_index(x); p >= 0) {
+      LTT_CHECK_LT(p, 8);  // a bit of GameState::power_pills
+      r.powers[k] = static_cast<std::uint8_t>(r.powers[k] | (1u << p));
     }
-    r.pills[static_cast<std::size_t>(k) + 1] = static_cast<int>(pill_indices_.size());
-    r.powers[static_cast<std::size_t>(k) + 1] = static_cast<int>(power_indices_.size());
   }
 
   // the part of Pac-Man's own run walked first

@@ -14,6 +14,7 @@
 #include <span>
 #include <vector>
 
+#include "ltt/game/game_state.h"
 #include "ltt/game/maze.h"
 
 namespace ltt {
@@ -25,8 +26,8 @@ class DepthReach {
 
   // The walks from one node with one first move.
   struct Row {
-    std::array<int, kDepth + 1> pills{};   // depth k: pill_indices()[pills[k], pills[k+1])
-    std::array<int, kDepth + 1> powers{};  // likewise for power pill indices
+    int pills = 0;  // pill_sets_[pills + k]: the pills first reached at depth k
+    std::array<std::uint8_t, kDepth> powers{};  // bit p: power pill p first reached at depth k
     int units = 0;                   // first byte of this row's unit depths (two units per byte)
     int own_unit = -1;               // Pac-Man's run, when he stands inside one
     int ahead_lo = 1, ahead_hi = 0;  // its positions walked first, at depth 0
@@ -37,11 +38,13 @@ class DepthReach {
   const Row& row(int node, Move m) const {
     return rows_[static_cast<std::size_t>(node) * 4 + static_cast<std::size_t>(Index(m))];
   }
-  std::span<const std::uint8_t> pills(const Row& r, int depth) const {
-    return Slice(pill_indices_, r.pills, depth);
+  // As sets, so a state's count is a few masked bit counts (PillSet::CountCommon) rather
+  // than a test per pill index.
+  const PillSet& pills(const Row& r, int depth) const {
+    return pill_sets_[static_cast<std::size_t>(r.pills + depth)];
   }
-  std::span<const std::uint8_t> powers(const Row& r, int depth) const {
-    return Slice(power_indices_, r.powers, depth);
+  std::uint8_t powers(const Row& r, int depth) const {
+    return r.powers[static_cast<std::size_t>(depth)];
   }
   // The depth at which the walks of `r` first reach `node`, or kUnreached.
   int DepthOf(const Row& r, int node) const {
@@ -53,11 +56,6 @@ class DepthReach {
   }
 
  private:
-  static std::span<const std::uint8_t> Slice(const std::vector<std::uint8_t>& v,
-                                             const std::array<int, kDepth + 1>& at, int depth) {
-    const auto k = static_cast<std::size_t>(depth);
-    return {v.data() + at[k], static_cast<std::size_t>(at[k + 1] - at[k])};
-  }
   // Reused across rows while building.
   struct Scratch {
     std::vector<int> depth;       // per node, -1 when not reached
@@ -71,8 +69,9 @@ class DepthReach {
   std::vector<int> unit_, position_;  // per node: its unit, its position along a run
   std::vector<int> unit_size_;
   int num_units_ = 0;
-  std::vector<Row> rows_;  // [node][move]
-  std::vector<std::uint8_t> pill_indices_, power_indices_, unit_depths_;
+  std::vector<Row> rows_;           // [node][move]
+  std::vector<PillSet> pill_sets_;  // kDepth per row with a legal move
+  std::vector<std::uint8_t> unit_depths_;
 };
 
 }  // namespace ltt

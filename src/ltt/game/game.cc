@@ -159,10 +159,11 @@ StepEvents Game::Step(GameState& s, Move pacman, const GhostCommands& commands,
   ++s.level_time;
 
   // 9. level end (also on the step of a capture): half the value of what is left
-  const int pills_left = s.pills_left();
-  const int power_left = s.power_pills_left();
-  const bool cleared = pills_left == 0 && power_left == 0;
+  const bool cleared = !s.pills.any() && s.power_pills == 0;
   if (cleared || s.level_time >= rules_.level_limit) {
+    // counted only here: every other step needs no more than "none left"
+    const int pills_left = s.pills_left();
+    const int power_left = s.power_pills_left();
     const double left_value =
         static_cast<double>(rules_.pill_score * pills_left + rules_.power_pill_score * power_left);
     s.score += static_cast<int>(std::floor(rules_.level_end_bonus * left_value));

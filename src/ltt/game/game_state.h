@@ -4,9 +4,9 @@
 #pragma once
 
 #include <array>
-#include <bit>
 #include <cstdint>
 
+#include "ltt/core/bits.h"
 #include "ltt/game/move.h"
 
 namespace ltt {
@@ -21,7 +21,13 @@ class PillSet {
   void reset(int k) { words_[Word(k)] &= ~(std::uint64_t{1} << Bit(k)); }
   int count() const {
     int c = 0;
-    for (auto w : words_) c += std::popcount(w);
+    for (auto w : words_) c += PopCount64(w);
+    return c;
+  }
+  // How many pills are in both sets.
+  int CountCommon(const PillSet& other) const {
+    int c = 0;
+    for (std::size_t i = 0; i < words_.size(); ++i) c += PopCount64(words_[i] & other.words_[i]);
     return c;
   }
   bool any() const { return (words_[0] | words_[1] | words_[2] | words_[3]) != 0; }
@@ -63,7 +69,7 @@ struct GameState {
 
   bool power_pill_present(int k) const { return (power_pills >> k) & 1u; }
   int pills_left() const { return pills.count(); }
-  int power_pills_left() const { return std::popcount(power_pills); }
+  int power_pills_left() const { return PopCount8(power_pills); }
   bool operator==(const GameState&) const = default;
 };
 
