@@ -16,10 +16,11 @@ constexpr int PopCount64(std::uint64_t x) {
   return static_cast<int>((x * 0x0101010101010101u) >> 56);
 }
 
-// The bits set in a byte, from a 16-entry nibble table.
-constexpr int PopCount8(std::uint8_t x) {
-  constexpr std::uint8_t kNibble[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
-  return kNibble[x & 15u] + kNibble[x >> 4];
-}
+// The bits set in each nibble value; at namespace scope, so it is read from one place
+// rather than built on the stack at every call.
+inline constexpr std::uint8_t kNibbleBits[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+
+// The bits set in a byte.
+constexpr int PopCount8(std::uint8_t x) { return kNibbleBits[x & 15u] + kNibbleBits[x >> 4]; }
 
 }  // namespace ltt

@@ -77,17 +77,21 @@ void DepthReach::BuildRow(const Maze& maze, int node, Move m, Scratch& scratch) 
   Row& r = rows_[static_cast<std::size_t>(node) * 4 + static_cast<std::size_t>(Index(m))];
 
   // objects by depth
-  r.pills = static_cast<int>(pill_sets_.size());
-  pill_sets_.resize(pill_sets_.size() + kDepth);
+  std::array<PillSet, kDepth> pills{};
   for (int x : scratch.reached) {
     const auto k = static_cast<std::size_t>(depth[static_cast<std::size_t>(x)]);
-    if (maze.pill_index(x) >= 0)
-      pill_sets_[static_cast<std::size_t>(r.pills) + k].set(maze.pill_index(x));
+    if (maze.pill_index(x) >= 0) pills[k].set(maze.pill_index(x));
     if (const int p = maze.power_pill_index(x); p >= 0) {
       LTT_CHECK_LT(p, 8);  // a bit of GameState::power_pills
       r.powers[k] = static_cast<std::uint8_t>(r.powers[k] | (1u << p));
     }
   }
+  for (std::size_t k = 0; k < kDepth; ++k) {
+    r.pills[k] = static_cast<int>(pill_words_.size());
+    for (int w = 0; w < PillSet::kWords; ++w)
+      if (pills[k].word(w) != 0) pill_words_.push_back({pills[k].word(w), w});
+  }
+  r.pills[kDepth] = static_cast<int>(pill_words_.size());
 
   // the part of Pac-Man's own run walked first
   if (Straight(maze, node)) {

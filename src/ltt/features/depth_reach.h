@@ -24,9 +24,16 @@ class DepthReach {
   static constexpr int kDepth = 4;
   static constexpr int kUnreached = 15;
 
+  // Some of the pills, as a mask of one PillSet word.
+  struct PillWord {
+    std::uint64_t mask = 0;
+    int word = 0;
+  };
   // The walks from one node with one first move.
   struct Row {
-    int pills = 0;  // pill_sets_[pills + k]: the pills first reached at depth k
+    // the pills first reached at depth k: pill_words_[pills[k], pills[k+1]), their nonzero
+    // words only (pills near each other mostly share words)
+    std::array<int, kDepth + 1> pills{};
     std::array<std::uint8_t, kDepth> powers{};  // bit p: power pill p first reached at depth k
     int units = 0;                   // first byte of this row's unit depths (two units per byte)
     int own_unit = -1;               // Pac-Man's run, when he stands inside one
@@ -38,10 +45,10 @@ class DepthReach {
   const Row& row(int node, Move m) const {
     return rows_[static_cast<std::size_t>(node) * 4 + static_cast<std::size_t>(Index(m))];
   }
-  // As sets, so a state's count is a few masked bit counts (PillSet::CountCommon) rather
-  // than a test per pill index.
-  const PillSet& pills(const Row& r, int depth) const {
-    return pill_sets_[static_cast<std::size_t>(r.pills + depth)];
+  // As masks, so a state's count is a bit count or two rather than a test per pill index.
+  std::span<const PillWord> pills(const Row& r, int depth) const {
+    const auto k = static_cast<std::size_t>(depth);
+    return {pill_words_.data() + r.pills[k], static_cast<std::size_t>(r.pills[k + 1] - r.pills[k])};
   }
   std::uint8_t powers(const Row& r, int depth) const {
     return r.powers[static_cast<std::size_t>(depth)];
@@ -69,8 +76,8 @@ class DepthReach {
   std::vector<int> unit_, position_;  // per node: its unit, its position along a run
   std::vector<int> unit_size_;
   int num_units_ = 0;
-  std::vector<Row> rows_;           // [node][move]
-  std::vector<PillSet> pill_sets_;  // kDepth per row with a legal move
+  std::vector<Row> rows_;  // [node][move]
+  std::vector<PillWord> pill_words_;
   std::vector<std::uint8_t> unit_depths_;
 };
 

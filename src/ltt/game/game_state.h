@@ -24,19 +24,16 @@ class PillSet {
     for (auto w : words_) c += PopCount64(w);
     return c;
   }
-  // How many pills are in both sets.
-  int CountCommon(const PillSet& other) const {
-    int c = 0;
-    for (std::size_t i = 0; i < words_.size(); ++i) c += PopCount64(words_[i] & other.words_[i]);
-    return c;
-  }
+  // The presence bits of pills 64 i .. 64 i + 63.
+  static constexpr int kWords = 4;
+  std::uint64_t word(int i) const { return words_[static_cast<std::size_t>(i)]; }
   bool any() const { return (words_[0] | words_[1] | words_[2] | words_[3]) != 0; }
   bool operator==(const PillSet&) const = default;
 
  private:
   static std::size_t Word(int k) { return static_cast<std::size_t>(k) >> 6; }
   static unsigned Bit(int k) { return static_cast<unsigned>(k) & 63u; }
-  std::array<std::uint64_t, 4> words_{};
+  std::array<std::uint64_t, kWords> words_{};
 };
 
 struct GhostState {
