@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -33,23 +34,49 @@ struct BenchOptions {
   bool json = false;
 };
 
-// Runs `play_one(g)` (one whole game, returning its steps) until `seconds` have passed.
-double StepsPerSecond(double seconds, const std::function<long(std::uint64_t)>& play_one) {
+// A workload's rate by the wall clock, and the processor time (all threads) per step. On a
+// shared machine other processes stretch the wall time of a run but hardly its processor
+// time, so the latter compares two builds more steadily.
+struct Rate {
+  double steps_per_second = 0;
+  double cpu_ns_per_step = 0;
+};
+
+double CpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+// Times `run` (which returns steps per second by the wall clock) by processor time too.
+Rate Timed(const std::function<double()>& run) {
   using Clock = std::chrono::steady_clock;
-  long steps = 0;
-  std::uint64_t g = 0;
+  const double cpu = CpuSeconds();
   const auto start = Clock::now();
-  double elapsed = 0;
-  do {
-    for (int batch = 0; batch < 16; ++batch) steps += play_one(g++);
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  } while (elapsed < seconds);
-  return static_cast<double>(steps) / elapsed;
+  const double sps = run();
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  return {sps, (CpuSeconds() - cpu) * 1e9 / (sps * wall)};
+}
+
+// Runs `play_one(g)` (one whole game, returning its steps) until `seconds` have passed.
+Rate StepsPerSecond(double seconds, const std::function<long(std::uint64_t)>& play_one) {
+  return Timed([&] {
+    using Clock = std::chrono::steady_clock;
+    long steps = 0;
+    std::uint64_t g = 0;
+    const auto start = Clock::now();
+    double elapsed = 0;
+    do {
+      for (int batch = 0; batch < 16; ++batch) steps += play_one(g++);
+      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    } while (elapsed < seconds);
+    return static_cast<double>(steps) / elapsed;
+  });
 }
 
 struct Workload {
   std::string name, description;
-  std::function<double(double)> run;  // seconds -> steps per second
+  std::function<Rate(double)> run;  // seconds -> its rate
   std::string domain = "pacman";
 };
 
@@ -146,7 +173,7 @@ std::vector<Workload> AllWorkloads(int threads) {
                  [threads](double seconds) {
                    VectorEnvironment vec(MakeDomain("pacman"), "custom", 64, threads, 1);
                    Rng rng(1);
-                   return RandomPolicyStepsPerSecond(vec, rng, seconds);
+                   return Timed([&] { return RandomPolicyStepsPerSecond(vec, rng, seconds); });
                  }});
   return all;
 }
@@ -173,17 +200,19 @@ void RunBench(const BenchOptions& o) {
   }
   nlohmann::json j = {{"workloads", nlohmann::json::array()}};
   for (const Workload* w : chosen) {
-    const double sps = w->run(o.seconds);
+    const Rate rate = w->run(o.seconds);
+    const double sps = rate.steps_per_second;
     // ns per step beside the rate: what a change saves reads directly off it
     const double ns = 1e9 / sps;
     if (o.json)
       j["workloads"].push_back({{"name", w->name},
                                 {"steps_per_second", sps},
                                 {"ns_per_step", ns},
+                                {"cpu_ns_per_step", rate.cpu_ns_per_step},
                                 {"description", w->description}});
     else
-      fmt::print("{:<14} {:>14.0f} steps/s {:>9.1f} ns/step   ({})\n", w->name, sps, ns,
-                 w->description);
+      fmt::print("{:<14} {:>14.0f} steps/s {:>9.1f} ns/step {:>9.1f} cpu ns/step   ({})\n", w->name,
+                 sps, ns, rate.cpu_ns_per_step, w->description);
   }
   if (o.json) std::cout << j.dump(2) << "\n";
 }
