@@ -97,26 +97,6 @@ void GhostDistanceIndex::CheckPathKeys(const Maze& maze) const {
   }
 }
 
-GhostDistanceIndex::Origin GhostDistanceIndex::From(int a, Move last) const {
-  Origin o;
-  o.from = a;
-  const NodeEntries& ne = nodes_[static_cast<std::size_t>(a)];
-  o.stuck = ne.count == 0;
-  if (o.stuck) return o;
-  const Entry& start =
-      ne.entries[static_cast<std::size_t>(ne.start[static_cast<std::size_t>(LastIndex(last))])];
-  o.at_junction = start.length == 0;
-  o.junction = start.junction;
-  o.path_entering = start.entering;
-  o.entered = start.entering != Move::kNeutral ? start.entering : last;
-  o.length = start.length;
-  const auto count = static_cast<std::size_t>(num_junctions_);
-  o.best = &best_[(static_cast<std::size_t>(start.junction_id) * 5 +
-                   static_cast<std::size_t>(LastIndex(o.entered))) *
-                  count];
-  return o;
-}
-
 int GhostDistanceIndex::Distance(const Origin& o, int b) const {
   const NodeEntries& target = nodes_[static_cast<std::size_t>(b)];
   if (target.junction_id >= 0) return DistanceToJunction(o, b, target.junction_id);

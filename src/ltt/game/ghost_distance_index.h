@@ -37,6 +37,7 @@ class GhostDistanceIndex {
 
   explicit GhostDistanceIndex(const Maze& maze);
 
+  // Inline (below): asked for every ghost of every state, and small.
   Origin From(int a, Move last) const;
   // g(origin.from, b, L); b must have neighbours (a corridor node), as for the maze's own.
   int Distance(const Origin& origin, int b) const;
@@ -74,5 +75,25 @@ class GhostDistanceIndex {
   std::vector<std::int16_t> best_;  // [junction id][entered index 0..4][junction id]
   int num_junctions_ = 0;
 };
+
+inline GhostDistanceIndex::Origin GhostDistanceIndex::From(int a, Move last) const {
+  Origin o;
+  o.from = a;
+  const NodeEntries& ne = nodes_[static_cast<std::size_t>(a)];
+  o.stuck = ne.count == 0;
+  if (o.stuck) return o;
+  const Entry& start =
+      ne.entries[static_cast<std::size_t>(ne.start[static_cast<std::size_t>(LastIndex(last))])];
+  o.at_junction = start.length == 0;
+  o.junction = start.junction;
+  o.path_entering = start.entering;
+  o.entered = start.entering != Move::kNeutral ? start.entering : last;
+  o.length = start.length;
+  const auto count = static_cast<std::size_t>(num_junctions_);
+  o.best = &best_[(static_cast<std::size_t>(start.junction_id) * 5 +
+                   static_cast<std::size_t>(LastIndex(o.entered))) *
+                  count];
+  return o;
+}
 
 }  // namespace ltt
