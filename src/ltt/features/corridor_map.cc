@@ -51,6 +51,34 @@ CorridorMap::CorridorMap(const Maze& maze) {
   }
   place_begin_[n_nodes] = static_cast<int>(places_.size());
   BuildReach();
+  branch_begin_.assign(static_cast<std::size_t>(num_corridors()) + 1, 0);
+  for (int c = 0; c < num_corridors(); ++c) {
+    branch_begin_[static_cast<std::size_t>(c)] = static_cast<int>(branches_.size());
+    AddBranches(c, 1, 0, static_cast<int>(branches_.size()));
+  }
+  branch_begin_.back() = static_cast<int>(branches_.size());
+}
+
+// The corridors after c, `before` nodes past the end of the corridor whose list starts at
+// `begin`, depth first.
+void CorridorMap::AddBranches(int c, int depth, int before, int begin) {
+  if (depth > kBranchLevels) return;
+  const Corridor& cor = corridor(c);
+  for (int k = 0; k < cor.num_next; ++k) {
+    const int next = cor.next[static_cast<std::size_t>(k)];
+    const Corridor& n = corridor(next);
+    const auto at = branches_.size();
+    LTT_CHECK_LT(before + n.length, 1 << 15);  // fits the 16-bit fields
+    LTT_CHECK_LT(num_corridors(), 1 << 15);
+    branches_.push_back({static_cast<std::int16_t>(next), static_cast<std::int16_t>(n.end_id),
+                         static_cast<std::int16_t>(before),
+                         static_cast<std::int16_t>(before + n.length),
+                         static_cast<std::int8_t>(depth), 0});
+    AddBranches(next, depth + 1, before + n.length, begin);
+    const int skip = static_cast<int>(branches_.size()) - begin;
+    LTT_CHECK_LT(skip, 1 << 15);
+    branches_[at].skip = static_cast<std::int16_t>(skip);
+  }
 }
 
 // reach(c, 1) = {c}; reach(c, l) = {c} and reach(next, l - 1) of each corridor after c.

@@ -45,6 +45,17 @@ class CorridorMap {
     int position;
   };
 
+  // A corridor a walk may take after a given one, within kBranchLevels corridors of it.
+  struct Branch {
+    std::int16_t corridor;
+    std::int16_t end_id;  // the corridor's
+    std::int16_t before;  // nodes stepped on between the given corridor's end and its start
+    std::int16_t after;   // ... and its end: before + its length
+    std::int8_t depth;    // corridors after the given one, 1..kBranchLevels
+    std::int16_t skip;    // the index after its own branches
+  };
+  static constexpr int kBranchLevels = 3;
+
   explicit CorridorMap(const Maze& maze);
 
   int num_corridors() const { return static_cast<int>(corridors_.size()); }
@@ -70,6 +81,15 @@ class CorridorMap {
     return {places_.data() + place_begin_[n],
             static_cast<std::size_t>(place_begin_[n + 1] - place_begin_[n])};
   }
+  // Every way on from the end of c, up to kBranchLevels corridors, in the order a
+  // depth-first walk that goes on in move order meets them (each corridor before its own
+  // branches), so such a walk is a loop over a list, and a branch it does not take is
+  // passed over by its skip index.
+  std::span<const Branch> branches(int c) const {
+    const auto i = static_cast<std::size_t>(c);
+    return {branches_.data() + branch_begin_[i],
+            static_cast<std::size_t>(branch_begin_[i + 1] - branch_begin_[i])};
+  }
   // Sets of corridors as bits, `words()` 64-bit words each.
   static constexpr int kMaxLevels = 5;
   int words() const { return words_; }
@@ -92,6 +112,7 @@ class CorridorMap {
   int AddCorridor(const Maze& maze, int from, Move m);
   void Cover(int c);
   void BuildReach();
+  void AddBranches(int c, int depth, int before, int begin);
 
   std::vector<Corridor> corridors_;
   std::vector<int> nodes_;
@@ -102,6 +123,8 @@ class CorridorMap {
   std::vector<int> place_begin_;  // per node, plus one
   int words_ = 0;
   std::vector<std::uint64_t> reach_;  // [corridor][levels - 1][word]
+  std::vector<Branch> branches_;
+  std::vector<int> branch_begin_;  // per corridor, plus one
 };
 
 }  // namespace ltt

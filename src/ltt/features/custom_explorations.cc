@@ -8,10 +8,40 @@
 
 namespace ltt {
 
-// §2.1, from position `from` of `corridor` with `walked` steps done before it: the best safety
-// of each junction reached per depth, the depth of the first corridor with a pill and no
-// power pill, and the depth of the first power pill passed.
-void CustomFeatures::ExploreJunctions(int corridor, int from, int depth, int walked) {
+// §2.1, from position `from` of `corridor`: the best safety of each junction reached per
+// depth, the depth of the first corridor with a pill and no power pill, and the depth of the
+// first power pill passed. The walk goes depth first, in move order, through the corridors'
+// precomputed branch lists (CorridorMap::branches) rather than by recursion: the same
+// corridors in the same order.
+void CustomFeatures::ExploreJunctions(int corridor, int from) {
+  if (!WalkJunctionCorridor(corridor, from, 0, 0)) return;
+  const int walked = corridors_->corridor(corridor).length - from;
+  static_assert(CorridorMap::kBranchLevels == kDepth - 1);
+  const std::span<const CorridorMap::Branch> branches = corridors_->branches(corridor);
+  for (std::size_t i = 0; i < branches.size();) {
+    const CorridorMap::Branch& b = branches[i];
+    const auto ci = static_cast<std::size_t>(b.corridor);
+    bool on;
+    if (((ghosts_on_[ci] & enemies_) | powers_on_[ci]) != 0) {
+      on = WalkJunctionCorridor(b.corridor, 0, b.depth, walked + b.before);
+    } else {
+      // nothing on the corridor stops the walk: WalkJunctionCorridor's last part, inline
+      const int safety =
+          junction_nearest_[static_cast<std::size_t>(b.end_id)] - walked - b.after - kEat;
+      on = safety > 0;
+      if (on) {
+        auto& best = depth_best_[static_cast<std::size_t>(b.depth)];
+        best = std::max(best, safety);
+        if (b.depth < pill_depth_ && PillOn(b.corridor)) pill_depth_ = b.depth;
+      }
+    }
+    i = on ? i + 1 : static_cast<std::size_t>(b.skip);
+  }
+}
+
+// One corridor of the junction walk, with `walked` steps done before it; false when the
+// walk ends on it (and does not go on to its branches).
+bool CustomFeatures::WalkJunctionCorridor(int corridor, int from, int depth, int walked) {
   const CorridorMap& map = *corridors_;
   const auto ci = static_cast<std::size_t>(corridor);
   const Corridor& c = map.corridor(corridor);
@@ -30,23 +60,21 @@ void CustomFeatures::ExploreJunctions(int corridor, int from, int depth, int wal
     for (const CorridorMap::Item& p : map.powers(c)) {  // by position
       if (p.position >= stop) break;
       if (p.position < from || !state_->power_pill_present(p.index)) continue;
-      if (Safety(map.node(c, p.position), walked + p.position - from + 1) <= 0) return;
+      if (Safety(map.node(c, p.position), walked + p.position - from + 1) <= 0) return false;
       power_seen = true;
       power_depth_ = std::min(power_depth_, depth);
     }
-    if (stop < c.length) return;
+    if (stop < c.length) return false;
   }
   const int safety = junction_nearest_[static_cast<std::size_t>(c.end_id)] - at_end - kEat;
-  if (safety <= 0) return;
+  if (safety <= 0) return false;
   // the reference keeps a junction -> best safety map per depth and later takes its
   // maximum; that maximum is simply the largest safety recorded at the depth
   auto& best = depth_best_[static_cast<std::size_t>(depth)];
   best = std::max(best, safety);
   // reaching the junction means every node of the corridor was stepped on
   if (!power_seen && depth < pill_depth_ && PillAhead(corridor, from)) pill_depth_ = depth;
-  if (depth + 1 < kDepth)
-    for (int k = 0; k < c.num_next; ++k)
-      ExploreJunctions(c.next[static_cast<std::size_t>(k)], 0, depth + 1, at_end);
+  return true;
 }
 
 // §2.2: the closest way to each edible ghost along safe corridors; at a junction the

@@ -14,6 +14,15 @@ void SetBit(std::vector<std::uint64_t>& set, int i) {
 
 }  // namespace
 
+const std::array<double, CustomFeatures::kMaxD + 1> CustomFeatures::kClosenessSquared = [] {
+  std::array<double, kMaxD + 1> squares{};
+  for (int d = 0; d <= kMaxD; ++d) {
+    const double closeness = (kMaxD - d) / 4.0;
+    squares[static_cast<std::size_t>(d)] = closeness * closeness;
+  }
+  return squares;
+}();
+
 CustomFeatures::CustomFeatures(std::shared_ptr<const Maze> maze)
     : maze_(std::move(maze)),
       ghost_distance_(PerMaze<GhostDistanceIndex>(maze_)),
@@ -160,7 +169,7 @@ void CustomFeatures::ExtractMove(Move move, std::span<double> out) {
   depth_best_.fill(-1);
   power_depth_ = kDepth;
   pill_depth_ = kDepth;
-  ExploreJunctions(start.corridor, start.position, 0, 0);
+  ExploreJunctions(start.corridor, start.position);
 
   // safety at depth 0, and no deeper safety may exceed it
   const int safety0 = std::max(0, depth_best_[0]);
@@ -214,20 +223,13 @@ bool CustomFeatures::PowerPillAhead(const Corridor& c, int from) const {
 }
 
 bool CustomFeatures::PillAhead(int corridor, int from) {
-  const Corridor& c = corridors_->corridor(corridor);
-  auto any = [&] {
-    for (const CorridorMap::Item& p : corridors_->pills(c))
-      if (p.position >= from && state_->pills.test(p.index)) return true;
-    return false;
-  };
-  if (from > 0) return any();
-  // whole corridors are asked again by other branches, moves and states
-  const auto i = static_cast<std::size_t>(corridor);
-  if (pills_stamp_[i] != pills_epoch_) {
-    pills_stamp_[i] = pills_epoch_;
-    pills_on_[i] = any();
-  }
-  return pills_on_[i] != 0;
+  return from > 0 ? AnyPillFrom(corridor, from) : PillOn(corridor);
+}
+
+bool CustomFeatures::AnyPillFrom(int corridor, int from) const {
+  for (const CorridorMap::Item& p : corridors_->pills(corridors_->corridor(corridor)))
+    if (p.position >= from && state_->pills.test(p.index)) return true;
+  return false;
 }
 
 }  // namespace ltt

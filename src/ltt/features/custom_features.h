@@ -63,7 +63,8 @@ class CustomFeatures final : public FeatureSet {
   double FutureFeast();
   // per move
   void ExtractMove(Move move, std::span<double> out);
-  void ExploreJunctions(int corridor, int from, int depth, int walked);
+  void ExploreJunctions(int corridor, int from);
+  bool WalkJunctionCorridor(int corridor, int from, int depth, int walked);
   Distances ExploreFeast(int corridor, int from, int depth, int walked, Distances p);
   Distances ExploreEnemies(int corridor, int from, int depth, int walked, Distances p) const;
 
@@ -71,15 +72,25 @@ class CustomFeatures final : public FeatureSet {
   int Safety(int node, int walked) { return NearestEnemy(node) - walked - kEat; }
   bool PowerPillAhead(const Corridor& c, int from) const;
   bool PillAhead(int corridor, int from);
-  // score(p) = (1/4) sum over the ghosts of ((MAXD - p_G) / 4)^2
+  // PillAhead(corridor, 0), inline: whole corridors are asked again by other branches, moves
+  // and states, so the answer is kept while the pills stay the same
+  bool PillOn(int corridor) {
+    const auto i = static_cast<std::size_t>(corridor);
+    if (pills_stamp_[i] != pills_epoch_) {
+      pills_stamp_[i] = pills_epoch_;
+      pills_on_[i] = AnyPillFrom(corridor, 0);
+    }
+    return pills_on_[i] != 0;
+  }
+  bool AnyPillFrom(int corridor, int from) const;
+  // score(p) = (1/4) sum over the ghosts of ((MAXD - p_G) / 4)^2, the squares read from a
+  // table of the same products (p_G is a walk length in 1..MAXD), summed in ghost order
   static double Score(const Distances& p) {
     double sum = 0.0;
-    for (int d : p) {
-      const double closeness = (kMaxD - d) / 4.0;
-      sum += closeness * closeness;
-    }
+    for (int d : p) sum += kClosenessSquared[static_cast<std::size_t>(d)];
     return sum / 4.0;
   }
+  static const std::array<double, kMaxD + 1> kClosenessSquared;  // by p_G
 
   std::shared_ptr<const Maze> maze_;
   // shared per maze
