@@ -54,7 +54,7 @@ class CorridorMap {
     std::int8_t depth;    // corridors after the given one, 1..kBranchLevels
     std::int16_t skip;    // the index after its own branches
   };
-  static constexpr int kBranchLevels = 3;
+  static constexpr int kBranchLevels = 4;
 
   explicit CorridorMap(const Maze& maze);
 

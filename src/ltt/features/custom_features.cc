@@ -178,20 +178,18 @@ void CustomFeatures::ExtractMove(Move move, std::span<double> out) {
     out[k] = std::min(safety0, std::max(0, depth_best_[k])) / 200.0;
   out[4] = (kDepth - pill_depth_) / 4.0;
   // a walk that meets no edible ghost finds nothing: score(200, 200, 200, 200) = 0
-  const Distances none = {kMaxD, kMaxD, kMaxD, kMaxD};
   const bool feast =
       CorridorMap::Meet(corridors_->reach(start.corridor, kFeastDepth), edible_corridors_);
-  out[5] = (feast ? Score(ExploreFeast(start.corridor, start.position, 0, 0, none)) : 0.0) / 2500.0;
+  out[5] = (feast ? ExploreFeast(start.corridor, start.position) : 0.0) / 2500.0;
 }
 
 double CustomFeatures::FutureFeast() {
   const int pacman = state_->pacman_node;
-  const Distances none = {kMaxD, kMaxD, kMaxD, kMaxD};
   double best = 0.0;  // a walk that meets no enemy scores 0
   for (Move q : maze_->legal(pacman)) {
     const CorridorMap::Start start = corridors_->start(pacman, q);
     if (CorridorMap::Meet(corridors_->reach(start.corridor, kEnemyDepth), enemy_corridors_))
-      best = std::max(best, Score(ExploreEnemies(start.corridor, start.position, 0, 0, none)));
+      best = std::max(best, ExploreEnemies(start.corridor, start.position));
   }
   return best;
 }

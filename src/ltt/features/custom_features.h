@@ -5,8 +5,10 @@
 //
 // The values are those of the node-by-node procedure of the spec, bit for bit, but the
 // explorations walk whole corridors (CorridorMap) and look at single nodes only where a ghost
-// or a power pill is; walks that cannot meet the ghosts they look for are not taken; and the
-// nearest enemy of every junction is worked out once per state (GhostDistanceIndex).
+// or a power pill is, going through precomputed lists of the corridors that follow a
+// corridor (CorridorMap::branches) instead of recursing; walks that cannot meet the ghosts
+// they look for are not taken; and the nearest enemy of every junction is worked out once per
+// state (GhostDistanceIndex).
 #pragma once
 
 #include <array>
@@ -65,8 +67,10 @@ class CustomFeatures final : public FeatureSet {
   void ExtractMove(Move move, std::span<double> out);
   void ExploreJunctions(int corridor, int from);
   bool WalkJunctionCorridor(int corridor, int from, int depth, int walked);
-  Distances ExploreFeast(int corridor, int from, int depth, int walked, Distances p);
-  Distances ExploreEnemies(int corridor, int from, int depth, int walked, Distances p) const;
+  double ExploreFeast(int corridor, int from);  // the best score
+  bool FeastCorridor(int corridor, int from, int walked, Distances& p);
+  double ExploreEnemies(int corridor, int from) const;  // the best score
+  void EnemyCorridor(int corridor, int from, int walked, Distances& p) const;
 
   int NearestEnemy(int node);
   int Safety(int node, int walked) { return NearestEnemy(node) - walked - kEat; }
