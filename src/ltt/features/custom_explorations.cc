@@ -18,16 +18,21 @@ void CustomFeatures::ExploreJunctions(int corridor, int from) {
   const int walked = corridors_->corridor(corridor).length - from;
   static_assert(CorridorMap::kBranchLevels >= kDepth - 1);
   const std::span<const CorridorMap::Branch> branches = corridors_->branches(corridor);
+  // through locals: the byte stores of PillOn may alias anything, and the compiler would
+  // otherwise read these members again on every branch
+  const std::uint8_t* const ghosts_on = ghosts_on_.data();
+  const std::uint8_t* const powers_on = powers_on_.data();
+  const std::int16_t* const nearest = junction_nearest_.data();
+  const std::uint8_t enemies = enemies_;
   for (std::size_t i = 0; i < branches.size();) {
     const CorridorMap::Branch& b = branches[i];
     const auto ci = static_cast<std::size_t>(b.corridor);
     bool on;
-    if (((ghosts_on_[ci] & enemies_) | powers_on_[ci]) != 0) {
+    if (((ghosts_on[ci] & enemies) | powers_on[ci]) != 0) {
       on = WalkJunctionCorridor(b.corridor, 0, b.depth, walked + b.before);
     } else {
       // nothing on the corridor stops the walk: WalkJunctionCorridor's last part, inline
-      const int safety =
-          junction_nearest_[static_cast<std::size_t>(b.end_id)] - walked - b.after - kEat;
+      const int safety = nearest[static_cast<std::size_t>(b.end_id)] - walked - b.after - kEat;
       on = safety > 0;
       if (on) {
         auto& best = depth_best_[static_cast<std::size_t>(b.depth)];

@@ -6,13 +6,6 @@
 #include "ltt/features/per_maze.h"
 
 namespace ltt {
-namespace {
-
-void SetBit(std::vector<std::uint64_t>& set, int i) {
-  set[static_cast<std::size_t>(i) / 64] |= std::uint64_t{1} << (static_cast<unsigned>(i) % 64);
-}
-
-}  // namespace
 
 const std::array<double, CustomFeatures::kMaxD + 1> CustomFeatures::kClosenessSquared = [] {
   std::array<double, kMaxD + 1> squares{};
@@ -36,7 +29,8 @@ CustomFeatures::CustomFeatures(std::shared_ptr<const Maze> maze)
   placed_.fill(kNoNode);
   edible_corridors_.assign(words, 0);
   enemy_corridors_.assign(words, 0);
-  junction_nearest_.assign(maze_->junctions().size(), 0);
+  // padded like the rows it is worked out from; the padding is never read
+  junction_nearest_.assign(static_cast<std::size_t>(junction_distances_->stride()), 0);
   nearest_.assign(nodes, 0);
   nearest_stamp_.assign(nodes, 0);
   powers_on_.assign(corridors, 0);
@@ -64,6 +58,12 @@ void CustomFeatures::ExtractAll(const GameState& state, const MoveList& moves,
 
 void CustomFeatures::BeginState(const GameState& state) {
   state_ = &state;
+  // Pac-Man's rows of the distance tables are needed below and mostly not in cache: asked for
+  // all at once here, they arrive together instead of one after another
+  const char* row = reinterpret_cast<const char*>(junction_distances_->row(state.pacman_node));
+  for (int b = 0; b < junction_distances_->stride() * 2; b += 64) __builtin_prefetch(row + b);
+  for (const GhostState& ghost : state.ghosts)
+    __builtin_prefetch(maze_->distance_address(state.pacman_node, ghost.node));
   if (++stamp_ == 0) {  // wrapped: forget every old stamp
     std::fill(nearest_stamp_.begin(), nearest_stamp_.end(), 0);
     stamp_ = 1;
@@ -80,18 +80,28 @@ void CustomFeatures::BeginState(const GameState& state) {
   FindNearestAtJunctions();
 }
 
+// The tables are reached through locals: the byte stores below may alias anything, and the
+// compiler would otherwise read every member pointer again after each of them.
 void CustomFeatures::PlaceGhosts() {
   const Maze& maze = *maze_;
   const CorridorMap& map = *corridors_;
   const GameState& state = *state_;
+  std::uint8_t* const ghosts_on = ghosts_on_.data();
+  std::int16_t* const ghost_at = ghost_at_.data();
+  std::uint64_t* const edible_set = edible_corridors_.data();
+  std::uint64_t* const enemy_set = enemy_corridors_.data();
+  // only the last state's ghosts set anything: clearing their corridors (and the set words
+  // those fall in) clears all
   for (const int node : placed_) {
     if (node == kNoNode) continue;
-    for (const CorridorMap::Place& p : map.places(node))
-      ghosts_on_[static_cast<std::size_t>(p.corridor)] = 0;
+    for (const CorridorMap::Place& p : map.places(node)) {
+      const auto c = static_cast<std::size_t>(p.corridor);
+      ghosts_on[c] = 0;
+      edible_set[c / 64] = 0;
+      enemy_set[c / 64] = 0;
+    }
   }
-  enemies_ = edible_ = on_maze_ = 0;
-  std::fill(edible_corridors_.begin(), edible_corridors_.end(), 0);
-  std::fill(enemy_corridors_.begin(), enemy_corridors_.end(), 0);
+  std::uint8_t enemies = 0, edible = 0, on_maze = 0;
   for (std::size_t g = 0; g < kNumGhosts; ++g) {
     const GhostState& ghost = state.ghosts[g];
     const auto bit = static_cast<std::uint8_t>(1u << g);
@@ -99,17 +109,21 @@ void CustomFeatures::PlaceGhosts() {
     const bool threat = !ghost.edible() && ghost.node != maze.lair();
     info.limit = threat ? maze.distance(state.pacman_node, ghost.node) : kIdle;
     if (threat) info.origin = ghost_distance_->From(ghost.node, ghost.last_move);
-    (ghost.edible() ? edible_ : enemies_) |= bit;
+    (ghost.edible() ? edible : enemies) |= bit;
     placed_[g] = ghost.node;
-    std::vector<std::uint64_t>& set = ghost.edible() ? edible_corridors_ : enemy_corridors_;
-    for (const CorridorMap::Place& p : map.places(ghost.node)) {
+    std::uint64_t* const set = ghost.edible() ? edible_set : enemy_set;
+    const std::span<const CorridorMap::Place> places = map.places(ghost.node);
+    if (!places.empty()) on_maze |= bit;
+    for (const CorridorMap::Place& p : places) {
       const auto c = static_cast<std::size_t>(p.corridor);
-      ghosts_on_[c] |= bit;
-      ghost_at_[c * kNumGhosts + g] = static_cast<std::int16_t>(p.position);
-      SetBit(set, p.corridor);
-      on_maze_ |= bit;
+      ghosts_on[c] |= bit;
+      ghost_at[c * kNumGhosts + g] = static_cast<std::int16_t>(p.position);
+      set[c / 64] |= std::uint64_t{1} << (c % 64);
     }
   }
+  enemies_ = enemies;
+  edible_ = edible;
+  on_maze_ = on_maze;
 }
 
 void CustomFeatures::PlacePowerPills() {
@@ -124,6 +138,21 @@ void CustomFeatures::PlacePowerPills() {
   powers_valid_ = true;
 }
 
+namespace {
+
+// nearest[j] = min(nearest[j], from_pacman[j] < limit ? length + best[j] : far) for every j:
+// with the rows known apart (restrict), the compiler vectorizes it without alias checks.
+void LowerNearest(std::int16_t* __restrict nearest, const std::int16_t* __restrict from_pacman,
+                  const std::int16_t* __restrict best, std::size_t count, std::int16_t limit,
+                  std::int16_t length, std::int16_t far) {
+  for (std::size_t j = 0; j < count; ++j) {
+    const auto via = static_cast<std::int16_t>(length + best[j]);
+    nearest[j] = std::min(nearest[j], from_pacman[j] < limit ? via : far);
+  }
+}
+
+}  // namespace
+
 // Every junction at once: most of them are asked for anyway, and this way the ghost
 // distance is one table row per ghost (GhostDistanceIndex::DistanceToJunction, unrolled) in
 // 16-bit lanes. All values are small: maze distances, ghost distances, MAXD.
@@ -131,16 +160,15 @@ void CustomFeatures::FindNearestAtJunctions() {
   const auto count = junction_nearest_.size();
   std::int16_t* nearest = junction_nearest_.data();
   const std::int16_t* from_pacman = junction_distances_->row(state_->pacman_node);
-  std::fill(junction_nearest_.begin(), junction_nearest_.end(),
-            std::numeric_limits<std::int16_t>::max());
   constexpr auto kFar = static_cast<std::int16_t>(kMaxD);
-  bool idle = false;  // a ghost that cannot threaten counts MAXD everywhere
+  // a ghost that cannot threaten counts MAXD everywhere: the minimum starts there
+  const bool idle = std::any_of(ghosts_.begin(), ghosts_.end(),
+                                [](const Ghost& ghost) { return ghost.limit == kIdle; });
+  std::fill(junction_nearest_.begin(), junction_nearest_.end(),
+            idle ? kFar : std::numeric_limits<std::int16_t>::max());
   for (const Ghost& ghost : ghosts_) {
     const GhostDistanceIndex::Origin& o = ghost.origin;
-    if (ghost.limit == kIdle) {
-      idle = true;
-      continue;
-    }
+    if (ghost.limit == kIdle) continue;
     const auto limit = static_cast<std::int16_t>(ghost.limit);
     if (o.stuck) {  // no neighbours: every ghost distance is 0
       for (std::size_t j = 0; j < count; ++j)
@@ -148,20 +176,14 @@ void CustomFeatures::FindNearestAtJunctions() {
       continue;
     }
     const auto length = static_cast<std::int16_t>(o.length);
-    const std::int16_t* best = o.best;
     // the junction ending the start path (or the ghost's own) is at the path's length: it
-    // is set apart, so the loop below stays branch-free
+    // is set apart, so the loop stays branch-free
     const auto end = static_cast<std::size_t>(ghost_distance_->junction_id(o.junction));
     const std::int16_t nearest_end =
         std::min(nearest[end], from_pacman[end] < limit ? length : kFar);
-    for (std::size_t j = 0; j < count; ++j) {
-      const auto via = static_cast<std::int16_t>(length + best[j]);
-      nearest[j] = std::min(nearest[j], from_pacman[j] < limit ? via : kFar);
-    }
+    LowerNearest(nearest, from_pacman, o.best, count, limit, length, kFar);
     nearest[end] = nearest_end;
   }
-  if (idle)
-    for (std::size_t j = 0; j < count; ++j) nearest[j] = std::min(nearest[j], kFar);
 }
 
 void CustomFeatures::ExtractMove(Move move, std::span<double> out) {

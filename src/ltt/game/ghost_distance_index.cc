@@ -49,7 +49,9 @@ GhostDistanceIndex::GhostDistanceIndex(const Maze& maze) {
 
   // step 5b, reduced: the best table value over the moves allowed after entering J with M
   const auto count = static_cast<std::size_t>(num_junctions_);
-  best_.assign(count * 5 * count, kNone);
+  stride_ = Padded(num_junctions_);
+  const auto stride = static_cast<std::size_t>(stride_);
+  best_.assign(count * 5 * stride, 0);
   for (std::size_t j = 0; j < count; ++j) {
     for (int mi = 0; mi < 5; ++mi) {
       const Move entered = mi < 4 ? MoveFromIndex(mi) : Move::kNeutral;
@@ -58,7 +60,8 @@ GhostDistanceIndex::GhostDistanceIndex(const Maze& maze) {
         for (Move m : maze.legal(junctions[j], entered))
           best = std::min(best, maze.junction_distance(junctions[j], m, junctions[k]));
         LTT_CHECK_LE(best, kNone);  // fits the table
-        best_[(j * 5 + static_cast<std::size_t>(mi)) * count + k] = static_cast<std::int16_t>(best);
+        best_[(j * 5 + static_cast<std::size_t>(mi)) * stride + k] =
+            static_cast<std::int16_t>(best);
       }
     }
   }

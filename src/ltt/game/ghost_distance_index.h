@@ -48,6 +48,11 @@ class GhostDistanceIndex {
     if (b == o.junction) return o.length;  // it ends the start path
     return o.length + o.best[id];          // its self entry never satisfies 5a
   }
+  // Rows of per-junction values (Origin::best here, JunctionDistances) are padded to a
+  // multiple of 8 entries, so a pass over every junction in 16-bit lanes has no scalar tail;
+  // the padding holds 0 and means nothing.
+  static constexpr int kLanes = 8;
+  static int Padded(int junctions) { return (junctions + kLanes - 1) / kLanes * kLanes; }
   // The junction's position in Maze::junctions(), or -1 for other nodes.
   int junction_id(int node) const { return nodes_[static_cast<std::size_t>(node)].junction_id; }
 
@@ -72,8 +77,9 @@ class GhostDistanceIndex {
 
   std::vector<NodeEntries> nodes_;
   std::vector<int> junction_id_;    // by node, -1 for non-junctions
-  std::vector<std::int16_t> best_;  // [junction id][entered index 0..4][junction id]
+  std::vector<std::int16_t> best_;  // [junction id][entered index 0..4][junction id, padded]
   int num_junctions_ = 0;
+  int stride_ = 0;  // Padded(num_junctions_)
 };
 
 inline GhostDistanceIndex::Origin GhostDistanceIndex::From(int a, Move last) const {
@@ -89,10 +95,9 @@ inline GhostDistanceIndex::Origin GhostDistanceIndex::From(int a, Move last) con
   o.path_entering = start.entering;
   o.entered = start.entering != Move::kNeutral ? start.entering : last;
   o.length = start.length;
-  const auto count = static_cast<std::size_t>(num_junctions_);
   o.best = &best_[(static_cast<std::size_t>(start.junction_id) * 5 +
                    static_cast<std::size_t>(LastIndex(o.entered))) *
-                  count];
+                  static_cast<std::size_t>(stride_)];
   return o;
 }
 

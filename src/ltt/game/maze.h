@@ -105,6 +105,11 @@ class Maze {
     return distances_[Idx(a) * static_cast<std::size_t>(num_nodes()) + Idx(b)];
   }
   int max_distance() const { return max_distance_; }
+  // Where distance(a, b) is stored: for callers that fetch it ahead of use (the table is
+  // large, and a row is far from the last one asked).
+  const std::int16_t* distance_address(int a, int b) const {
+    return &distances_[Idx(a) * static_cast<std::size_t>(num_nodes()) + Idx(b)];
+  }
 
   // The reference framework's ghost distance g(a, b, last) (distances-and-ghosts §3).
   int ghost_distance(int a, int b, Move last) const;
