@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "ltt/core/error.h"
+#include "ltt/run/job_cost.h"
 #include "ltt/run/job_runner.h"
 #include "ltt/run/job_wire.h"
 #include "ltt/run/mpi_transport.h"
@@ -187,6 +188,7 @@ RunSummary RunExperimentMpi(MPI_Comm comm, const ExperimentConfig& config,
           todo[static_cast<int>(plan[i].kind)].push_back(i);
         }
       }
+      for (auto& stage : todo) CostliestFirst(config, plan, stage);
     } catch (const std::exception& e) {
       error = e.what();
     }

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "ltt/core/error.h"
+#include "ltt/run/job_cost.h"
 #include "ltt/run/job_runner.h"
 #include "ltt/store/result_store.h"
 
@@ -56,14 +57,15 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
                                        : TeacherArtifact(config.teachers[b].name);
     return store.GetArtifact(artifact).has_value();
   };
-  std::vector<const Job*> todo[kStages];
-  for (const Job& job : plan) {
-    if (stored(job)) {
+  std::vector<std::size_t> todo[kStages];  // plan indices, by stage
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (stored(plan[i])) {
       ++summary.skipped;
       continue;
     }
-    todo[static_cast<int>(job.kind)].push_back(&job);
+    todo[static_cast<int>(plan[i].kind)].push_back(i);
   }
+  for (auto& stage : todo) CostliestFirst(config, plan, stage);
   int total = 0;
   for (const auto& stage : todo) total += static_cast<int>(stage.size());
   std::atomic<int> finished{0};
@@ -79,7 +81,7 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
     auto worker = [&] {
       try {
         for (std::size_t i = next++; i < jobs.size(); i = next++) {
-          const Job& job = *jobs[i];
+          const Job& job = plan[jobs[i]];
           JobOutput out = RunJob(config, job, artifacts);
           // the artifact first: a crash between the two writes only redoes this job
           if (!out.record.failed && !out.artifact_name.empty())
