@@ -4,9 +4,9 @@
 #pragma once
 
 #include <array>
-#include <bit>
 #include <cstdint>
 
+#include "ltt/core/bits.h"
 #include "ltt/game/move.h"
 
 namespace ltt {
@@ -21,16 +21,19 @@ class PillSet {
   void reset(int k) { words_[Word(k)] &= ~(std::uint64_t{1} << Bit(k)); }
   int count() const {
     int c = 0;
-    for (auto w : words_) c += std::popcount(w);
+    for (auto w : words_) c += PopCount64(w);
     return c;
   }
+  // The presence bits of pills 64 i .. 64 i + 63.
+  static constexpr int kWords = 4;
+  std::uint64_t word(int i) const { return words_[static_cast<std::size_t>(i)]; }
   bool any() const { return (words_[0] | words_[1] | words_[2] | words_[3]) != 0; }
   bool operator==(const PillSet&) const = default;
 
  private:
   static std::size_t Word(int k) { return static_cast<std::size_t>(k) >> 6; }
   static unsigned Bit(int k) { return static_cast<unsigned>(k) & 63u; }
-  std::array<std::uint64_t, 4> words_{};
+  std::array<std::uint64_t, kWords> words_{};
 };
 
 struct GhostState {
@@ -63,7 +66,7 @@ struct GameState {
 
   bool power_pill_present(int k) const { return (power_pills >> k) & 1u; }
   int pills_left() const { return pills.count(); }
-  int power_pills_left() const { return std::popcount(power_pills); }
+  int power_pills_left() const { return PopCount8(power_pills); }
   bool operator==(const GameState&) const = default;
 };
 

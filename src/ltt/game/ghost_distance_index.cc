@@ -49,7 +49,9 @@ GhostDistanceIndex::GhostDistanceIndex(const Maze& maze) {
 
   // step 5b, reduced: the best table value over the moves allowed after entering J with M
   const auto count = static_cast<std::size_t>(num_junctions_);
-  best_.assign(count * 5 * count, kNone);
+  stride_ = Padded(num_junctions_);
+  const auto stride = static_cast<std::size_t>(stride_);
+  best_.assign(count * 5 * stride, 0);
   for (std::size_t j = 0; j < count; ++j) {
     for (int mi = 0; mi < 5; ++mi) {
       const Move entered = mi < 4 ? MoveFromIndex(mi) : Move::kNeutral;
@@ -58,7 +60,8 @@ GhostDistanceIndex::GhostDistanceIndex(const Maze& maze) {
         for (Move m : maze.legal(junctions[j], entered))
           best = std::min(best, maze.junction_distance(junctions[j], m, junctions[k]));
         LTT_CHECK_LE(best, kNone);  // fits the table
-        best_[(j * 5 + static_cast<std::size_t>(mi)) * count + k] = static_cast<std::int16_t>(best);
+        best_[(j * 5 + static_cast<std::size_t>(mi)) * stride + k] =
+            static_cast<std::int16_t>(best);
       }
     }
   }
@@ -95,26 +98,6 @@ void GhostDistanceIndex::CheckPathKeys(const Maze& maze) const {
       }
     }
   }
-}
-
-GhostDistanceIndex::Origin GhostDistanceIndex::From(int a, Move last) const {
-  Origin o;
-  o.from = a;
-  const NodeEntries& ne = nodes_[static_cast<std::size_t>(a)];
-  o.stuck = ne.count == 0;
-  if (o.stuck) return o;
-  const Entry& start =
-      ne.entries[static_cast<std::size_t>(ne.start[static_cast<std::size_t>(LastIndex(last))])];
-  o.at_junction = start.length == 0;
-  o.junction = start.junction;
-  o.path_entering = start.entering;
-  o.entered = start.entering != Move::kNeutral ? start.entering : last;
-  o.length = start.length;
-  const auto count = static_cast<std::size_t>(num_junctions_);
-  o.best = &best_[(static_cast<std::size_t>(start.junction_id) * 5 +
-                   static_cast<std::size_t>(LastIndex(o.entered))) *
-                  count];
-  return o;
 }
 
 int GhostDistanceIndex::Distance(const Origin& o, int b) const {

@@ -37,6 +37,7 @@ class GhostDistanceIndex {
 
   explicit GhostDistanceIndex(const Maze& maze);
 
+  // Inline (below): asked for every ghost of every state, and small.
   Origin From(int a, Move last) const;
   // g(origin.from, b, L); b must have neighbours (a corridor node), as for the maze's own.
   int Distance(const Origin& origin, int b) const;
@@ -47,6 +48,11 @@ class GhostDistanceIndex {
     if (b == o.junction) return o.length;  // it ends the start path
     return o.length + o.best[id];          // its self entry never satisfies 5a
   }
+  // Rows of per-junction values (Origin::best here, JunctionDistances) are padded to a
+  // multiple of 8 entries, so a pass over every junction in 16-bit lanes has no scalar tail;
+  // the padding holds 0 and means nothing.
+  static constexpr int kLanes = 8;
+  static int Padded(int junctions) { return (junctions + kLanes - 1) / kLanes * kLanes; }
   // The junction's position in Maze::junctions(), or -1 for other nodes.
   int junction_id(int node) const { return nodes_[static_cast<std::size_t>(node)].junction_id; }
 
@@ -71,8 +77,28 @@ class GhostDistanceIndex {
 
   std::vector<NodeEntries> nodes_;
   std::vector<int> junction_id_;    // by node, -1 for non-junctions
-  std::vector<std::int16_t> best_;  // [junction id][entered index 0..4][junction id]
+  std::vector<std::int16_t> best_;  // [junction id][entered index 0..4][junction id, padded]
   int num_junctions_ = 0;
+  int stride_ = 0;  // Padded(num_junctions_)
 };
+
+inline GhostDistanceIndex::Origin GhostDistanceIndex::From(int a, Move last) const {
+  Origin o;
+  o.from = a;
+  const NodeEntries& ne = nodes_[static_cast<std::size_t>(a)];
+  o.stuck = ne.count == 0;
+  if (o.stuck) return o;
+  const Entry& start =
+      ne.entries[static_cast<std::size_t>(ne.start[static_cast<std::size_t>(LastIndex(last))])];
+  o.at_junction = start.length == 0;
+  o.junction = start.junction;
+  o.path_entering = start.entering;
+  o.entered = start.entering != Move::kNeutral ? start.entering : last;
+  o.length = start.length;
+  o.best = &best_[(static_cast<std::size_t>(start.junction_id) * 5 +
+                   static_cast<std::size_t>(LastIndex(o.entered))) *
+                  static_cast<std::size_t>(stride_)];
+  return o;
+}
 
 }  // namespace ltt
