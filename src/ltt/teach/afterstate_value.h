@@ -36,18 +36,19 @@
 #include <vector>
 
 #include "ltt/teach/budget_hat.h"
+#include "ltt/teach/teaching_weights.h"
 
 namespace ltt {
 
-class AfterstateValue {
+class AfterstateValue final : public TeachingWeights {
  public:
   // tiles K >= 1 over a budget of `budget`; `features` = |x|.
   AfterstateValue(int budget, int tiles, int features, double alpha, double gamma, double lambda);
 
   int num_weights() const { return tiles_ * (features_ + 1); }
-  std::span<const double> weights() const { return weights_; }
-  void SetWeights(std::span<const double> weights);
-  bool AllFinite() const;
+  std::span<const double> weights() const override { return weights_; }
+  void SetWeights(std::span<const double> weights) override;
+  bool AllFinite() const override;
 
   // W(b, x); 0 when b <= 0.
   double Value(int budget_left, std::span<const double> x) const;

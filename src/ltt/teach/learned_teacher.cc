@@ -127,13 +127,46 @@ const LearnedTeacherConfig& Validated(const LearnedTeacherConfig& config) {
   return config;
 }
 
+// The linear value a teacher of this config holds: its own, or the smallest when it uses
+// another form.
+LearnedTeacherConfig LinearPart(const LearnedTeacherConfig& c) {
+  if (!c.afterstate() && !c.tiled()) return c;
+  LearnedTeacherConfig small = c;
+  small.value_form = TeachingValueForm::kSeparate;
+  small.acting_state = false;
+  small.gap_scale = 0.0;
+  small.intention_known = false;
+  small.budget_feature = false;
+  return small;
+}
+
 }  // namespace
 
-LearnedTeacher::LearnedTeacher(const LearnedTeacherConfig& config) : config_(Validated(config)) {}
+LearnedTeacher::LearnedTeacher(const LearnedTeacherConfig& config)
+    : config_(Validated(config)), linear_(LinearPart(config_)) {}
+
+double LearnedTeacher::bias() const { return other_ ? 0.0 : linear_.learner().q().bias(); }
+
+std::span<const double> LearnedTeacher::weights() const {
+  return other_ ? other_->weights() : linear_.learner().q().weights();
+}
+
+void LearnedTeacher::SetWeights(double bias, std::span<const double> weights) {
+  if (other_)
+    other_->SetWeights(weights);
+  else
+    linear_.learner().q().SetWeights(bias, {weights.begin(), weights.end()});
+}
+
+bool LearnedTeacher::AllFinite() const {
+  return other_ ? other_->AllFinite() : linear_.learner().q().AllFinite();
+}
 
 QLambda& LearnedTeacher::q_learner() {
-  throw Error("the " + TeachingValueFormName(config_.value_form) +
-              " teaching value has no linear action-value learner");
+  if (other_)
+    throw Error("the " + TeachingValueFormName(config_.value_form) +
+                " teaching value has no linear action-value learner");
+  return linear_.learner();
 }
 
 std::unique_ptr<LearnedTeacher> MakeLearnedTeacher(const LearnedTeacherConfig& config) {

@@ -15,7 +15,7 @@
 #include "ltt/core/rng.h"
 #include "ltt/learn/observation.h"
 #include "ltt/learn/q_lambda.h"
-#include "ltt/teach/learned_teacher.h"
+#include "ltt/teach/teaching_config.h"
 
 namespace ltt {
 

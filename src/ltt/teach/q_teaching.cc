@@ -5,50 +5,15 @@
 #include "ltt/teach/teaching_state.h"
 
 namespace ltt {
-namespace {
-
-// the form not in use is held at its smallest
-LearnedTeacherConfig LinearPart(const LearnedTeacherConfig& c) {
-  if (!c.afterstate()) return c;
-  LearnedTeacherConfig small = c;
-  small.value_form = TeachingValueForm::kSeparate;
-  small.acting_state = false;
-  small.gap_scale = 0.0;
-  small.intention_known = false;
-  small.budget_feature = false;
-  return small;
-}
-
-}  // namespace
 
 QTeaching::QTeaching(const LearnedTeacherConfig& config)
     : LearnedTeacher(config),
       state_(static_cast<std::size_t>(config_.state_size()), 0.0),
-      linear_(LinearPart(config_)),
+      // the form not in use is held at its smallest
       afterstate_(config_.budget, std::max(1, config_.afterstate() ? config_.budget_tiles : 1),
                   config_.afterstate() ? config_.state_size() : 0, config_.params.alpha,
-                  config_.params.gamma, config_.params.lambda) {}
-
-double QTeaching::bias() const { return config_.afterstate() ? 0.0 : linear_.learner().q().bias(); }
-
-std::span<const double> QTeaching::weights() const {
-  return config_.afterstate() ? afterstate_.weights() : linear_.learner().q().weights();
-}
-
-void QTeaching::SetWeights(double bias, std::span<const double> weights) {
-  if (config_.afterstate())
-    afterstate_.SetWeights(weights);
-  else
-    linear_.learner().q().SetWeights(bias, {weights.begin(), weights.end()});
-}
-
-bool QTeaching::AllFinite() const {
-  return config_.afterstate() ? afterstate_.AllFinite() : linear_.learner().q().AllFinite();
-}
-
-QLambda& QTeaching::q_learner() {
-  if (config_.afterstate()) return LearnedTeacher::q_learner();
-  return linear_.learner();
+                  config_.params.gamma, config_.params.lambda) {
+  if (config_.afterstate()) UseOtherForm(&afterstate_);
 }
 
 void QTeaching::SetTraining(bool training, double epsilon) {

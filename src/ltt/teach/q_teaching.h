@@ -33,19 +33,12 @@ class QTeaching final : public LearnedTeacher {
   bool ShouldAdvise(const AdviceContext& context, Rng& rng) override;
   void EndSession() override;
 
-  double bias() const override;
-  std::span<const double> weights() const override;
-  void SetWeights(double bias, std::span<const double> weights) override;
-  bool AllFinite() const override;
-  QLambda& q_learner() override;
-
  private:
   // r_T of advising now: Q_Sigma(a*) - Q_Sigma(a^)
   double AdviceReward(const AdviceContext& c) const;
   bool DecideAfterstate(const AdviceContext& c, Rng& rng);
 
   std::vector<double> state_;  // x, sized once to state_size()
-  LinearTeachingValue linear_;
   AfterstateValue afterstate_;
   bool training_ = false;
   double epsilon_ = 0.0;

@@ -20,6 +20,8 @@
 #include <span>
 #include <vector>
 
+#include "ltt/teach/teaching_weights.h"
+
 namespace ltt {
 
 struct ActiveFeature {
@@ -27,15 +29,15 @@ struct ActiveFeature {
   double value = 1.0;  // 1 for a tile
 };
 
-class SparseSarsa {
+class SparseSarsa final : public TeachingWeights {
  public:
   SparseSarsa(int num_weights, double alpha, double gamma, double lambda);
 
   int num_weights() const { return static_cast<int>(base_.size()); }
   // The weights as they stand (folds the pending trace credit in first).
-  std::span<const double> weights() const;
-  void SetWeights(std::span<const double> weights);
-  bool AllFinite() const;
+  std::span<const double> weights() const override;
+  void SetWeights(std::span<const double> weights) override;
+  bool AllFinite() const override;
 
   double Value(std::span<const ActiveFeature> features) const;
 

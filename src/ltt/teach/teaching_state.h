@@ -14,7 +14,8 @@
 
 #include <span>
 
-#include "ltt/teach/learned_teacher.h"
+#include "ltt/teach/teacher.h"
+#include "ltt/teach/teaching_config.h"
 
 namespace ltt {
 

@@ -23,50 +23,17 @@ ZimmerTilesShape TilesShape(const LearnedTeacherConfig& c) {
   return s;
 }
 
-LearnedTeacherConfig LinearPart(const LearnedTeacherConfig& c) {
-  if (!c.tiled()) return c;
-  LearnedTeacherConfig small = c;
-  small.value_form = TeachingValueForm::kSeparate;
-  small.acting_state = false;
-  small.gap_scale = 0.0;
-  small.intention_known = false;
-  small.budget_feature = false;
-  return small;
-}
-
 }  // namespace
 
 ZimmerTeacher::ZimmerTeacher(const LearnedTeacherConfig& config)
     : LearnedTeacher(config),
       state_(static_cast<std::size_t>(config_.tiled() ? 0 : config_.state_size()), 0.0),
-      linear_(LinearPart(config_)),
       tiles_(TilesShape(config_)),
       // Zimmer's alpha is shared by the tilings: each active tile steps alpha / tilings
       sarsa_(tiles_.num_weights(), config_.params.alpha / config_.tilings, config_.params.gamma,
              config_.params.lambda) {
   for (auto& a : active_) a.resize(static_cast<std::size_t>(tiles_.max_active()));
-}
-
-double ZimmerTeacher::bias() const { return config_.tiled() ? 0.0 : linear_.learner().q().bias(); }
-
-std::span<const double> ZimmerTeacher::weights() const {
-  return config_.tiled() ? sarsa_.weights() : linear_.learner().q().weights();
-}
-
-void ZimmerTeacher::SetWeights(double bias, std::span<const double> weights) {
-  if (config_.tiled())
-    sarsa_.SetWeights(weights);
-  else
-    linear_.learner().q().SetWeights(bias, {weights.begin(), weights.end()});
-}
-
-bool ZimmerTeacher::AllFinite() const {
-  return config_.tiled() ? sarsa_.AllFinite() : linear_.learner().q().AllFinite();
-}
-
-QLambda& ZimmerTeacher::q_learner() {
-  if (config_.tiled()) return LearnedTeacher::q_learner();
-  return linear_.learner();
+  if (config_.tiled()) UseOtherForm(&sarsa_);
 }
 
 void ZimmerTeacher::SetTraining(bool training, double epsilon) {

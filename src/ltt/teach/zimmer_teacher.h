@@ -45,12 +45,6 @@ class ZimmerTeacher final : public LearnedTeacher {
   void EndStudentEpisode(double score) override;
   void EndSession() override;
 
-  double bias() const override;
-  std::span<const double> weights() const override;
-  void SetWeights(double bias, std::span<const double> weights) override;
-  bool AllFinite() const override;
-  QLambda& q_learner() override;
-
  private:
   bool DecideTiled(const AdviceContext& c, bool may_advise, Rng* rng);
   void AddReward(double r) {
@@ -64,7 +58,6 @@ class ZimmerTeacher final : public LearnedTeacher {
   bool advised_last_ = false;
   // the linear forms
   std::vector<double> state_;
-  LinearTeachingValue linear_;
   // the tiled form: the active features of each teaching action, written in place
   ZimmerStateTiles tiles_;
   SparseSarsa sarsa_;
