@@ -10,6 +10,7 @@
 
 #include "ltt/analysis/summary_fields.h"
 #include "ltt/core/error.h"
+#include "ltt/core/fnv1a.h"
 #include "ltt/core/rng.h"
 #include "ltt/core/summary.h"
 #include "ltt/stats/aggregate.h"
@@ -36,14 +37,7 @@ enum class Kind { kTrial, kActing, kTeacher, kSelection, kOther };
 
 // FNV-1a: bootstrap seeds are derived from arm names rather than positions, so adding an arm
 // to a store leaves every other arm's intervals unchanged.
-std::uint64_t NameHash(std::string_view text) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
+std::uint64_t NameHash(std::string_view text) { return Fnv1a64(text); }
 
 std::string ArmSuffix(const std::string& arm) {
   const auto slash = arm.find('/');

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "ltt/core/error.h"
+#include "ltt/core/fnv1a.h"
 #include "ltt/core/summary.h"
 #include "ltt/core/text_file.h"
 #include "ltt/core/toml_keys.h"
@@ -159,11 +160,7 @@ double Number(const nlohmann::json& summary, const char* key) {
 
 std::string FitFileStem(const std::string& stem) {
   if (stem.size() <= kMaxFileStem) return stem;
-  std::uint64_t hash = 14695981039346656037ULL;
-  for (const char c : stem) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ULL;
-  }
+  const std::uint64_t hash = Fnv1a64(stem);
   std::size_t cut = kMaxFileStem - 17;
   // never split a UTF-8 sequence: back up over continuation bytes
   while (cut > 0 && (static_cast<unsigned char>(stem[cut]) & 0xC0) == 0x80) --cut;

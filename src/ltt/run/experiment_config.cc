@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ltt/core/error.h"
+#include "ltt/core/fnv1a.h"
 #include "ltt/core/text_file.h"
 #include "ltt/core/toml_keys.h"
 #include "ltt/learn/policy_file.h"
@@ -311,12 +312,7 @@ toml::table OverrideValue(const std::string& text, const std::string& origin) {
 }  // namespace
 
 std::string HexDigest(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
+  const std::uint64_t h = Fnv1a64LegacyBasis(text);
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;

@@ -4,20 +4,13 @@
 #include <string_view>
 
 #include "ltt/core/error.h"
+#include "ltt/core/fnv1a.h"
 #include "ltt/core/rng.h"
 
 namespace ltt {
 namespace {
 
-std::uint64_t NameKey(const std::string& name) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (char ch : name) {
-    const auto c = static_cast<unsigned char>(ch);
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
+std::uint64_t NameKey(const std::string& name) { return Fnv1a64LegacyBasis(name); }
 
 }  // namespace
 
