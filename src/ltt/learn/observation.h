@@ -39,7 +39,9 @@ class Observation {
     num_actions_ = num_actions;
     num_features_ = num_features;
     sparse_ = false;
-    const auto needed = static_cast<std::size_t>(num_actions * num_features);
+    // sizes multiply as size_t: no int product to overflow
+    const auto needed =
+        static_cast<std::size_t>(num_actions) * static_cast<std::size_t>(num_features);
     if (values_.size() < needed) values_.resize(needed);
   }
   // A binary sparse observation over `num_features` features, `active_per_row` of them 1 in
@@ -51,7 +53,8 @@ class Observation {
     num_features_ = num_features;
     active_per_row_ = active_per_row;
     sparse_ = true;
-    const auto needed = static_cast<std::size_t>(num_actions * active_per_row);
+    const auto needed =
+        static_cast<std::size_t>(num_actions) * static_cast<std::size_t>(active_per_row);
     if (active_.size() < needed) active_.resize(needed);
   }
   int num_actions() const { return num_actions_; }

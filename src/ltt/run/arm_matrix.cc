@@ -166,7 +166,10 @@ class BlockExpander {
       if (!made.emplace(source.arm, 0).second)
         Fail(bound["name"]->line, "name",
              "'" + Shorten(source.arm) + "' is made twice by this block");
-      for (const auto& [key, b] : bound) {
+      for (const auto& [bound_key, b] : bound) {
+        // a named copy: lambdas may not capture structured bindings before clang 16 (the
+        // fuzzers' compiler is clang 14)
+        const auto& key = bound_key;
         if (!arm_keys_.count(key)) continue;
         if (b->value->is_string())
           arm.insert(key, resolve(key));
