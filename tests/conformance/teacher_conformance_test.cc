@@ -75,10 +75,7 @@ class SpyTeacher final : public Teacher {
     inner_->AfterStudentStep(reward, episode_end);
   }
   void EndStudentEpisode(double score) override {
-    // a teacher that observes the whole run hears of the episodes after its budget ran out
-    // too, which begin without it (teacher.h)
-    const bool after_budget = inner_->observes_whole_run() && given_ >= budget_;
-    if (!in_episode_ && !after_budget) Violation("a training episode ended that had not begun");
+    if (!in_episode_) Violation("a training episode ended that had not begun");
     in_episode_ = false;
     inner_->EndStudentEpisode(score);
   }

@@ -238,27 +238,38 @@ TEST(ReportTest, PanelsThePaperDoesNotHaveAreReportedWithoutClaims) {
   EXPECT_EQ(with_extra.claims_total, without.claims_total);  // no claims for the extra panel
 }
 
+// The six teachers of table "teacherperf" with their acting scores (gamma 0.9 the best actor
+// by far), the manifest of an advice-quality store naming them, and their acting records.
+const std::vector<std::pair<std::string, double>> kAdviceQualityTeachers = {
+    {"q-gamma-0.05", 2700}, {"q-gamma-0.2", 2650},   {"q-gamma-0.6", 2600},
+    {"q-gamma-0.9", 3600},  {"q-gamma-0.999", 2550}, {"r-learning", 2500}};
+
+Manifest AdviceQualityManifest(const std::string& experiment_keys) {
+  Manifest m;
+  m.config_text = "[experiment]\nname = \"advice-quality\"\nseed = 2013\n" + experiment_keys;
+  for (const auto& [name, mean] : kAdviceQualityTeachers)
+    m.config_text += "\n[[acting]]\nname = \"" + name + "\"\n";
+  m.config_hash = "test";
+  return m;
+}
+
+void PutAdviceQualityTeachers(ResultStore& store) {
+  for (const auto& [name, mean] : kAdviceQualityTeachers) {
+    TrialRecord r;
+    r.arm = "acting/" + name;
+    r.summary = {{"kind", "acting"}, {"mean", mean}, {"sd", mean / 4},
+                 {"cv", 0.25},       {"games", 500}, {"td_error_pct", 1.0}};
+    store.Put(r);
+  }
+}
+
 // Without the teachers store, table "teacherperf" comes from advice-quality's own teachers.
 TEST(ReportTest, TeacherTableFromTheAdviceQualityStore) {
   TempDir dir;
-  const std::vector<std::pair<std::string, double>> teachers = {
-      {"q-gamma-0.05", 2700}, {"q-gamma-0.2", 2650},   {"q-gamma-0.6", 2600},
-      {"q-gamma-0.9", 3600},  {"q-gamma-0.999", 2550}, {"r-learning", 2500}};
-  Manifest m;
-  m.config_text = "[experiment]\nname = \"advice-quality\"\nseed = 2013\n";
-  for (const auto& [name, mean] : teachers)
-    m.config_text += "\n[[acting]]\nname = \"" + name + "\"\n";
-  m.config_hash = "test";
   const std::string path = dir.File("q.db");
   {
-    ResultStore store = ResultStore::Open(path, m);
-    for (const auto& [name, mean] : teachers) {
-      TrialRecord r;
-      r.arm = "acting/" + name;
-      r.summary = {{"kind", "acting"}, {"mean", mean}, {"sd", mean / 4},
-                   {"cv", 0.25},       {"games", 500}, {"td_error_pct", 1.0}};
-      store.Put(r);
-    }
+    ResultStore store = ResultStore::Open(path, AdviceQualityManifest(""));
+    PutAdviceQualityTeachers(store);
   }
   ReportResult result;
   const std::string md = Report(dir, {path}, &result);
@@ -278,35 +289,21 @@ TEST(ReportTest, TeacherTableFromTheAdviceQualityStore) {
 // student and trial.
 std::string WriteAdviceQualityStore(const TempDir& dir, const std::map<std::string, double>& gain,
                                     double amp) {
-  const std::vector<std::pair<std::string, double>> teachers = {
-      {"q-gamma-0.05", 2700}, {"q-gamma-0.2", 2650},   {"q-gamma-0.6", 2600},
-      {"q-gamma-0.9", 3600},  {"q-gamma-0.999", 2550}, {"r-learning", 2500}};
   const std::vector<std::string> students = {"0.05", "0.2", "0.6", "0.9", "0.999"};
-  Manifest m;
-  m.config_text = "[experiment]\nname = \"advice-quality\"\nseed = 2013\ntrials = 30\n";
-  for (const auto& [name, mean] : teachers)
-    m.config_text += "\n[[acting]]\nname = \"" + name + "\"\n";
-  m.config_hash = "test";
   const std::string path = dir.File("q.db");
-  ResultStore store = ResultStore::Open(path, m);
-  for (const auto& [name, mean] : teachers) {
-    TrialRecord r;
-    r.arm = "acting/" + name;
-    r.summary = {{"kind", "acting"}, {"mean", mean}, {"sd", mean / 4},
-                 {"cv", 0.25},       {"games", 500}, {"td_error_pct", 1.0}};
-    store.Put(r);
-  }
+  ResultStore store = ResultStore::Open(path, AdviceQualityManifest("trials = 30\n"));
+  PutAdviceQualityTeachers(store);
   for (std::size_t s = 0; s < students.size(); ++s)
     for (int t = 0; t < 30; ++t) {
       const double base = 2000 + ((t * 37) % 11 - 5) * 10.0 + 100.0 * static_cast<double>(s);
-      for (std::size_t k = 0; k <= teachers.size(); ++k) {
+      for (std::size_t k = 0; k <= kAdviceQualityTeachers.size(); ++k) {
         TrialRecord r;
         r.trial = t;
-        const bool none = k == teachers.size();
-        r.arm = "student-" + students[s] + "/" + (none ? "none" : teachers[k].first);
+        const bool none = k == kAdviceQualityTeachers.size();
+        r.arm = "student-" + students[s] + "/" + (none ? "none" : kAdviceQualityTeachers[k].first);
         const double jitter =
             ((t * 11 + static_cast<int>(k) * 13 + static_cast<int>(s * s) * 3) % 7) - 3;
-        const auto g = none ? gain.end() : gain.find(teachers[k].first);
+        const auto g = none ? gain.end() : gain.find(kAdviceQualityTeachers[k].first);
         const double score = base + (none ? 0 : jitter * amp + (g == gain.end() ? 0 : g->second));
         r.summary = {{"kind", "trial"}, {"average_score", score}};
         store.Put(r);

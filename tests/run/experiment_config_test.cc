@@ -474,3 +474,37 @@ TEST(ConfigResolveTest, PolicyFilesResolveBesideTheExperimentAndEnterTheHashByCo
 
 }  // namespace
 }  // namespace ltt
+
+namespace ltt {
+namespace {
+
+// A [[teacher]] block starts from its kind's training defaults; Zimmer's tiled form explores
+// at its own constant rate unless the block gives epsilon, and its linear forms decay from 0.5.
+TEST(ConfigResolveTest, TeacherBlocksStartFromTheirKindsTrainingDefaults) {
+  TempDir dir;
+  const std::string head = "[experiment]\nname = \"z\"\n[[acting]]\nname = \"p\"\n";
+  const auto block = [](const std::string& name, const std::string& extra) {
+    return "[[teacher]]\nname = \"" + name + "\"\nkind = \"zimmer\"\nintention = \"known\"\n" +
+           "acting = \"p\"\n" + extra;
+  };
+  const ExperimentConfig c =
+      LoadText(dir, head + block("tiled", "") + block("tiled-eps", "epsilon = 0.2\n") +
+                        block("linear", "value_form = \"separate\"\n") +
+                        "[[teacher]]\nname = \"q\"\nacting = \"p\"\n");
+  ASSERT_EQ(c.teachers.size(), 4u);
+  EXPECT_EQ(c.teachers[0].value_form, "tiled");
+  EXPECT_EQ(c.teachers[0].epsilon, 0.0001);
+  EXPECT_EQ(c.teachers[0].lambda, 0.999);
+  EXPECT_EQ(c.teachers[0].alpha, 0.02);
+  EXPECT_TRUE(c.teachers[0].keep_best);
+  EXPECT_EQ(c.teachers[0].tilings, 8);
+  EXPECT_EQ(c.teachers[1].epsilon, 0.2);
+  EXPECT_EQ(c.teachers[2].value_form, "separate");
+  EXPECT_EQ(c.teachers[2].epsilon, 0.5);
+  EXPECT_EQ(c.teachers[3].value_form, "afterstate");
+  EXPECT_EQ(c.teachers[3].budget_tiles, 16);
+  EXPECT_FALSE(c.teachers[3].keep_best);
+}
+
+}  // namespace
+}  // namespace ltt

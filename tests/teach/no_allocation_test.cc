@@ -105,6 +105,25 @@ TEST(TeachingNoAllocationTest, LearnedTeachersWhileTheyLearn) {
   }
 }
 
+// With each kind's training defaults (Q-Teaching's afterstate value, Zimmer's tiled Sarsa)
+// and a budget that runs out, so Zimmer's teaching steps after the budget are counted too.
+TEST(TeachingNoAllocationTest, LearnedTeachersWithTheirTrainingDefaults) {
+  for (const TeacherKind kind :
+       {TeacherKind::kQTeachOff, TeacherKind::kQTeachOn, TeacherKind::kZimmer}) {
+    LearnedTeacherConfig config = DefaultTeachingConfig(kind);
+    if (config.gap_scale == kAutoGapScale) config.gap_scale = 100;  // measured by training
+    config.intention_known = kind != TeacherKind::kQTeachOff;
+    config.budget = 50;
+    const std::unique_ptr<LearnedTeacher> teacher = MakeLearnedTeacher(config);
+    teacher->SetTraining(true, 0.3);
+    teacher->BeginSession();
+    const Counted c = AdvisedRun(*teacher, config.intention_known, 2, 20, nullptr, 50);
+    EXPECT_EQ(c.allocations, 0) << teacher->name() << ": " << c.allocations << " allocations in "
+                                << c.steps << " steps";
+    EXPECT_GT(c.steps, 1000) << teacher->name();
+  }
+}
+
 TEST(TeachingNoAllocationTest, PredictiveAdvisingReusesItsBuffers) {
   const int episodes = 20;
   const Counted c = AdvisedRun("predictive:t=20", true, 5, episodes);

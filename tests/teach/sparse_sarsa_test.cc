@@ -69,7 +69,7 @@ void ExpectSameWeights(double gamma, double lambda, int episodes, int steps) {
       const double r = rng.Uniform() - 0.7;
       const auto next = RandomFeatures(rng, n);
       ASSERT_NEAR(lazy.Value(next), dense.Value(next), 1e-9 * (1 + std::fabs(dense.Value(next))));
-      lazy.Step(r, next);
+      lazy.Step(r, next, lazy.Value(next));
       dense.Step(r, &next);
     }
     lazy.End(1.0);
@@ -97,8 +97,8 @@ TEST(SparseSarsaTest, ReplacingTracesDoNotAccumulate) {
   SparseSarsa s(2, 1.0, 1.0, 1.0);
   const std::vector<ActiveFeature> f{{0, 1.0}};
   s.Start(f);
-  s.Step(0.0, f);  // delta 0
-  s.End(1.0);      // delta 1, trace of feature 0 is exactly 1
+  s.Step(0.0, f, s.Value(f));  // delta 0
+  s.End(1.0);                  // delta 1, trace of feature 0 is exactly 1
   EXPECT_DOUBLE_EQ(s.weights()[0], 1.0);
   EXPECT_DOUBLE_EQ(s.weights()[1], 0.0);
 }

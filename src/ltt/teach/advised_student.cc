@@ -34,7 +34,9 @@ void AdvisedStudent::StartEpisode(Environment& env, bool test, Rng& rng) {
   acting_pending_ = false;
   env.Observe(view_, obs_);
   student_.StartEpisode(obs_, test, rng);
-  if (!test && teaching_ && !budget_.exhausted()) teacher_.BeginStudentEpisode(episode_);
+  // a teacher that observes the whole run hears of the episodes after its budget too
+  if (!test && teaching_ && (!budget_.exhausted() || Observing()))
+    teacher_.BeginStudentEpisode(episode_);
 }
 
 int AdvisedStudent::Act(Environment& env, Rng& rng) {

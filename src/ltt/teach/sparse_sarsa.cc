@@ -92,9 +92,9 @@ void SparseSarsa::Start(std::span<const ActiveFeature> first) {
   running_ = true;
 }
 
-void SparseSarsa::Step(double reward, std::span<const ActiveFeature> next) {
+void SparseSarsa::Step(double reward, std::span<const ActiveFeature> next, double next_value) {
   LTT_DCHECK(running_);
-  const double delta = reward + gamma_ * Value(next) - Value(previous_);
+  const double delta = reward + gamma_ * next_value - Value(previous_);
   Apply(delta);
   previous_.assign(next.begin(), next.end());
   Replace(previous_);

@@ -44,7 +44,9 @@ class SparseSarsa final : public TeachingWeights {
   // One episode: Start with the first state-action's features, Step with each reward and
   // the next chosen state-action's features, End with the last reward.
   void Start(std::span<const ActiveFeature> first);
-  void Step(double reward, std::span<const ActiveFeature> next);
+  // `next_value` is Q(next) under the current weights, which the caller has just computed
+  // to choose the next action
+  void Step(double reward, std::span<const ActiveFeature> next, double next_value);
   void End(double reward);
 
   static constexpr double kRescaleBelow = 1e-3;

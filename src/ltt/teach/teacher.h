@@ -2,13 +2,15 @@
 // Teachers see observations and numbers, never the game, so other domains plug in.
 //
 // Lifecycle within one student training run (the advised student drives it):
-//   BeginStudentEpisode(e)      at each training episode that starts with budget left
+//   BeginStudentEpisode(e)      at each training episode that starts with budget left (or
+//                               that it observes, below)
 //   ShouldAdvise(context)       at each training decision while budget is left
 //   AfterStudentStep(r, end)    after the step that followed a consulted decision
 //   EndStudentEpisode(score)    after a training episode in which it was consulted
 //   EndSession()                once: the budget ran out, or the run stops consulting it
 // A teacher that observes the whole run (Zimmer's: its reward is the student's later
-// progress) keeps getting AfterStudentStep and EndStudentEpisode after the budget ran out,
+// progress) keeps getting BeginStudentEpisode, AfterStudentStep and EndStudentEpisode after
+// the budget ran out,
 // until the run stops teaching; only then does its session end.
 // Test (evaluation) episodes never reach a teacher.
 #pragma once

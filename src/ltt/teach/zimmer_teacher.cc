@@ -83,7 +83,7 @@ bool ZimmerTeacher::DecideTiled(const AdviceContext& c, bool may_advise, Rng* rn
     if (!started_)
       sarsa_.Start(chosen);
     else
-      sarsa_.Step(pending_reward_, chosen);
+      sarsa_.Step(pending_reward_, chosen, q[k]);
   }
   pending_reward_ = 0.0;
   started_ = true;
