@@ -57,22 +57,33 @@ if(NOT LTT_GIT_COMMIT)
   set(LTT_GIT_COMMIT "unknown")
 endif()
 
+# The domains ltt is built with. Each is a folder of src/ltt/domains/ whose CMakeLists.txt
+# calls ltt_domain() (cmake/LttTargets.cmake): its library, its registry entry and its tests.
+# Adding a domain is its folder plus its name here.
+set(LTT_DOMAINS pacman mountain_car gridworld)
+
+# `ltt play` (the browser hint system) needs cpp-httplib; without it ltt has no play command.
+option(LTT_BUILD_PLAY "Build ltt play, the browser hint system (needs libcpp-httplib-dev)" ON)
+
+# the library layers, from the bottom: each may include only the ones above it in this list
 add_subdirectory(src/ltt/core)
-add_subdirectory(src/ltt/game)
 add_subdirectory(src/ltt/store)
+add_subdirectory(src/ltt/stats)
 add_subdirectory(src/ltt/analysis)
-add_subdirectory(src/ltt/features)
 add_subdirectory(src/ltt/learn)
-add_subdirectory(src/ltt/pacman)
-add_subdirectory(src/ltt/mountain_car)
 add_subdirectory(src/ltt/teach)
-add_subdirectory(src/ltt/gridworld)
+foreach(domain IN LISTS LTT_DOMAINS)
+  add_subdirectory(src/ltt/domains/${domain})
+endforeach()
 add_subdirectory(src/ltt/registry)
 add_subdirectory(src/ltt/vec)
 add_subdirectory(src/ltt/run)
-add_subdirectory(src/ltt/report)
-add_subdirectory(src/ltt/stats)
-add_subdirectory(src/ltt/play)
+# the applications: libraries of one program each, then the programs
+add_subdirectory(apps/report)
+add_subdirectory(apps/advice_map_study)
+if(LTT_BUILD_PLAY)
+  add_subdirectory(apps/play)
+endif()
 add_subdirectory(apps/ltt)
 if(LTT_FUZZ)
   add_subdirectory(fuzz)

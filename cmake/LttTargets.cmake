@@ -51,3 +51,14 @@ function(ltt_test name)
   # every unit-test binary, for the ltt_unit_tests target (the sanitizer stages build only them)
   set_property(GLOBAL APPEND PROPERTY LTT_UNIT_TEST_TARGETS ${name})
 endfunction()
+
+# ltt_domain(NAME name ENTRY Entry SOURCES ... DEPS ...): the library ltt_<name> of the domain
+# in this folder, whose source files define DomainEntry <Entry>Entry(). The registry lists every
+# domain so declared (in LTT_DOMAINS order) and links its library; tests/domains/<name>/ holds
+# its tests, which tests/CMakeLists.txt adds for every domain.
+function(ltt_domain)
+  cmake_parse_arguments(ARG "" "NAME;ENTRY" "SOURCES;DEPS" ${ARGN})
+  ltt_library(ltt_${ARG_NAME} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS})
+  set_property(GLOBAL APPEND PROPERTY LTT_DOMAIN_ENTRIES ${ARG_ENTRY})
+  set_property(GLOBAL APPEND PROPERTY LTT_DOMAIN_LIBRARIES ltt_${ARG_NAME})
+endfunction()

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "ltt/core/error.h"
-#include "ltt/features/feature_set.h"
+#include "ltt/domains/pacman/features/feature_set.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 

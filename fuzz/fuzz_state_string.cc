@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "ltt/core/error.h"
-#include "ltt/features/custom_features.h"
-#include "ltt/features/depth_features.h"
-#include "ltt/game/game.h"
-#include "ltt/game/render.h"
-#include "ltt/game/state_string.h"
+#include "ltt/domains/pacman/engine/game.h"
+#include "ltt/domains/pacman/engine/render.h"
+#include "ltt/domains/pacman/engine/state_string.h"
+#include "ltt/domains/pacman/features/custom_features.h"
+#include "ltt/domains/pacman/features/depth_features.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const ltt::Game game(ltt::Maze::A());

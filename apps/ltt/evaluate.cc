@@ -10,7 +10,7 @@
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 #include "seed_option.h"
 
 namespace ltt::cli {

@@ -5,15 +5,15 @@
 #include <vector>
 
 #include "commands.h"
-#include "ltt/features/custom_features.h"
-#include "ltt/features/depth_features.h"
-#include "ltt/game/game.h"
-#include "ltt/game/render.h"
-#include "ltt/game/state_string.h"
+#include "ltt/domains/pacman/engine/game.h"
+#include "ltt/domains/pacman/engine/render.h"
+#include "ltt/domains/pacman/engine/state_string.h"
+#include "ltt/domains/pacman/features/custom_features.h"
+#include "ltt/domains/pacman/features/depth_features.h"
 #include "ltt/learn/linear_q.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/registry/registry.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 
 namespace ltt::cli {
 namespace {

@@ -64,7 +64,9 @@ int main(int argc, char** argv) {
   ltt::cli::AddBench(app);
   ltt::cli::AddList(app);
   ltt::cli::AddPlaythrough(app);
+#ifdef LTT_WITH_PLAY
   ltt::cli::AddPlay(app);
+#endif
   ltt::cli::RequireStrictNumbers(app);
   // CLI11 would say only "A subcommand is required" for a mistyped command
   if (const auto unknown = ltt::cli::UnknownCommandMessage(app, argc, argv))

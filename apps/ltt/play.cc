@@ -12,10 +12,10 @@
 
 #include "commands.h"
 #include "ltt/core/error.h"
-#include "ltt/play/play_server.h"
-#include "ltt/play/study_store.h"
 #include "ltt/registry/registry.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
+#include "play/play_server.h"
+#include "play/study_store.h"
 #include "seed_option.h"
 #include "usage_errors.h"
 

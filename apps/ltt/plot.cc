@@ -13,8 +13,8 @@
 #include "commands.h"
 #include "ltt/core/error.h"
 #include "ltt/core/text_file.h"
-#include "ltt/report/figure_script.h"
-#include "ltt/report/plot_data.h"
+#include "report/figure_script.h"
+#include "report/plot_data.h"
 
 namespace ltt::cli {
 namespace {

@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "commands.h"
-#include "ltt/game/engine_replay.h"
-#include "ltt/pacman/learner_replay.h"
+#include "ltt/domains/pacman/engine/engine_replay.h"
+#include "ltt/domains/pacman/learner_replay.h"
 #include "usage_errors.h"
 
 namespace ltt::cli {

@@ -1,6 +1,6 @@
 // ltt report: the paper's tables and figures from results stores;
 // ltt reproduce: run the paper's four experiments in order (resuming) and write the report.
-#include "ltt/report/report.h"
+#include "report/report.h"
 
 #include <fmt/core.h>
 

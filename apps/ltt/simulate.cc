@@ -12,8 +12,8 @@
 #include "ltt/core/error.h"
 #include "ltt/core/summary.h"
 #include "ltt/core/text_file.h"
-#include "ltt/game/playout.h"
-#include "ltt/game/state_string.h"
+#include "ltt/domains/pacman/engine/playout.h"
+#include "ltt/domains/pacman/engine/state_string.h"
 #include "progress.h"
 #include "seed_option.h"
 

@@ -13,7 +13,7 @@
 #include "ltt/core/text_file.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/teacher_spec.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 #include "progress.h"
 #include "seed_option.h"
 #include "teaching_flags.h"

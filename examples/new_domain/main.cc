@@ -20,7 +20,7 @@
 #include "ltt/core/error.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 
 namespace ltt::examples {
 namespace {

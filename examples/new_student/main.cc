@@ -15,7 +15,7 @@
 #include "expected_sarsa.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 
 namespace ltt::examples {
 namespace {

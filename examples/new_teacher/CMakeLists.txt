@@ -1,5 +1,5 @@
 add_executable(ltt_example_new_teacher main.cc paced_teacher.cc)
-target_link_libraries(ltt_example_new_teacher PRIVATE ltt_registry)
+target_link_libraries(ltt_example_new_teacher PRIVATE ltt_run)
 ltt_configure_target(ltt_example_new_teacher)
 add_test(NAME example.new_teacher COMMAND ltt_example_new_teacher)
 set_tests_properties(example.new_teacher PROPERTIES LABELS examples TIMEOUT 60)

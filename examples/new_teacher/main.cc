@@ -11,7 +11,7 @@
 #include "ltt/core/error.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/teacher_spec.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 #include "paced_teacher.h"
 
 namespace ltt::examples {

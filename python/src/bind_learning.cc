@@ -24,7 +24,7 @@
 #include "ltt/registry/registry.h"
 #include "ltt/registry/student_spec.h"
 #include "ltt/registry/teacher_spec.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 
 namespace py = pybind11;
 

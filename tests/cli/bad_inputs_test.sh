@@ -8,7 +8,7 @@
 #     "Run 'ltt [COMMAND] --help' for more information.";
 #   - no output file (nor its .tmp, .probe or unique .tmp-XXXXXXXX temporary) is left behind;
 #   - a store given to the failing command is byte-identical afterwards.
-# Maze files have no CLI flag: their errors are covered by tests/game/maze_text_test.cc.
+# Maze files have no CLI flag: their errors are covered by tests/domains/pacman/engine/maze_text_test.cc.
 set -uo pipefail
 ltt="$1"
 root="$(cd "$(dirname "$0")/../.." && pwd)"

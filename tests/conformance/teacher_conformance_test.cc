@@ -20,7 +20,7 @@
 
 #include "ltt/registry/registry.h"
 #include "ltt/registry/teacher_spec.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 #include "ltt/teach/learned_teacher.h"
 #include "train_acting.h"
 

@@ -1,6 +1,6 @@
 // Both recorded learner trajectories replayed through engine + features + learner:
 // every choice and every recorded weight must match exactly.
-#include "ltt/pacman/learner_replay.h"
+#include "ltt/domains/pacman/learner_replay.h"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // far above the zero-weight learner's ~260.
 #include <gtest/gtest.h>
 
+#include "ltt/domains/pacman/pacman_environment.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
-#include "ltt/pacman/pacman_environment.h"
 
 namespace ltt {
 namespace {

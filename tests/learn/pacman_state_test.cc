@@ -10,8 +10,8 @@
 
 #include "ltt/core/error.h"
 #include "ltt/core/rng.h"
-#include "ltt/game/ghosts.h"
-#include "ltt/pacman/pacman_environment.h"
+#include "ltt/domains/pacman/engine/ghosts.h"
+#include "ltt/domains/pacman/pacman_environment.h"
 
 namespace ltt {
 namespace {

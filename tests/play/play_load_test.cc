@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "ltt/play/play_server.h"
+#include "play/play_server.h"
 #include "play_test_config.h"
 #include "temp_dir.h"
 

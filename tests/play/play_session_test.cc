@@ -1,11 +1,11 @@
 // One game driven step by step, without a server: hints, budget, obey mode, the record, and
 // the study store that keeps games as trials (read back as `ltt stats` reads them).
-#include "ltt/play/play_session.h"
+#include "play/play_session.h"
 
 #include <gtest/gtest.h>
 
-#include "ltt/game/state_string.h"
-#include "ltt/play/study_store.h"
+#include "ltt/domains/pacman/engine/state_string.h"
+#include "play/study_store.h"
 #include "play_test_config.h"
 #include "temp_dir.h"
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "ltt/play/play_config.h"
+#include "play/play_config.h"
 
 namespace ltt::play::testing {
 

@@ -1,5 +1,5 @@
 // The session table alone: limits, idle expiry, and that every game that ends is stored once.
-#include "ltt/play/session_table.h"
+#include "play/session_table.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 file(GLOB LTT_REGISTRY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 ltt_test(ltt_registry_test
   SOURCES ${LTT_REGISTRY_TESTS}
-  DEPS ltt_registry)
+  DEPS ltt_run)
 
 # the two teachers added to prove the registry stay their own files plus a registry line each
 find_program(LTT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -13,7 +13,7 @@
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 #include "train_acting.h"
 
 namespace ltt {

@@ -1,7 +1,7 @@
 // The report on synthetic stores: claims are judged as the paper states them, stores made at
 // other sizes count no claims, extra panels are reported, budget finishes say over how many
 // trials, and the acting policy's own statistics are shown.
-#include "ltt/report/report.h"
+#include "report/report.h"
 
 #include <fmt/core.h>
 #include <gtest/gtest.h>
@@ -19,9 +19,9 @@
 
 #include "ltt/core/error.h"
 #include "ltt/core/summary.h"
-#include "ltt/report/report_common.h"
 #include "ltt/stats/descriptives.h"
 #include "ltt/store/result_store.h"
+#include "report/report_common.h"
 #include "temp_dir.h"
 
 namespace ltt {

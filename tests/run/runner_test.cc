@@ -8,10 +8,10 @@
 
 #include "ltt/core/distribution.h"
 #include "ltt/core/error.h"
+#include "ltt/domains/pacman/pacman_environment.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
-#include "ltt/pacman/pacman_environment.h"
 #include "ltt/run/job_runner.h"
 #include "ltt/store/merge.h"
 #include "ltt/store/result_store.h"

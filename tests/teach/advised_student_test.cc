@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
+#include "ltt/domains/pacman/pacman_environment.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
-#include "ltt/pacman/pacman_environment.h"
 #include "ltt/teach/early_advising.h"
 #include "ltt/teach/importance_advising.h"
 

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
+#include "ltt/domains/pacman/pacman_environment.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
-#include "ltt/pacman/pacman_environment.h"
 #include "ltt/teach/advised_student.h"
 #include "ltt/teach/teaching_run.h"
 

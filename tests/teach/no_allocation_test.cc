@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "allocation_counter.h"
+#include "ltt/domains/pacman/pacman_environment.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
-#include "ltt/pacman/pacman_environment.h"
 #include "ltt/registry/teacher_spec.h"
 #include "ltt/teach/advised_student.h"
 #include "ltt/teach/learned_teacher.h"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 
 namespace ltt {
 namespace {

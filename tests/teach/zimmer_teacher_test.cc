@@ -11,7 +11,7 @@
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 #include "ltt/teach/advised_student.h"
 #include "ltt/teach/teacher_file.h"
 #include "ltt/teach/teaching_run.h"

@@ -1,5 +1,5 @@
 # Every source here is part of the layer: a new learning algorithm is its own files plus its
-# line in src/ltt/registry/registry.def, with nothing to add to this list.
+# line in src/ltt/learn/learners.def, with nothing to add to this list.
 file(GLOB LTT_LEARN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 ltt_library(ltt_learn
   SOURCES ${LTT_LEARN_SOURCES}

@@ -1,6 +1,6 @@
 // An episodic task as learners and teachers see it: legal actions with feature vectors
 // under one or more named feature views, rewards, and episode ends. Pac-Man implements it
-// (src/ltt/pacman); the learning and teaching layers know nothing else of the domain.
+// (src/ltt/domains/pacman); the learning and teaching layers know nothing else of the domain.
 #pragma once
 
 #include <cstdint>

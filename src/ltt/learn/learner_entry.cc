@@ -4,25 +4,17 @@
 
 namespace ltt {
 
-#define LTT_DOMAIN(entry)
 #define LTT_LEARNER(entry) LearnerEntry entry##Entry();
-#define LTT_TEACHER(entry)
-#include "ltt/registry/registry.def"
-#undef LTT_DOMAIN
+#include "ltt/learn/learners.def"
 #undef LTT_LEARNER
-#undef LTT_TEACHER
 
 namespace {
 
 std::vector<LearnerEntry>& MutableLearners() {
   static std::vector<LearnerEntry> entries = {
-#define LTT_DOMAIN(entry)
 #define LTT_LEARNER(entry) entry##Entry(),
-#define LTT_TEACHER(entry)
-#include "ltt/registry/registry.def"
-#undef LTT_DOMAIN
+#include "ltt/learn/learners.def"
 #undef LTT_LEARNER
-#undef LTT_TEACHER
   };
   return entries;
 }

@@ -1,6 +1,6 @@
 // What the registry holds of one learning algorithm: its name, a line for help texts, the
 // parameters it starts from, and its factory. Each algorithm defines its entry in its own
-// source file as NAMEEntry(); src/ltt/registry/registry.def lists the built-in ones, and
+// source file as NAMEEntry(); src/ltt/learn/learners.def lists the built-in ones, and
 // programs built on ltt may add their own at run time.
 //
 // The list lives in the learning layer, below the registry, because the domains' own
@@ -39,7 +39,7 @@ LearnerEntry LinearLearnerEntry(std::string name, std::string summary, double la
           defaults};
 }
 
-// The built-in algorithms of registry.def, then those registered at run time.
+// The built-in algorithms of learners.def, then those registered at run time.
 const std::vector<LearnerEntry>& LearnerEntries();
 std::vector<std::string> LearnerNames();
 // `owner` begins the error ("learner", "experiments/a.toml:3: learner").

@@ -9,34 +9,25 @@
 namespace ltt {
 
 #define LTT_DOMAIN(entry) DomainEntry entry##Entry();
-#define LTT_LEARNER(entry)
+#include "ltt/registry/domains.def"  // generated from LTT_DOMAINS
+#undef LTT_DOMAIN
 #define LTT_TEACHER(entry) TeacherEntry entry##Entry();
 #include "ltt/registry/registry.def"
-#undef LTT_DOMAIN
-#undef LTT_LEARNER
 #undef LTT_TEACHER
 
 std::vector<DomainEntry>& MutableDomains() {
   static std::vector<DomainEntry> entries = {
 #define LTT_DOMAIN(entry) entry##Entry(),
-#define LTT_LEARNER(entry)
-#define LTT_TEACHER(entry)
-#include "ltt/registry/registry.def"
+#include "ltt/registry/domains.def"
 #undef LTT_DOMAIN
-#undef LTT_LEARNER
-#undef LTT_TEACHER
   };
   return entries;
 }
 
 std::vector<TeacherEntry>& MutableTeachers() {
   static std::vector<TeacherEntry> entries = {
-#define LTT_DOMAIN(entry)
-#define LTT_LEARNER(entry)
 #define LTT_TEACHER(entry) entry##Entry(),
 #include "ltt/registry/registry.def"
-#undef LTT_DOMAIN
-#undef LTT_LEARNER
 #undef LTT_TEACHER
   };
   return entries;

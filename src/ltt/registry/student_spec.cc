@@ -6,7 +6,7 @@
 
 #include "ltt/core/error.h"
 #include "ltt/core/number.h"
-#include "ltt/pacman/pacman_domain.h"
+#include "ltt/domains/pacman/pacman_domain.h"
 #include "ltt/registry/registry.h"
 
 namespace ltt {

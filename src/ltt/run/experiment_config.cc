@@ -16,8 +16,8 @@
 #include "ltt/registry/registry.h"
 #include "ltt/registry/student_spec.h"
 #include "ltt/registry/teacher_spec.h"
-#include "ltt/registry/trial.h"
 #include "ltt/run/arm_matrix.h"
+#include "ltt/run/trial.h"
 #include "ltt/teach/learned_teacher.h"
 
 namespace ltt {

@@ -7,7 +7,7 @@
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
-#include "ltt/registry/trial.h"
+#include "ltt/run/trial.h"
 
 namespace ltt {
 namespace {

@@ -12,7 +12,7 @@
 #include "ltt/core/error.h"
 #include "ltt/core/number.h"
 #include "ltt/core/text_file.h"
-#include "ltt/features/feature_set.h"
+#include "ltt/domains/pacman/features/feature_set.h"
 
 namespace ltt {
 namespace {

@@ -1,0 +1,54 @@
+#include "ltt/domains/pacman/features/depth_features.h"
+
+#include <algorithm>
+#include <array>
+
+#include "ltt/core/bits.h"
+#include "ltt/domains/pacman/features/per_maze.h"
+
+namespace ltt {
+
+static_assert(DepthFeatures::kDepth == DepthReach::kDepth);
+
+namespace {
+
+// count / 220 for every pill count: the same quotients, without a division (the slowest
+// instruction of an extraction) per depth and move
+struct PillShares {
+  std::array<double, 257> value{};
+  PillShares() {
+    for (std::size_t k = 0; k < value.size(); ++k) value[k] = static_cast<double>(k) / 220.0;
+  }
+};
+const PillShares kPillShares;
+
+}  // namespace
+
+DepthFeatures::DepthFeatures(std::shared_ptr<const Maze> maze)
+    : maze_(std::move(maze)), reach_(PerMaze<DepthReach>(maze_)) {}
+
+// The walks are the maze's (DepthReach); a state only decides which objects are still there.
+// Each node reached counts its objects once, at the smallest depth the walks reach it.
+void DepthFeatures::Extract(const GameState& state, Move move, std::span<double> out) {
+  const DepthReach& reach = *reach_;
+  const DepthReach::Row& row = reach.row(state.pacman_node, move);
+  int ghosts[kDepth + 1] = {}, edible[kDepth + 1] = {};  // the last slot gathers the unreached
+  for (const GhostState& ghost : state.ghosts) {
+    // a ghost in the lair counts as being on the ghost start node
+    const int node = ghost.node == maze_->lair() ? maze_->ghost_start() : ghost.node;
+    int* counts = ghost.edible() ? edible : ghosts;
+    ++counts[std::min(reach.DepthOf(row, node), kDepth)];
+  }
+  for (int k = 0; k < kDepth; ++k) {
+    int pills = 0;
+    for (const DepthReach::PillWord& w : reach.pills(row, k))
+      pills += PopCount64(state.pills.word(w.word) & w.mask);
+    const int powers = PopCount8(state.power_pills & reach.powers(row, k));
+    out[static_cast<std::size_t>(k)] = kPillShares.value[static_cast<std::size_t>(pills)];
+    out[static_cast<std::size_t>(4 + k)] = static_cast<double>(powers) / 2.0;
+    out[static_cast<std::size_t>(8 + k)] = static_cast<double>(ghosts[k]) / 4.0;
+    out[static_cast<std::size_t>(12 + k)] = static_cast<double>(edible[k]) / 4.0;
+  }
+}
+
+}  // namespace ltt
