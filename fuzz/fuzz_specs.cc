@@ -2,9 +2,11 @@
 // ("ALGORITHM:FEATURES[:k=v,...]") on arbitrary text.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "ltt/core/error.h"
+#include "ltt/registry/registry.h"
 #include "ltt/registry/student_spec.h"
 #include "ltt/registry/teacher_spec.h"
 
@@ -18,7 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // bad input, reported as such
   }
   try {
-    (void)ltt::StudentSpec::Parse(text);
+    static const std::shared_ptr<const ltt::Domain> pacman = ltt::MakeDomain("pacman");
+    (void)ltt::StudentSpec::Parse(text, *pacman);
   } catch (const ltt::Error&) {
   }
   return 0;

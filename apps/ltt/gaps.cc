@@ -33,7 +33,7 @@ struct GapsOptions {
   std::string acting_policy, student = "sarsa:depth", teacher = "none", intention = "unknown";
   std::string over = "25,50,100,200";
   std::string write;  // a gap file of every recorded gap, when set
-  int budget = 1000, episodes = 20;
+  int budget = kDefaultBudget, episodes = 20;
   std::uint64_t seed = 1;
   bool json = false;
 };
@@ -60,10 +60,11 @@ std::vector<double> ParseThresholds(const std::string& text) {
 void RunGaps(const GapsOptions& o) {
   const std::vector<double> thresholds = ParseThresholds(o.over);
   const bool self = o.student == "self";
+  const std::shared_ptr<const Domain> pacman = MakeDomain("pacman");  // gaps plays Pac-Man
   StudentSpec student;
   if (!self) {
     try {
-      student = StudentSpec::Parse(o.student);
+      student = StudentSpec::Parse(o.student, *pacman);
     } catch (const Error& e) {
       throw Error(std::string(e.what()) + " (or --student self: the policy's own greedy games)");
     }
@@ -74,7 +75,7 @@ void RunGaps(const GapsOptions& o) {
                 ": --student self plays the acting policy's own games, "
                 "which no teacher advises");
   const Policy policy = ReadPolicy(o.acting_policy);
-  CheckPolicyFits(*MakeDomain("pacman"), policy, o.acting_policy);  // gaps plays Pac-Man
+  CheckPolicyFits(*pacman, policy, o.acting_policy);
   if (!o.write.empty()) {
     CheckNotSameFile(o.write, "gap file", {{o.acting_policy, "acting policy"}});
     CheckWritable(o.write, "gap file");
@@ -90,15 +91,16 @@ void RunGaps(const GapsOptions& o) {
     policy.ApplyTo(*learner);
     mean_score = Evaluate(env, *learner, 0, o.episodes, o.seed, &gaps).mean;
   } else {
-    TrialConfig c;
+    TrialSpec c;
+    c.domain = pacman;
     c.student = student;
     c.teacher = o.teacher;
     c.acting = &policy;
-    c.setup.budget = o.budget;
-    c.setup.intention_known = o.intention == "known";
-    c.setup.protocol.episodes = o.episodes;
-    c.setup.protocol.eval_every = 0;  // the gaps come from the training decisions only
-    c.setup.gaps = &gaps;
+    c.budget = o.budget;
+    c.intention = ParseIntention(o.intention);
+    c.protocol.episodes = o.episodes;
+    c.protocol.eval_every = 0;  // the gaps come from the training decisions only
+    c.gaps = &gaps;
     const TeachingTrialResult r = RunTrial(c, o.seed);
     if (r.diverged)
       throw Error(fmt::format("training diverged (NaN or infinite weight) in episode {} (seed {})",

@@ -13,6 +13,7 @@
 #include "ltt/teach/gap_file.h"
 #include "ltt/teach/gap_stream_task.h"
 #include "ltt/teach/optimal_teaching.h"
+#include "ltt/teach/teaching_defaults.h"
 #include "ltt/teach/teaching_state.h"
 #include "seed_option.h"
 #include "teaching_flags.h"
@@ -22,7 +23,7 @@ namespace {
 
 struct OptimalOptions {
   std::string gaps;
-  int budget = 1000;
+  int budget = kDefaultBudget;
   double gamma = 0.9999;
   int decisions_per_episode = 0;
   bool json = false;

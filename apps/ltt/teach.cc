@@ -39,35 +39,32 @@ std::string DefaultStudent(const Domain& domain, const std::string& given) {
   return domain.default_student();
 }
 
+// The flags read straight into the trial (its teacher, budget, protocol, update_acting), and
+// the texts that need the domain or a file first.
 struct TeachOptions {
+  TrialSpec trial;
   std::string domain;
-  std::string student, teacher = "none", acting_policy, intention = "unknown";
+  std::string student, acting_policy, intention = IntentionName(Intention::kUnknown);
   std::string curve;
-  int budget = 1000, episodes = 1000, eval_every = 10, eval_games = 30;
   std::uint64_t seed = 1;
-  bool json = false, update_acting = false;
+  bool json = false;
 };
 
 void RunTeach(TeachOptions o) {
-  TrialConfig c;
-  c.teacher = o.teacher;
-  const TeacherSpec spec = ParseTeacherSpec(o.teacher);  // fail early on a bad name
+  TrialSpec& c = o.trial;
+  const std::string& teacher = c.teacher;
+  const TeacherSpec spec = ParseTeacherSpec(teacher);  // fail early on a bad name
   Policy acting;
   if (spec.name != "none") {
     if (o.acting_policy.empty())
-      throw Error("--teacher " + o.teacher + " needs --acting-policy FILE");
+      throw Error("--teacher " + teacher + " needs --acting-policy FILE");
     acting = ReadPolicy(o.acting_policy);
     c.acting = &acting;
   }
   c.domain = TeachingDomain(o.domain, c.acting, o.acting_policy);
   o.student = DefaultStudent(*c.domain, o.student);
-  c.student = StudentSpec::Parse(o.student, c.domain.get());
-  c.setup.budget = o.budget;
-  c.setup.intention_known = o.intention == "known";
-  c.setup.protocol.episodes = o.episodes;
-  c.setup.protocol.eval_every = o.eval_every;
-  c.setup.protocol.eval_games = o.eval_games;
-  c.update_acting = o.update_acting;
+  c.student = StudentSpec::Parse(o.student, *c.domain);
+  c.intention = ParseIntention(o.intention);
   if (!o.curve.empty()) {
     CheckWritable(o.curve, "curve file");
     std::vector<NamedFile> inputs;
@@ -76,7 +73,7 @@ void RunTeach(TeachOptions o) {
       inputs.push_back({file, "teacher file"});
     CheckNotSameFile(o.curve, "curve file", inputs);
   }
-  Progress progress("teach", o.episodes);
+  Progress progress("teach", c.protocol.episodes);
   const auto start = std::chrono::steady_clock::now();
   const TeachingTrialResult r = RunTrial(c, o.seed, [&](int done) { progress.Update(done); });
   const double seconds =
@@ -87,10 +84,10 @@ void RunTeach(TeachOptions o) {
   if (!o.curve.empty()) WriteTextFileAtomically(o.curve, CurveCsv(r.curve), "curve file");
   if (o.json) {
     nlohmann::json j = {{"student", o.student},
-                        {"teacher", o.teacher},
+                        {"teacher", teacher},
                         {"intention", o.intention},
-                        {"budget", o.budget},
-                        {"episodes", o.episodes},
+                        {"budget", c.budget},
+                        {"episodes", c.protocol.episodes},
                         {"seed", o.seed},
                         {"average_score", r.average_score},
                         {"mean_training_score", r.mean_training_score},
@@ -102,11 +99,11 @@ void RunTeach(TeachOptions o) {
     return;
   }
   fmt::print("student {} taught by {} (intention {}), budget {}, {} episodes, seed {}\n", o.student,
-             o.teacher, o.intention, o.budget, o.episodes, o.seed);
+             teacher, o.intention, c.budget, c.protocol.episodes, o.seed);
   fmt::print("average score   {:.2f}  (mean of the evaluation points after training blocks)\n",
              r.average_score);
   fmt::print("training score  {:.2f}  (mean over training episodes)\n", r.mean_training_score);
-  fmt::print("advice used     {} of {}", r.advice_used, o.budget);
+  fmt::print("advice used     {} of {}", r.advice_used, c.budget);
   if (r.budget_finish_episode)
     fmt::print(", budget spent in episode {}\n", *r.budget_finish_episode);
   else
@@ -114,12 +111,14 @@ void RunTeach(TeachOptions o) {
   fmt::print("time            {:.1f} s\n", seconds);
 }
 
+// The flags read straight into the training (its kind, schedule, budget, epsilon) and the
+// selection; the texts that need the domain or a file first; the teaching-state flags, which
+// override the kind's defaults only when given.
 struct TrainTeacherOptions {
-  std::string domain;
-  std::string teacher = "qteach-off", student, acting_policy, intention = "unknown", out;
-  int sessions = 500, budget = 1000, horizon = 500, span = 1000;
+  TeacherTrainingSpec training;
   TeacherSelection selection;  // 5 candidates, 3 validation students each
-  double epsilon = 0.5;
+  std::string domain;
+  std::string student, acting_policy, intention = IntentionName(Intention::kUnknown), out;
   // learner parameters and teaching-state options: each the teacher kind's default
   // (DefaultTeachingConfig) unless its flag is given
   LearnedTeacherConfig options;
@@ -133,20 +132,14 @@ struct TrainTeacherOptions {
 };
 
 void RunTrainTeacher(TrainTeacherOptions o) {
-  TeacherTrainingConfig c;
-  c.kind = o.teacher;
+  TeacherTrainingSpec& c = o.training;
   const Policy acting = ReadPolicy(o.acting_policy);
   c.acting = &acting;
   c.domain = TeachingDomain(o.domain, c.acting, o.acting_policy);
   o.student = DefaultStudent(*c.domain, o.student);
-  c.student = StudentSpec::Parse(o.student, c.domain.get());
-  c.setup.sessions = o.sessions;
-  c.setup.budget = o.budget;
-  c.setup.horizon = o.horizon;
-  c.setup.zimmer_span = o.span;
-  c.setup.intention_known = o.intention == "known";
-  c.setup.epsilon_start = o.epsilon;
-  c.options = FindTeacherEntry(o.teacher, "teacher").training_defaults();
+  c.student = StudentSpec::Parse(o.student, *c.domain);
+  c.intention = ParseIntention(o.intention);
+  c.options = FindTeacherEntry(c.kind, "teacher").training_defaults();
   ApplyGivenTeachingFlags(*o.command, o.options, o.value_form, c.options);
   const auto given = [&](const char* flag) { return o.command->count(flag) > 0; };
   if (given("--no-acting-state")) c.options.acting_state = o.options.acting_state;
@@ -159,13 +152,13 @@ void RunTrainTeacher(TrainTeacherOptions o) {
   if (given("--keep-best")) c.options.keep_best = o.options.keep_best;
   // the tiled form explores at a constant rate (its own default unless --epsilon is given);
   // the others from --epsilon down to 0
-  if (c.options.tiled() && given("--epsilon")) c.options.params.epsilon = o.epsilon;
+  if (c.options.tiled() && given("--epsilon")) c.options.params.epsilon = c.epsilon_start;
   if (!c.options.tiled()) c.options.params.epsilon = 0.0;
   if (given("--gap-feature"))
     c.options.gap_scale = o.gap_feature == "auto" ? kAutoGapScale : std::stod(o.gap_feature);
   CheckWritable(o.out, "teacher file");
   CheckNotSameFile(o.out, "teacher file", {{o.acting_policy, "acting policy"}});
-  Progress progress("train-teacher", o.sessions * o.selection.candidates);
+  Progress progress("train-teacher", c.sessions * o.selection.candidates);
   const auto start = std::chrono::steady_clock::now();
   TeacherFile file =
       TrainSelectedTeacher(c, o.selection, o.seed, [&](int done) { progress.Update(done); });
@@ -177,8 +170,8 @@ void RunTrainTeacher(TrainTeacherOptions o) {
       "--sessions {} --budget {} --horizon {} --span {} --seed {} --value-form {} "
       "--budget-tiles {} --gap-feature {} --teacher-alpha {} --teacher-gamma {} "
       "--teacher-lambda {} --teachers {} --validation-trials {} --validation-episodes {}{}{}",
-      o.domain.empty() ? "" : " --domain " + o.domain, o.teacher, o.intention, o.student,
-      o.acting_policy, o.sessions, o.budget, o.horizon, o.span, o.seed,
+      o.domain.empty() ? "" : " --domain " + o.domain, c.kind, o.intention, o.student,
+      o.acting_policy, c.sessions, c.budget, c.horizon, c.zimmer_span, o.seed,
       TeachingValueFormName(used.value_form), used.budget_tiles, ExactNumber(used.gap_scale),
       ExactNumber(used.params.alpha), ExactNumber(used.params.gamma),
       ExactNumber(used.params.lambda), o.selection.candidates, o.selection.validation_trials,
@@ -186,8 +179,8 @@ void RunTrainTeacher(TrainTeacherOptions o) {
       used.budget_feature ? "" : " --no-budget-feature");
   WriteTeacherFile(o.out, file);
   if (o.json) {
-    std::cout << nlohmann::json({{"teacher", o.teacher},
-                                 {"sessions", o.sessions},
+    std::cout << nlohmann::json({{"teacher", c.kind},
+                                 {"sessions", c.sessions},
                                  {"mean_session_episodes", file.mean_session_episodes},
                                  {"mean_budget_finish", file.mean_budget_finish},
                                  {"validation_scores", file.validation_scores},
@@ -198,8 +191,8 @@ void RunTrainTeacher(TrainTeacherOptions o) {
               << "\n";
     return;
   }
-  fmt::print("trained {} (intention {}) for {} sessions with {} students in {:.1f} s\n", o.teacher,
-             o.intention, o.sessions, o.student, seconds);
+  fmt::print("trained {} (intention {}) for {} sessions with {} students in {:.1f} s\n", c.kind,
+             o.intention, c.sessions, o.student, seconds);
   fmt::print("session time    {:.1f} student episodes per session\n", file.mean_session_episodes);
   fmt::print("budget finish   episode {:.1f} on average (training sessions)\n",
              file.mean_budget_finish);
@@ -226,28 +219,29 @@ void AddTeach(CLI::App& app) {
                   "ALGORITHM:FEATURES[:k=v,...] (default: sarsa:depth on Pac-Man, else sarsa on "
                   "the domain's default view)");
   cmd->add_option(
-         "--teacher", o->teacher,
+         "--teacher", o->trial.teacher,
          "NAME[:key=value,...]: " + NameList(TeacherNames()) + " (ltt list shows their parameters)")
       ->capture_default_str();
   cmd->add_option("--acting-policy", o->acting_policy, "The teacher's acting policy (policy file)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--budget", o->budget, "Pieces of advice")
+  cmd->add_option("--budget", o->trial.budget, "Pieces of advice")
       ->check(CLI::Range(0, 100000000))
       ->capture_default_str();
-  cmd->add_option("--episodes", o->episodes, "Training episodes")
+  cmd->add_option("--episodes", o->trial.protocol.episodes, "Training episodes")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
-  cmd->add_option("--eval-every", o->eval_every, "Evaluate every k training episodes (0: never)")
+  cmd->add_option("--eval-every", o->trial.protocol.eval_every,
+                  "Evaluate every k training episodes (0: never)")
       ->check(CLI::Range(0, 100000000))
       ->capture_default_str();
-  cmd->add_option("--eval-games", o->eval_games, "Greedy games per evaluation")
+  cmd->add_option("--eval-games", o->trial.protocol.eval_games, "Greedy games per evaluation")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Root seed")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--intention", o->intention, "Does the student announce its intended move?")
       ->check(CLI::IsMember({"known", "unknown"}))
       ->capture_default_str();
-  cmd->add_flag("--update-acting", o->update_acting,
+  cmd->add_flag("--update-acting", o->trial.update_acting,
                 "Q-learning updates of the acting policy while teaching (default: frozen)");
   cmd->add_option("--curve", o->curve, "Write the learning curve (CSV) here");
   cmd->add_flag("--json", o->json, "Print one JSON object");
@@ -281,7 +275,7 @@ void AddTrainTeacher(CLI::App& app) {
     if (t.learned) learned.push_back(t.name);
   AddDomainOption(cmd, o->domain)
       ->description("Domain NAME[:key=value,...] (default: the acting policy's)");
-  cmd->add_option("--teacher", o->teacher, NameList(learned))
+  cmd->add_option("--teacher", o->training.kind, NameList(learned))
       ->check(CLI::IsMember(learned))
       ->capture_default_str();
   cmd->add_option("--student", o->student,
@@ -292,16 +286,17 @@ void AddTrainTeacher(CLI::App& app) {
   cmd->add_option("--intention", o->intention, "known or unknown")
       ->check(CLI::IsMember({"known", "unknown"}))
       ->capture_default_str();
-  cmd->add_option("--sessions", o->sessions, "Teaching sessions (one fresh student each)")
+  cmd->add_option("--sessions", o->training.sessions, "Teaching sessions (one fresh student each)")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
-  cmd->add_option("--budget", o->budget, "Advice budget per session")
+  cmd->add_option("--budget", o->training.budget, "Advice budget per session")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
-  cmd->add_option("--horizon", o->horizon, "Q-Teaching: a session ends at this student episode")
+  cmd->add_option("--horizon", o->training.horizon,
+                  "Q-Teaching: a session ends at this student episode")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
-  cmd->add_option("--span", o->span, "Zimmer: student episodes per session")
+  cmd->add_option("--span", o->training.zimmer_span, "Zimmer: student episodes per session")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
   cmd->add_option("--teachers", o->selection.candidates,
@@ -318,7 +313,7 @@ void AddTrainTeacher(CLI::App& app) {
                   "Training episodes of each validation student")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
-  cmd->add_option("--epsilon", o->epsilon,
+  cmd->add_option("--epsilon", o->training.epsilon_start,
                   "Teaching exploration: Q-Teaching's at the first session, decaying linearly to "
                   "0; the tiled form's constant rate (its default 0.0001)")
       ->check(CLI::Range(0.0, 1.0))

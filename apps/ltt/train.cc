@@ -3,15 +3,18 @@
 // training and every 10 episodes).
 #include <fmt/core.h>
 
+#include <array>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.h"
 #include "domain_option.h"
 #include "ltt/core/error.h"
 #include "ltt/core/summary.h"
 #include "ltt/core/text_file.h"
+#include "ltt/learn/learner_param_schema.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
@@ -24,7 +27,8 @@ namespace {
 
 struct TrainOptions {
   std::string domain = "pacman", learner = "sarsa", features, out, curve;
-  std::optional<double> alpha, epsilon, gamma, lambda, beta;
+  // --alpha, --epsilon, ...: one flag per learner parameter, in the schema's order
+  std::array<std::optional<double>, kLearnerParamCount> params;
   int episodes = 1000;
   std::uint64_t seed = 1;
   bool json = false;
@@ -39,11 +43,8 @@ void RunTrain(TrainOptions o) {
                 " has no such view (ltt list shows its views)");
   // Pac-Man's defaults are the reference code's; other domains have their own
   LearnerParams params = domain->StudentParams(o.learner);
-  if (o.alpha) params.alpha = *o.alpha;
-  if (o.epsilon) params.epsilon = *o.epsilon;
-  if (o.gamma) params.gamma = *o.gamma;
-  if (o.lambda) params.lambda = *o.lambda;
-  if (o.beta) params.beta = *o.beta;
+  for (std::size_t i = 0; i < o.params.size(); ++i)
+    if (o.params[i]) params.*LearnerParamFields()[i].member = *o.params[i];
   params.Validate();
   CheckWritable(o.out, "policy file");
   if (!o.curve.empty()) {
@@ -131,12 +132,11 @@ void AddTrain(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--features", o->features,
                   "Feature view (default: the domain's; Pac-Man: custom or depth)");
-  cmd->add_option("--alpha", o->alpha, "Step size (default on Pac-Man 0.001)");
-  cmd->add_option("--epsilon", o->epsilon, "Exploration probability (default on Pac-Man 0.05)");
-  cmd->add_option("--gamma", o->gamma, "Discount (default on Pac-Man 0.999)");
-  cmd->add_option("--lambda", o->lambda, "Trace decay (default on Pac-Man: sarsa 0.9, q 0.7, r 0)");
-  cmd->add_option("--beta", o->beta,
-                  "Average-reward step size for R-learning (default on Pac-Man 0.0001)");
+  for (std::size_t i = 0; i < o->params.size(); ++i) {
+    const LearnerParamField& f = LearnerParamFields()[i];
+    cmd->add_option("--" + std::string(f.key), o->params[i],
+                    std::string(f.meaning) + " (default: the domain's for the learner)");
+  }
   cmd->add_option("--episodes", o->episodes, "Training episodes")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
@@ -152,14 +152,9 @@ void AddTrain(CLI::App& app) {
         " --learner " + o->learner +
         (o->features.empty() ? std::string() : " --features " + o->features) + " --episodes " +
         std::to_string(o->episodes) + " --seed " + std::to_string(o->seed);
-    auto add = [&](const char* name, const std::optional<double>& v) {
-      if (v) o->command_line += fmt::format(" --{} {}", name, *v);
-    };
-    add("alpha", o->alpha);
-    add("epsilon", o->epsilon);
-    add("gamma", o->gamma);
-    add("lambda", o->lambda);
-    add("beta", o->beta);
+    for (std::size_t i = 0; i < o->params.size(); ++i)
+      if (o->params[i])
+        o->command_line += fmt::format(" --{} {}", LearnerParamFields()[i].key, *o->params[i]);
     (void)app;
     RunTrain(*o);
   });

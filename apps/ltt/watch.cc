@@ -23,6 +23,7 @@
 #include "ltt/run/trial.h"
 #include "ltt/teach/acting_policy.h"
 #include "ltt/teach/learned_teacher.h"
+#include "ltt/teach/teaching_defaults.h"
 #include "seed_option.h"
 
 namespace ltt::cli {
@@ -34,7 +35,7 @@ struct WatchOptions {
   double speed = 10.0;  // frames per second
   int max_steps = 0;    // 0: the whole game
   std::string teacher = "none", acting_policy, intention = "unknown";
-  int budget = 1000;
+  int budget = kDefaultBudget;
 };
 
 // ANSI colours, or nothing: escape codes in a file or a pipe are noise to whoever reads it.

@@ -70,8 +70,8 @@ std::vector<std::string> PaperSizeDeviations(const toml::table& config) {
       if (!t) continue;
       const std::string name = (*t)["name"].value_or(std::string("?"));
       check("teacher " + name + ": training sessions",
-            IntAt((*t)["sessions"], teacher_defaults.sessions), kPaperSessions);
-      check("teacher " + name + ": budget", IntAt((*t)["budget"], teacher_defaults.budget),
+            IntAt((*t)["sessions"], teacher_defaults.training.sessions), kPaperSessions);
+      check("teacher " + name + ": budget", IntAt((*t)["budget"], teacher_defaults.training.budget),
             kPaperBudget);
     }
   if (const auto* arms = config["arm"].as_array())
@@ -79,7 +79,7 @@ std::vector<std::string> PaperSizeDeviations(const toml::table& config) {
       const auto* t = node.as_table();
       if (!t) continue;
       check("arm " + (*t)["name"].value_or(std::string("?")) + ": budget",
-            IntAt((*t)["budget"], ArmBlock{}.budget), kPaperBudget);
+            IntAt((*t)["budget"], ArmBlock{}.trial.budget), kPaperBudget);
     }
   // one line per kind of difference is enough to say why; keep the first few
   if (out.size() > 6) {

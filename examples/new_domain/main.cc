@@ -122,17 +122,17 @@ void CheckNoAllocation(Checks& checks) {
 constexpr int kBudget = 40;
 
 // A short taught trial of a Sarsa student on the corridor's table view.
-TrialConfig ShortTrial(const std::shared_ptr<const Domain>& domain, const Policy& acting,
-                       const std::string& teacher) {
-  TrialConfig c;
+TrialSpec ShortTrial(const std::shared_ptr<const Domain>& domain, const Policy& acting,
+                     const std::string& teacher) {
+  TrialSpec c;
   c.domain = domain;
-  c.student = StudentSpec::Parse("sarsa:table", domain.get());
+  c.student = StudentSpec::Parse("sarsa:table", *domain);
   c.teacher = teacher;
   c.acting = &acting;
-  c.setup.budget = kBudget;
-  c.setup.protocol.episodes = 20;
-  c.setup.protocol.eval_every = 10;
-  c.setup.protocol.eval_games = 2;
+  c.budget = kBudget;
+  c.protocol.episodes = 20;
+  c.protocol.eval_every = 10;
+  c.protocol.eval_games = 2;
   return c;
 }
 
@@ -141,20 +141,20 @@ void CheckEveryTeacher(Checks& checks) {
   // the acting policy on the dense view, so that the teachers reading features run as well
   const Policy acting = TrainActing(*domain, "position", 5, 20);
   for (const TeacherEntry& t : TeacherEntries()) {
-    TrialConfig c = ShortTrial(domain, acting, t.name);
-    c.setup.intention_known = t.needs_intention;
+    TrialSpec c = ShortTrial(domain, acting, t.name);
+    c.intention = IntentionOf(t.needs_intention);
     TeacherFile learned;
     if (t.learned) {
-      TeacherTrainingConfig tc;
+      TeacherTrainingSpec tc;
       tc.domain = domain;
       tc.student = c.student;
       tc.kind = t.name;
       tc.acting = &acting;
-      tc.setup.sessions = 2;
-      tc.setup.horizon = 5;
-      tc.setup.zimmer_span = 5;
-      tc.setup.budget = kBudget;
-      tc.setup.intention_known = t.needs_intention;
+      tc.sessions = 2;
+      tc.horizon = 5;
+      tc.zimmer_span = 5;
+      tc.budget = kBudget;
+      tc.intention = IntentionOf(t.needs_intention);
       learned = TrainLearnedTeacher(tc, 9);
       c.learned = &learned;
     }
@@ -188,14 +188,14 @@ void CheckRegistration(Checks& checks) {
   // the table view and stays within its budget
   const std::shared_ptr<const Domain> domain = MakeDomain("corridor");
   const Policy sparse_acting = TrainActing(*domain, "table", 5);
-  TrialConfig c;
+  TrialSpec c;
   c.domain = domain;
-  c.student = StudentSpec::Parse("sarsa:table", domain.get());
+  c.student = StudentSpec::Parse("sarsa:table", *domain);
   c.teacher = "predictive";
   c.acting = &sparse_acting;
-  c.setup.intention_known = true;  // predictive compares with the announced move
-  c.setup.budget = 40;
-  c.setup.protocol.episodes = 3;
+  c.intention = Intention::kKnown;  // predictive compares with the announced move
+  c.budget = 40;
+  c.protocol.episodes = 3;
   const TeachingTrialResult r = RunTrial(c, 1);
   std::cout << "  predictive on the table view: advice " << r.advice_used << "\n";
   checks.Expect(r.advice_used >= 0 && r.advice_used <= 40,

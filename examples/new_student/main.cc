@@ -82,11 +82,11 @@ double Mean(const std::vector<EpisodeStats>& episodes, std::size_t from, std::si
 
 void CheckLearnsTheGridworld(Checks& checks) {
   constexpr int kEpisodes = 300, kBlock = 50;
-  TrialConfig c;
+  TrialSpec c;
   c.domain = MakeDomain("gridworld");
-  c.student = StudentSpec::Parse("expected-sarsa:table", c.domain.get());
-  c.setup.protocol.episodes = kEpisodes;
-  c.setup.protocol.eval_every = 0;
+  c.student = StudentSpec::Parse("expected-sarsa:table", *c.domain);
+  c.protocol.episodes = kEpisodes;
+  c.protocol.eval_every = 0;
   const TeachingTrialResult r = RunTrial(c, 7);
   const double first = Mean(r.episodes, 0, kBlock);
   const double last = Mean(r.episodes, kEpisodes - kBlock, kBlock);
@@ -116,15 +116,15 @@ void CheckTaughtOnPacman(Checks& checks) {
   constexpr int kBudget = 50;
   const std::shared_ptr<const Domain> domain = MakeDomain("pacman");
   const Policy acting = TrainActing(*domain, "custom", 5);
-  TrialConfig c;
+  TrialSpec c;
   c.domain = domain;
-  c.student = StudentSpec::Parse("expected-sarsa:custom", domain.get());
+  c.student = StudentSpec::Parse("expected-sarsa:custom", *domain);
   c.teacher = "early";
   c.acting = &acting;
-  c.setup.budget = kBudget;
-  c.setup.protocol.episodes = 3;
-  c.setup.protocol.eval_every = 3;
-  c.setup.protocol.eval_games = 1;
+  c.budget = kBudget;
+  c.protocol.episodes = 3;
+  c.protocol.eval_every = 3;
+  c.protocol.eval_games = 1;
   const TeachingTrialResult r = RunTrial(c, 3);
   std::cout << "pacman, early advising: advice used " << r.advice_used << " of " << kBudget
             << ", average score " << r.average_score << "\n";

@@ -7,6 +7,7 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+DEFAULT_BUDGET: int
 
 PathLike = Union[str, os.PathLike[str]]
 

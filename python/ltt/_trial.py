@@ -36,7 +36,7 @@ def _domain_spec(domain, params):
 
 
 def run_trial(domain: str = "pacman", student: Any = "sarsa:custom", teacher: Any = "none",
-              acting_policy: Any = None, budget: int = 1000,
+              acting_policy: Any = None, budget: int = _ltt.DEFAULT_BUDGET,
               protocol: Optional[Mapping[str, int]] = None, intention: bool = False,
               seed: int = 1, update_acting: bool = False, **domain_params: Any) -> Dict[str, Any]:
     """Trains one student under a teacher, as `ltt teach` does, and returns a dict.

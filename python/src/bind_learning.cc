@@ -19,6 +19,7 @@
 #include "bindings.h"
 #include "ltt/core/error.h"
 #include "ltt/learn/agent.h"
+#include "ltt/learn/learner_param_schema.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
@@ -44,13 +45,14 @@ std::string SpecValue(const py::handle& value) {
   return py::repr(value).cast<std::string>();
 }
 
-// "key=value,key=value" of keyword arguments, in the order given; lambda_ stands for the
-// Python keyword lambda.
+// "key=value,key=value" of keyword arguments, in the order given; a learner parameter's key
+// may end in '_' (lambda_ stands for lambda, a Python keyword).
 std::string SpecParams(const py::kwargs& params) {
   std::string text;
   for (const auto& [key, value] : params) {
     std::string k = key.cast<std::string>();
-    if (k == "lambda_") k = "lambda";
+    if (k.size() > 1 && k.back() == '_' && FindLearnerParamField(k.substr(0, k.size() - 1)))
+      k.pop_back();
     if (!text.empty()) text += ",";
     text += k + "=" + SpecValue(value);
   }
@@ -109,7 +111,7 @@ std::shared_ptr<LearnerHandle> MakeLearnerHandle(const std::string& algorithm,
   std::string text = algorithm + ":" + view.value_or(h->domain->default_view());
   const std::string extra = SpecParams(params);
   if (!extra.empty()) text += ":" + extra;
-  const StudentSpec spec = StudentSpec::Parse(text, h->domain.get());
+  const StudentSpec spec = StudentSpec::Parse(text, *h->domain);
   spec.params.Validate();
   h->view = spec.features;
   h->learner = MakeRegisteredLearner(spec.algorithm, h->domain->FindView(h->view)->features,
@@ -153,7 +155,7 @@ std::shared_ptr<LearnerHandle> TrainLearner(const std::string& domain_spec, py::
   std::shared_ptr<LearnerHandle> h;
   if (py::isinstance<py::str>(student)) {
     const auto domain = MakeDomain(domain_spec);
-    const StudentSpec spec = StudentSpec::Parse(student.cast<std::string>(), domain.get());
+    const StudentSpec spec = StudentSpec::Parse(student.cast<std::string>(), *domain);
     h = std::make_shared<LearnerHandle>();
     h->domain = domain;
     h->view = spec.features;
@@ -440,13 +442,13 @@ py::dict RunTrialFromPython(const std::string& domain_spec, const py::object& st
       static_cast<int>(WholeArg(eval_every_given, "protocol: eval_every", 0, kMostEpisodes));
   const int eval_games =
       static_cast<int>(WholeArg(eval_games_given, "protocol: eval_games", 1, kMostEvalGames));
-  TrialConfig c;
+  TrialSpec c;
   c.domain = MakeDomain(domain_spec);
   TrialParts parts;
   bool python_part = false;
   // the student: a spec, a registered learner (trained in place) or a Python student
   if (py::isinstance<py::str>(student)) {
-    c.student = StudentSpec::Parse(student.cast<std::string>(), c.domain.get());
+    c.student = StudentSpec::Parse(student.cast<std::string>(), *c.domain);
   } else if (py::isinstance<LearnerHandle>(student)) {
     auto& h = student.cast<LearnerHandle&>();
     if (h.domain->name() != c.domain->name())
@@ -490,11 +492,11 @@ py::dict RunTrialFromPython(const std::string& domain_spec, const py::object& st
                   c.domain->name());
     c.acting = &*acting;
   }
-  c.setup.budget = budget;
-  c.setup.intention_known = intention;
-  c.setup.protocol.episodes = episodes;
-  c.setup.protocol.eval_every = eval_every;
-  c.setup.protocol.eval_games = eval_games;
+  c.budget = budget;
+  c.intention = IntentionOf(intention);
+  c.protocol.episodes = episodes;
+  c.protocol.eval_every = eval_every;
+  c.protocol.eval_games = eval_games;
   c.update_acting = update_acting;
   TeachingTrialResult r;
   if (python_part) {
@@ -566,11 +568,8 @@ void BindLearning(py::module_& m) {
           [](const LearnerHandle& h) {
             const LearnerParams& p = h.learner->params();
             py::dict d;
-            d["alpha"] = p.alpha;
-            d["epsilon"] = p.epsilon;
-            d["gamma"] = p.gamma;
-            d["lambda"] = p.lambda;
-            d["beta"] = p.beta;
+            for (const LearnerParamField& f : LearnerParamFields())
+              d[py::str(std::string(f.key))] = p.*f.member;
             return d;
           },
           "Its parameters: alpha, epsilon, gamma, lambda, beta.")
@@ -697,6 +696,8 @@ void BindLearning(py::module_& m) {
         return t.spec() ? "<ltt.Teacher " + t.spec()->text + ">" : std::string("<ltt.Teacher>");
       });
 
+  // run_trial's default budget, the one every trial has (teach/teaching_defaults.h)
+  m.attr("DEFAULT_BUDGET") = kDefaultBudget;
   m.def("_run_trial", &RunTrialFromPython, py::arg("domain"), py::arg("student"),
         py::arg("teacher"), py::arg("acting_policy"), py::arg("budget"), py::arg("episodes"),
         py::arg("eval_every"), py::arg("eval_games"), py::arg("intention"), py::arg("seed"),

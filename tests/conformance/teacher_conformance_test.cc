@@ -126,28 +126,28 @@ TEST_P(TeacherConformanceTest, NeverExceedsTheBudgetNorAdvisesAnEvaluationGame) 
     // a budget spent within the run, and one that lasts
     for (const int budget : {25, 1'000'000}) {
       SCOPED_TRACE(d.name + ", budget " + std::to_string(budget));
-      TrialConfig c;
+      TrialSpec c;
       c.domain = domain;
-      c.student = StudentSpec::Parse(domain->default_student(), domain.get());
+      c.student = StudentSpec::Parse(domain->default_student(), *domain);
       c.acting = &acting;
-      c.setup.budget = budget;
-      c.setup.intention_known = entry.needs_intention;
-      c.setup.protocol.episodes = 6;
-      c.setup.protocol.eval_every = 2;
-      c.setup.protocol.eval_games = 2;
+      c.budget = budget;
+      c.intention = IntentionOf(entry.needs_intention);
+      c.protocol.episodes = 6;
+      c.protocol.eval_every = 2;
+      c.protocol.eval_games = 2;
       TeacherFile learned;
       if (entry.learned) {
-        TeacherTrainingConfig tc;
+        TeacherTrainingSpec tc;
         tc.domain = domain;
         tc.student = c.student;
         tc.kind = entry.name;
         tc.acting = &acting;
         tc.options = DefaultTeachingConfig(ParseTeacherKind(entry.name));
-        tc.setup.sessions = 2;
-        tc.setup.horizon = 2;
-        tc.setup.zimmer_span = 2;
-        tc.setup.budget = budget;
-        tc.setup.intention_known = entry.needs_intention;
+        tc.sessions = 2;
+        tc.horizon = 2;
+        tc.zimmer_span = 2;
+        tc.budget = budget;
+        tc.intention = IntentionOf(entry.needs_intention);
         learned = TrainLearnedTeacher(tc, 5);
       }
       SpyTeacher spy(MakeTeacher(ParseTeacherSpec(entry.name), entry.learned ? &learned : nullptr),

@@ -31,28 +31,28 @@ TEST(EveryTeacherOnEveryDomainTest, RunsOrRefusesClearly) {
     const bool sparse = domain->FindView(acting.features)->sparse;
     for (const TeacherEntry& t : TeacherEntries()) {
       SCOPED_TRACE(d.name + " / " + t.name);
-      TrialConfig c;
+      TrialSpec c;
       c.domain = domain;
-      c.student = StudentSpec::Parse("sarsa:" + domain->default_view(), domain.get());
+      c.student = StudentSpec::Parse("sarsa:" + domain->default_view(), *domain);
       c.teacher = t.name;
       c.acting = &acting;
-      c.setup.budget = 40;
-      c.setup.intention_known = t.needs_intention;
-      c.setup.protocol.episodes = 3;
-      c.setup.protocol.eval_every = 3;
-      c.setup.protocol.eval_games = 1;
+      c.budget = 40;
+      c.intention = IntentionOf(t.needs_intention);
+      c.protocol.episodes = 3;
+      c.protocol.eval_every = 3;
+      c.protocol.eval_games = 1;
       TeacherFile learned;
       if (t.learned) {
-        TeacherTrainingConfig tc;
+        TeacherTrainingSpec tc;
         tc.domain = domain;
         tc.student = c.student;
         tc.kind = t.name;
         tc.acting = &acting;
-        tc.setup.sessions = 2;
-        tc.setup.horizon = 2;
-        tc.setup.zimmer_span = 2;
-        tc.setup.budget = 40;
-        tc.setup.intention_known = t.needs_intention;
+        tc.sessions = 2;
+        tc.horizon = 2;
+        tc.zimmer_span = 2;
+        tc.budget = 40;
+        tc.intention = IntentionOf(t.needs_intention);
         learned = TrainLearnedTeacher(tc, 9);
         EXPECT_EQ(learned.domain, domain->name());
         c.learned = &learned;
@@ -93,12 +93,12 @@ TEST(EveryTeacherOnEveryDomainTest, AnIntentionTeacherWithoutTheIntentionIsRefus
     SCOPED_TRACE(t.name);
     const std::shared_ptr<const Domain> domain = MakeDomain("pacman");
     const Policy acting = TrainActing(*domain, 2);
-    TrialConfig c;
+    TrialSpec c;
     c.domain = domain;
-    c.student = StudentSpec::Parse("sarsa:custom", domain.get());
+    c.student = StudentSpec::Parse("sarsa:custom", *domain);
     c.teacher = t.name;
     c.acting = &acting;
-    c.setup.protocol.episodes = 1;
+    c.protocol.episodes = 1;
     try {
       RunTrial(c, 1);
       ADD_FAILURE() << "ran without the intention";

@@ -29,16 +29,16 @@ TEST(LearnedTeachersOnDenseViewsTest, EveryDenseViewFitsTheTeachingState) {
       for (const TeacherEntry& t : TeacherEntries()) {
         if (!t.learned) continue;
         SCOPED_TRACE(d.name + " / " + view.name + " / " + t.name);
-        TeacherTrainingConfig tc;
+        TeacherTrainingSpec tc;
         tc.domain = domain;
-        tc.student = StudentSpec::Parse("sarsa:" + domain->default_view(), domain.get());
+        tc.student = StudentSpec::Parse("sarsa:" + domain->default_view(), *domain);
         tc.kind = t.name;
         tc.acting = &acting;
-        tc.setup.sessions = 2;
-        tc.setup.horizon = 2;
-        tc.setup.zimmer_span = 2;
-        tc.setup.budget = 30;
-        tc.setup.intention_known = t.needs_intention;
+        tc.sessions = 2;
+        tc.horizon = 2;
+        tc.zimmer_span = 2;
+        tc.budget = 30;
+        tc.intention = IntentionOf(t.needs_intention);
         const TeacherFile trained = TrainLearnedTeacher(tc, 3);
         ASSERT_TRUE(trained.config.acting_state);
         ASSERT_EQ(trained.config.acting_features, view.features);
@@ -46,17 +46,17 @@ TEST(LearnedTeachersOnDenseViewsTest, EveryDenseViewFitsTheTeachingState) {
         const TeacherFile learned = ParseTeacherFile(FormatTeacherFile(trained), "teacher.txt");
         ASSERT_EQ(learned.weights, trained.weights);
 
-        TrialConfig c;
+        TrialSpec c;
         c.domain = domain;
         c.student = tc.student;
         c.teacher = t.name;
         c.acting = &acting;
         c.learned = &learned;
-        c.setup.budget = 30;
-        c.setup.intention_known = t.needs_intention;
-        c.setup.protocol.episodes = 2;
-        c.setup.protocol.eval_every = 2;
-        c.setup.protocol.eval_games = 1;
+        c.budget = 30;
+        c.intention = IntentionOf(t.needs_intention);
+        c.protocol.episodes = 2;
+        c.protocol.eval_every = 2;
+        c.protocol.eval_games = 1;
         const TeachingTrialResult r = RunTrial(c, 3);
         EXPECT_LE(r.advice_used, 30);
         EXPECT_TRUE(std::isfinite(r.average_score));

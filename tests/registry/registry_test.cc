@@ -92,15 +92,15 @@ TEST(RegistryTest, BadDomainsNameTheKnownOnes) {
 
 TEST(RegistryTest, StudentsTakeTheDomainsViewsAndDefaults) {
   const auto mc = MakeDomain("mountain-car");
-  const StudentSpec s = StudentSpec::Parse("sarsa:tiles", mc.get());
+  const StudentSpec s = StudentSpec::Parse("sarsa:tiles", *mc);
   EXPECT_DOUBLE_EQ(s.params.alpha, 0.01);  // 0.08 over 8 tilings
   EXPECT_DOUBLE_EQ(s.params.gamma, 1.0);
   EXPECT_FALSE(s.form.bias);
   EXPECT_DOUBLE_EQ(s.form.initial_weight, -250.0 / 8);
-  EXPECT_EQ(ErrorOf([&] { StudentSpec::Parse("sarsa:depth", mc.get()); }),
+  EXPECT_EQ(ErrorOf([&] { StudentSpec::Parse("sarsa:depth", *mc); }),
             "student 'sarsa:depth': features 'depth': expected tiles (the views of "
             "mountain-car)");
-  const StudentSpec pacman = StudentSpec::Parse("q:custom");
+  const StudentSpec pacman = StudentSpec::Parse("q:custom", *MakeDomain("pacman"));
   EXPECT_DOUBLE_EQ(pacman.params.alpha, 0.001);
   EXPECT_TRUE(pacman.form.bias);
 }

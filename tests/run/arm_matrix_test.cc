@@ -47,14 +47,14 @@ void ExpectSamePlans(const ExperimentConfig& a, const ExperimentConfig& b) {
     SCOPED_TRACE("arm " + x.name);
     EXPECT_EQ(x.name, y.name);
     EXPECT_EQ(x.panel, y.panel);
-    EXPECT_EQ(x.student, y.student);
-    EXPECT_EQ(x.teacher, y.teacher);
+    EXPECT_EQ(x.trial.student.text, y.trial.student.text);
+    EXPECT_EQ(x.trial.teacher, y.trial.teacher);
     EXPECT_EQ(x.learned, y.learned);
     EXPECT_EQ(x.acting, y.acting);
     EXPECT_EQ(x.acting_per_trial, y.acting_per_trial);
-    EXPECT_EQ(x.budget, y.budget);
-    EXPECT_EQ(x.intention, y.intention);
-    EXPECT_EQ(x.update_acting, y.update_acting);
+    EXPECT_EQ(x.trial.budget, y.trial.budget);
+    EXPECT_EQ(x.trial.intention, y.trial.intention);
+    EXPECT_EQ(x.trial.update_acting, y.trial.update_acting);
   }
   ASSERT_EQ(a.acting.size(), b.acting.size());
   for (std::size_t i = 0; i < a.acting.size(); ++i) {
@@ -115,9 +115,9 @@ TEST(ArmMatrixTest, TheFirstListVariesSlowestAndPatternsFillTheName) {
                 "sarsa:depth-early-b10", "sarsa:depth-early-b20", "sarsa:depth-importance:t=20-b10",
                 "sarsa:depth-importance:t=20-b20", "q:depth-early-b10", "q:depth-early-b20",
                 "q:depth-importance:t=20-b10", "q:depth-importance:t=20-b20"}));
-  EXPECT_EQ(c.arms[3].student, "sarsa:depth");
-  EXPECT_EQ(c.arms[3].teacher, "importance:t=20");
-  EXPECT_EQ(c.arms[3].budget, 20);
+  EXPECT_EQ(c.arms[3].trial.student.text, "sarsa:depth");
+  EXPECT_EQ(c.arms[3].trial.teacher, "importance:t=20");
+  EXPECT_EQ(c.arms[3].trial.budget, 20);
   EXPECT_EQ(c.arms[3].acting, "p");
 }
 
@@ -142,11 +142,11 @@ TEST(ArmMatrixTest, AlternativesVariablesAndExcludes) {
   EXPECT_EQ(ArmNames(c), (std::vector<std::string>{"low/none", "low/mistake-100", "low/early-b5",
                                                    "low/early-b50", "high/none", "high/mistake-200",
                                                    "high/early-b50"}));
-  EXPECT_EQ(c.arms[0].teacher, "none");
+  EXPECT_EQ(c.arms[0].trial.teacher, "none");
   EXPECT_EQ(c.arms[0].acting, "");
-  EXPECT_EQ(c.arms[5].teacher, "mistake:t=200");
-  EXPECT_EQ(c.arms[5].intention, "known");
-  EXPECT_EQ(c.arms[5].student, "sarsa:custom");
+  EXPECT_EQ(c.arms[5].trial.teacher, "mistake:t=200");
+  EXPECT_EQ(IntentionName(c.arms[5].trial.intention), "known");
+  EXPECT_EQ(c.arms[5].trial.student.text, "sarsa:custom");
   // variables are not arm keys: the resolved config has only what an [[arm]] could say
   EXPECT_EQ(c.resolved_text.find("method"), std::string::npos);
   EXPECT_EQ(c.resolved_text.find("matrix"), std::string::npos);
@@ -180,8 +180,8 @@ TEST(ArmMatrixTest, ScalesAndOverridesApplyToExpandedArms) {
                            "[scale.small]\n\"arm.budget\" = 9\n";
   const ExperimentConfig c = LoadText(dir, text, "small", {"arm.b2.budget=4"});
   ASSERT_EQ(c.arms.size(), 2u);
-  EXPECT_EQ(c.arms[0].budget, 9);
-  EXPECT_EQ(c.arms[1].budget, 4);
+  EXPECT_EQ(c.arms[0].trial.budget, 9);
+  EXPECT_EQ(c.arms[1].trial.budget, 4);
   EXPECT_EQ(c.arms[1].name, "b2");  // names come from the file's values, before any override
   EXPECT_EQ(ErrorOf([&] { LoadText(dir, text, "", {"matrix.budget=3"}); }),
             "override 'matrix.budget=3': 'matrix.budget': a [[matrix]] is expanded into its arms "

@@ -377,9 +377,9 @@ TEST(ConfigResolveTest, DefaultsApplyWhereTheFileIsSilent) {
   EXPECT_EQ(c.eval_every, 10);
   EXPECT_EQ(c.eval_games, 30);
   ASSERT_EQ(c.arms.size(), 1u);
-  EXPECT_EQ(c.arms[0].student, "sarsa:depth");
-  EXPECT_EQ(c.arms[0].teacher, "none");
-  EXPECT_EQ(c.arms[0].budget, 1000);
+  EXPECT_EQ(c.arms[0].trial.student.text, "sarsa:depth");
+  EXPECT_EQ(c.arms[0].trial.teacher, "none");
+  EXPECT_EQ(c.arms[0].trial.budget, 1000);
   EXPECT_EQ(c.arms[0].panel, "default");
   EXPECT_EQ(c.scale, "");
 }
@@ -397,8 +397,8 @@ TEST(ConfigResolveTest, ScaleChangesValuesAndNamedKeysWin) {
   EXPECT_EQ(tiny.acting[0].episodes, 5);
   EXPECT_EQ(tiny.acting[1].episodes, 7)
       << "section.NAME.key must beat section.key, whatever the order";
-  EXPECT_EQ(tiny.arms[0].budget, 50);
-  EXPECT_EQ(tiny.arms[1].budget, 9) << "names may contain dots";
+  EXPECT_EQ(tiny.arms[0].trial.budget, 50);
+  EXPECT_EQ(tiny.arms[1].trial.budget, 9) << "names may contain dots";
   EXPECT_NE(full.hash, tiny.hash);
   EXPECT_NE(full.resolved_text, tiny.resolved_text);
   EXPECT_NE(tiny.resolved_text.find("scale = 'tiny'"), std::string::npos) << tiny.resolved_text;
@@ -413,16 +413,16 @@ TEST(ConfigResolveTest, OverridesApplyAfterTheScaleInOrder) {
                {"experiment.trials=4", "arm.budget=11", "arm.none.budget=12",
                 "experiment.rules=human-study", "acting.q.gamma=0.5", "experiment.seed=77"});
   EXPECT_EQ(c.trials, 4);
-  EXPECT_EQ(c.arms[0].budget, 12);
-  EXPECT_EQ(c.arms[1].budget, 11) << "the command line comes after the scale";
+  EXPECT_EQ(c.arms[0].trial.budget, 12);
+  EXPECT_EQ(c.arms[1].trial.budget, 11) << "the command line comes after the scale";
   EXPECT_EQ(c.rules, "human-study") << "a bare word is a string";
-  EXPECT_DOUBLE_EQ(c.acting[0].gamma, 0.5);
-  EXPECT_DOUBLE_EQ(c.acting[1].gamma, 0.9);
+  EXPECT_DOUBLE_EQ(c.acting[0].params.gamma, 0.5);
+  EXPECT_DOUBLE_EQ(c.acting[1].params.gamma, 0.9);
   EXPECT_EQ(c.seed, 77u);
   EXPECT_EQ(c.episodes, 3);
   const ExperimentConfig later =
       LoadText(dir, Resolvable(), "tiny", {"arm.none.budget=12", "arm.budget=11"});
-  EXPECT_EQ(later.arms[0].budget, 11) << "command-line overrides apply in the order given";
+  EXPECT_EQ(later.arms[0].trial.budget, 11) << "command-line overrides apply in the order given";
 }
 
 TEST(ConfigResolveTest, OverridingAnAbsentOptionalSectionCreatesIt) {
@@ -492,18 +492,18 @@ TEST(ConfigResolveTest, TeacherBlocksStartFromTheirKindsTrainingDefaults) {
                         block("linear", "value_form = \"separate\"\n") +
                         "[[teacher]]\nname = \"q\"\nacting = \"p\"\n");
   ASSERT_EQ(c.teachers.size(), 4u);
-  EXPECT_EQ(c.teachers[0].value_form, "tiled");
-  EXPECT_EQ(c.teachers[0].epsilon, 0.0001);
-  EXPECT_EQ(c.teachers[0].lambda, 0.999);
-  EXPECT_EQ(c.teachers[0].alpha, 0.02);
-  EXPECT_TRUE(c.teachers[0].keep_best);
-  EXPECT_EQ(c.teachers[0].tilings, 8);
-  EXPECT_EQ(c.teachers[1].epsilon, 0.2);
-  EXPECT_EQ(c.teachers[2].value_form, "separate");
-  EXPECT_EQ(c.teachers[2].epsilon, 0.5);
-  EXPECT_EQ(c.teachers[3].value_form, "afterstate");
-  EXPECT_EQ(c.teachers[3].budget_tiles, 16);
-  EXPECT_FALSE(c.teachers[3].keep_best);
+  EXPECT_EQ(TeachingValueFormName(c.teachers[0].training.options.value_form), "tiled");
+  EXPECT_EQ(c.teachers[0].training.epsilon_start, 0.0001);
+  EXPECT_EQ(c.teachers[0].training.options.params.lambda, 0.999);
+  EXPECT_EQ(c.teachers[0].training.options.params.alpha, 0.02);
+  EXPECT_TRUE(c.teachers[0].training.options.keep_best);
+  EXPECT_EQ(c.teachers[0].training.options.tilings, 8);
+  EXPECT_EQ(c.teachers[1].training.epsilon_start, 0.2);
+  EXPECT_EQ(TeachingValueFormName(c.teachers[2].training.options.value_form), "separate");
+  EXPECT_EQ(c.teachers[2].training.epsilon_start, 0.5);
+  EXPECT_EQ(TeachingValueFormName(c.teachers[3].training.options.value_form), "afterstate");
+  EXPECT_EQ(c.teachers[3].training.options.budget_tiles, 16);
+  EXPECT_FALSE(c.teachers[3].training.options.keep_best);
 }
 
 }  // namespace

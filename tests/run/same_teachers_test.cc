@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "ltt/learn/learner_param_schema.h"
 #include "ltt/run/experiment_config.h"
 #include "ltt/run/plan.h"
 
@@ -34,11 +35,8 @@ TEST(SameTeachersTest, AdviceQualityTrainsTheTeachersOfTableTeacherperf) {
       EXPECT_EQ(a.episodes, b.episodes);
       EXPECT_EQ(a.count, b.count);
       EXPECT_EQ(a.eval_games, b.eval_games);
-      EXPECT_EQ(a.alpha, b.alpha);
-      EXPECT_EQ(a.epsilon, b.epsilon);
-      EXPECT_EQ(a.gamma, b.gamma);
-      EXPECT_EQ(a.lambda, b.lambda);
-      EXPECT_EQ(a.beta, b.beta);
+      for (const LearnerParamField& f : LearnerParamFields())
+        EXPECT_EQ(a.params.*f.member, b.params.*f.member) << f.key;
     }
     // the acting jobs (stage 0) carry the same seeds
     const auto table_jobs = PlanJobs(table), figure_jobs = PlanJobs(figure);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ltt/core/error.h"
+#include "ltt/registry/registry.h"
 #include "ltt/run/trial.h"
 
 namespace ltt {
@@ -14,13 +15,14 @@ const Policy& Acting() {
   return p;
 }
 
-TrialConfig Config(const std::string& teacher, int episodes) {
-  TrialConfig c;
-  c.student = StudentSpec::Parse("sarsa:depth");
+TrialSpec Config(const std::string& teacher, int episodes) {
+  TrialSpec c;
+  c.domain = MakeDomain("pacman");
+  c.student = StudentSpec::Parse("sarsa:depth", *c.domain);
   c.teacher = teacher;
   c.acting = &Acting();
-  c.setup.protocol.episodes = episodes;
-  c.setup.protocol.eval_every = 0;
+  c.protocol.episodes = episodes;
+  c.protocol.eval_every = 0;
   return c;
 }
 
@@ -46,8 +48,8 @@ TEST(TeachingEndToEndTest, SameSeedSameRun) {
 }
 
 TEST(TeachingEndToEndTest, EarlyAdvisingSpendsTheBudgetFirst) {
-  TrialConfig c = Config("early", 10);
-  c.setup.budget = 300;
+  TrialSpec c = Config("early", 10);
+  c.budget = 300;
   const TeachingTrialResult r = RunTrial(c, 4);
   EXPECT_EQ(r.advice_used, 300);
   ASSERT_TRUE(r.budget_finish_episode.has_value());
@@ -61,9 +63,9 @@ TEST(TeachingEndToEndTest, EarlyAdvisingSpendsTheBudgetFirst) {
 }
 
 TEST(TeachingEndToEndTest, CurveAndAverageScore) {
-  TrialConfig c = Config("none", 20);
-  c.setup.protocol.eval_every = 10;
-  c.setup.protocol.eval_games = 5;
+  TrialSpec c = Config("none", 20);
+  c.protocol.eval_every = 10;
+  c.protocol.eval_games = 5;
   const TeachingTrialResult r = RunTrial(c, 2);
   ASSERT_EQ(r.curve.size(), 3u);
   EXPECT_EQ(r.curve[2].episodes, 20);
@@ -71,11 +73,11 @@ TEST(TeachingEndToEndTest, CurveAndAverageScore) {
 }
 
 TEST(TeachingEndToEndTest, RefusesBadConfigurations) {
-  TrialConfig c = Config("mistake:t=100", 2);
+  TrialSpec c = Config("mistake:t=100", 2);
   EXPECT_THROW(RunTrial(c, 1), Error);  // intention unknown
-  c.setup.intention_known = true;
+  c.intention = Intention::kKnown;
   EXPECT_NO_THROW(RunTrial(c, 1));
-  TrialConfig no_policy = Config("early", 2);
+  TrialSpec no_policy = Config("early", 2);
   no_policy.acting = nullptr;
   EXPECT_THROW(RunTrial(no_policy, 1), Error);
 }
@@ -84,13 +86,13 @@ TEST(TeachingEndToEndTest, RefusesBadConfigurations) {
 // one gap per training decision, also without a teacher and once the budget is spent.
 TEST(TeachingEndToEndTest, GapsAreRecordedAtEveryTrainingDecisionWithoutChangingTheRun) {
   for (const std::string teacher : {"none", "early", "importance:t=100"}) {
-    TrialConfig c = Config(teacher, 6);
-    c.setup.budget = 150;
-    c.setup.protocol.eval_every = 3;  // test episodes record nothing
-    c.setup.protocol.eval_games = 2;
+    TrialSpec c = Config(teacher, 6);
+    c.budget = 150;
+    c.protocol.eval_every = 3;  // test episodes record nothing
+    c.protocol.eval_games = 2;
     const TeachingTrialResult plain = RunTrial(c, 5);
     std::vector<double> gaps;
-    c.setup.gaps = &gaps;
+    c.gaps = &gaps;
     const TeachingTrialResult recorded = RunTrial(c, 5);
     ASSERT_EQ(plain.episodes.size(), recorded.episodes.size()) << teacher;
     long decisions = 0;
@@ -103,10 +105,10 @@ TEST(TeachingEndToEndTest, GapsAreRecordedAtEveryTrainingDecisionWithoutChanging
     EXPECT_EQ(static_cast<long>(gaps.size()), decisions) << teacher;
     for (double g : gaps) EXPECT_GE(g, 0.0);
   }
-  TrialConfig no_policy = Config("none", 1);
+  TrialSpec no_policy = Config("none", 1);
   no_policy.acting = nullptr;
   std::vector<double> gaps;
-  no_policy.setup.gaps = &gaps;
+  no_policy.gaps = &gaps;
   EXPECT_THROW(RunTrial(no_policy, 1), Error);
 }
 

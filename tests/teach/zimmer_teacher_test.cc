@@ -49,17 +49,17 @@ struct MountainCar {
     return ActingPolicy(std::move(q), 0, acting.params.gamma);
   }
 
-  TeacherTrainingConfig Training(int sessions, int span, int budget) const {
-    TeacherTrainingConfig tc;
+  TeacherTrainingSpec Training(int sessions, int span, int budget) const {
+    TeacherTrainingSpec tc;
     tc.domain = domain;
-    tc.student = StudentSpec::Parse("sarsa:tiles", domain.get());
+    tc.student = StudentSpec::Parse("sarsa:tiles", *domain);
     tc.kind = "zimmer";
     tc.acting = &acting;
     tc.options = DefaultTeachingConfig(TeacherKind::kZimmer);
-    tc.setup.sessions = sessions;
-    tc.setup.zimmer_span = span;
-    tc.setup.budget = budget;
-    tc.setup.intention_known = true;
+    tc.sessions = sessions;
+    tc.zimmer_span = span;
+    tc.budget = budget;
+    tc.intention = Intention::kKnown;
     return tc;
   }
 };
@@ -80,16 +80,16 @@ TEST(ZimmerTeacherTest, TrainsOnMountainCarsTilesAndRoundTripsItsFile) {
   EXPECT_EQ(back.config.params.epsilon, 0.0001);
   EXPECT_TRUE(back.config.keep_best);
   // and it teaches within its budget
-  TrialConfig trial;
+  TrialSpec trial;
   trial.domain = mc.domain;
-  trial.student = StudentSpec::Parse("sarsa:tiles", mc.domain.get());
+  trial.student = StudentSpec::Parse("sarsa:tiles", *mc.domain);
   trial.teacher = "zimmer";
   trial.acting = &mc.acting;
   trial.learned = &back;
-  trial.setup.budget = 20;
-  trial.setup.intention_known = true;
-  trial.setup.protocol.episodes = 3;
-  trial.setup.protocol.eval_every = 0;
+  trial.budget = 20;
+  trial.intention = Intention::kKnown;
+  trial.protocol.episodes = 3;
+  trial.protocol.eval_every = 0;
   const TeachingTrialResult r = RunTrial(trial, 8);
   EXPECT_LE(r.advice_used, 20);
 }
@@ -170,7 +170,7 @@ TEST(ZimmerTeacherTest, StepsAfterTheBudgetOnlyWhileLearning) {
 
 TEST(ZimmerTeacherTest, KeepsTheTeacherOfItsBestGreedySession) {
   const MountainCar mc;
-  TeacherTrainingConfig tc = mc.Training(4, 2, 10);
+  TeacherTrainingSpec tc = mc.Training(4, 2, 10);
   auto env = mc.domain->MakeEnvironment({"tiles"});
   LearnedTeacherConfig config = tc.options;
   config.intention_known = true;
@@ -185,7 +185,7 @@ TEST(ZimmerTeacherTest, KeepsTheTeacherOfItsBestGreedySession) {
     return MakeRegisteredLearner("sarsa", env->ViewSize(0), mc.domain->StudentParams("sarsa"),
                                  mc.domain->StudentValueForm("tiles"));
   };
-  const TeacherTrainingResult r = TrainTeacher(*env, make, 0, acting, teacher, tc.setup, 6);
+  const TeacherTrainingResult r = TrainTeacher(*env, make, 0, acting, teacher, tc.Setup(), 6);
   ASSERT_EQ(r.greedy_returns.size(), 4u);
   const auto best = std::max_element(r.greedy_returns.begin(), r.greedy_returns.end());
   EXPECT_EQ(r.best_greedy_return, *best);
@@ -195,7 +195,7 @@ TEST(ZimmerTeacherTest, KeepsTheTeacherOfItsBestGreedySession) {
       static_cast<int>(r.greedy_returns.rend() -
                        std::find(r.greedy_returns.rbegin(), r.greedy_returns.rend(), *best) - 1);
   teacher.SetTraining(false, 0.0);
-  RunTeachingSession(*env, make, 0, acting, teacher, tc.setup, 2,
+  RunTeachingSession(*env, make, 0, acting, teacher, tc.Setup(), 2,
                      RunSeeds{GreedySessionSeed(6, last_best)});
   EXPECT_EQ(teacher.session_return(), *best);
 }

@@ -4,6 +4,7 @@
 
 #include "ltt/core/error.h"
 #include "ltt/learn/learner_entry.h"
+#include "ltt/learn/learner_param_schema.h"
 
 namespace ltt {
 
@@ -12,17 +13,13 @@ LearnerParams LearnerParams::Defaults(const std::string& algorithm) {
 }
 
 void LearnerParams::Validate() const {
-  auto require = [](bool ok, const char* name, double value, const char* expected) {
-    if (!ok)
-      throw Error(std::string(name) + " = " + std::to_string(value) + ": expected " + expected);
-  };
-  require(std::isfinite(alpha) && alpha > 0 && alpha <= 1, "alpha", alpha, "a number in (0, 1]");
-  require(std::isfinite(epsilon) && epsilon >= 0 && epsilon <= 1, "epsilon", epsilon,
-          "a number in [0, 1]");
-  require(std::isfinite(gamma) && gamma >= 0 && gamma <= 1, "gamma", gamma, "a number in [0, 1]");
-  require(std::isfinite(lambda) && lambda >= 0 && lambda <= 1, "lambda", lambda,
-          "a number in [0, 1]");
-  require(std::isfinite(beta) && beta >= 0 && beta <= 1, "beta", beta, "a number in [0, 1]");
+  for (const LearnerParamField& f : LearnerParamFields()) {
+    const double value = this->*f.member;
+    const bool above = f.lo_open ? value > f.lo : value >= f.lo;
+    if (!(std::isfinite(value) && above && value <= f.hi))
+      throw Error(std::string(f.key) + " = " + std::to_string(value) + ": expected " +
+                  LearnerParamRange(f));
+  }
 }
 
 void Learner::StartEpisode(const Observation& first, bool test, Rng& rng) {

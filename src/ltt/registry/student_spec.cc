@@ -6,14 +6,12 @@
 
 #include "ltt/core/error.h"
 #include "ltt/core/number.h"
-#include "ltt/domains/pacman/pacman_domain.h"
+#include "ltt/learn/learner_param_schema.h"
 #include "ltt/registry/registry.h"
 
 namespace ltt {
 
-StudentSpec StudentSpec::Parse(const std::string& text, const Domain* domain) {
-  static const PacmanDomain pacman;
-  if (!domain) domain = &pacman;
+StudentSpec StudentSpec::Parse(const std::string& text, const Domain& domain) {
   // every part between colons, the empty ones too: "sarsa:custom:" has nothing after its ':'
   std::vector<std::string> parts(1);
   for (const char c : text) {
@@ -25,7 +23,7 @@ StudentSpec StudentSpec::Parse(const std::string& text, const Domain* domain) {
   auto fail = [&](const std::string& what) -> void {
     throw Error("student '" + text + "': " + what);
   };
-  if (parts.size() < 2) fail("expected ALGORITHM:FEATURES, e.g. sarsa:" + domain->default_view());
+  if (parts.size() < 2) fail("expected ALGORITHM:FEATURES, e.g. sarsa:" + domain.default_view());
   StudentSpec s;
   s.text = text;
   s.algorithm = parts[0];
@@ -33,14 +31,14 @@ StudentSpec StudentSpec::Parse(const std::string& text, const Domain* domain) {
   if (std::find(algorithms.begin(), algorithms.end(), s.algorithm) == algorithms.end())
     fail("algorithm '" + Shorten(s.algorithm) + "': expected " + NameList(algorithms));
   s.features = parts[1];
-  if (!domain->FindView(s.features)) {
+  if (!domain.FindView(s.features)) {
     std::vector<std::string> views;
-    for (const ViewInfo& v : domain->views()) views.push_back(v.name);
+    for (const ViewInfo& v : domain.views()) views.push_back(v.name);
     fail("features '" + Shorten(s.features) + "': expected " + NameList(views) + " (the views of " +
-         domain->name() + ")");
+         domain.name() + ")");
   }
-  s.params = domain->StudentParams(s.algorithm);
-  s.form = domain->StudentValueForm(s.features);
+  s.params = domain.StudentParams(s.algorithm);
+  s.form = domain.StudentValueForm(s.features);
   for (std::size_t i = 2; i < parts.size(); ++i) {
     if (parts[i].empty()) fail("nothing after ':': expected key=value[,key=value...]");
     std::vector<std::string> kvs(1);
@@ -58,19 +56,9 @@ StudentSpec StudentSpec::Parse(const std::string& text, const Domain* domain) {
       const std::optional<double> parsed = ParseStrictNumber(value);
       if (!parsed)
         fail(Shorten(key) + "=" + Shorten(value) + ": expected " + StrictNumberExpected());
-      const double v = *parsed;
-      if (key == "alpha")
-        s.params.alpha = v;
-      else if (key == "epsilon")
-        s.params.epsilon = v;
-      else if (key == "gamma")
-        s.params.gamma = v;
-      else if (key == "lambda")
-        s.params.lambda = v;
-      else if (key == "beta")
-        s.params.beta = v;
-      else
-        fail("unknown parameter '" + key + "' (expected alpha, epsilon, gamma, lambda or beta)");
+      const LearnerParamField* field = FindLearnerParamField(key);
+      if (!field) fail("unknown parameter '" + key + "' (expected " + LearnerParamKeyList() + ")");
+      s.params.*field->member = *parsed;
     }
   }
   try {

@@ -1,8 +1,8 @@
 // Students by name: "ALGORITHM:VIEW[:key=value,...]", e.g. "sarsa:depth" (the paper's
 // low-asymptote student), "sarsa:custom" (high-asymptote), "sarsa:custom:gamma=0.2", or
 // "sarsa:tiles" on Mountain Car. Algorithms are the registry's; views are the domain's.
-// Keys: alpha, epsilon, gamma, lambda, beta. Defaults are the domain's for the algorithm
-// (on Pac-Man, the reference code's).
+// Keys: the learner parameters (learn/learner_param_schema.h). Defaults are the domain's
+// for the algorithm (on Pac-Man, the reference code's).
 #pragma once
 
 #include <string>
@@ -19,9 +19,9 @@ struct StudentSpec {
   ValueForm form;  // the domain's for this view
   std::string text;
 
-  // Throws ltt::Error naming the spec, the bad part and what was expected. Without a
-  // domain, the views are Pac-Man's.
-  static StudentSpec Parse(const std::string& text, const Domain* domain = nullptr);
+  // Throws ltt::Error naming the spec, the bad part and what was expected. The views and
+  // the default parameters are the domain's: there is no implicit one.
+  static StudentSpec Parse(const std::string& text, const Domain& domain);
 };
 
 }  // namespace ltt

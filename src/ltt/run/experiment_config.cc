@@ -12,6 +12,7 @@
 #include "ltt/core/fnv1a.h"
 #include "ltt/core/text_file.h"
 #include "ltt/core/toml_keys.h"
+#include "ltt/learn/learner_param_schema.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/student_spec.h"
@@ -46,12 +47,7 @@ std::vector<std::string> LearnedTeacherNames() {
 void DomainDefaults(const Domain& domain, ActingBlock& a) { a.features = domain.default_view(); }
 
 void DomainLearnerDefaults(const Domain& domain, ActingBlock& a) {
-  const LearnerParams p = domain.ActingParams(a.learner);
-  a.alpha = p.alpha;
-  a.epsilon = p.epsilon;
-  a.gamma = p.gamma;
-  a.lambda = p.lambda;
-  a.beta = p.beta;
+  a.params = domain.ActingParams(a.learner);
 }
 
 // The parameter `key` of the domain named at the start of `spec`, or null: experiment files
@@ -61,24 +57,6 @@ const ParamSpec* DomainParam(const std::string& spec, const std::string& key) {
   for (const ParamSpec& p : entry.params)
     if (p.key == key) return &p;
   return nullptr;
-}
-
-// A [[teacher]] block starts from its kind's training defaults (DefaultTeachingConfig), the
-// same as ltt train-teacher's.
-void ApplyKindDefaults(TeacherBlock& b) {
-  const LearnedTeacherConfig d = FindTeacherEntry(b.kind, "kind").training_defaults();
-  b.alpha = d.params.alpha;
-  b.gamma = d.params.gamma;
-  b.lambda = d.params.lambda;
-  b.gap_feature = d.gap_scale;
-  b.acting_state = d.acting_state;
-  b.budget_feature = d.budget_feature;
-  b.value_form = TeachingValueFormName(d.value_form);
-  b.budget_tiles = d.budget_tiles;
-  b.tilings = d.tilings;
-  b.episode_bins = d.episode_bins;
-  b.advice_bins = d.advice_bins;
-  b.keep_best = d.keep_best;
 }
 
 // Reads one table's keys into a struct, checking names, types and ranges.
@@ -498,11 +476,7 @@ class Loader {
     r.Int("count", a.count, 1, 100000);
     r.Int("eval_games", a.eval_games, 1, 1000000);
     r.String("select", a.select, {"each", "best"});
-    r.Double("alpha", a.alpha, 1e-12, 1);
-    r.Double("epsilon", a.epsilon, 0, 1);
-    r.Double("gamma", a.gamma, 0, 1);
-    r.Double("lambda", a.lambda, 0, 1);
-    r.Double("beta", a.beta, 0, 1);
+    ReadLearnerParams(r, a.params);
     r.NoOthers();
     if (!a.file.empty()) ReadGivenPolicy(r, t, a);
     c_.acting.push_back(a);
@@ -533,61 +507,92 @@ class Loader {
     a.count = 1;
   }
 
+  // A [[teacher]] block, read straight into its TeacherTrainingSpec: the teacher's own
+  // settings start from its kind's training defaults, the same as ltt train-teacher's.
   void ReadTeacher(const toml::table& t, const std::string& prefix) {
     TeacherBlock b;
-    b.student = domain_->default_student();
+    TeacherTrainingSpec& s = b.training;
+    std::string student = domain_->default_student();
     Reader r(path_, t, prefix);
     r.Required("name");
     r.Required("acting");
     r.Name("name", b.name);
     Unique(r, t, "teacher", b.name);
-    r.String("kind", b.kind, AsSet(LearnedTeacherNames()));
-    ApplyKindDefaults(b);
-    r.String("intention", b.intention, {"known", "unknown"});
-    r.String("student", b.student);
+    r.String("kind", s.kind, AsSet(LearnedTeacherNames()));
+    const TeacherEntry& entry = FindTeacherEntry(s.kind, "kind");
+    s.options = entry.training_defaults();
+    ReadIntention(r, s.intention);
+    r.String("student", student);
     r.String("acting", b.acting);
-    r.Int("sessions", b.sessions, 1, 10000000);
-    r.Int("horizon", b.horizon, 1, 100000000);
-    r.Int("span", b.span, 1, 100000000);
-    r.Int("budget", b.budget, 1, 100000000);
-    r.Double("epsilon", b.epsilon, 0, 1);
-    r.Double("alpha", b.alpha, 0, 1);
-    r.Double("gamma", b.gamma, 0, 1);
-    r.Double("lambda", b.lambda, 0, 1);
-    r.DoubleOrAuto("gap_feature", b.gap_feature, 0, 1e9, kAutoGapScale);
-    r.Bool("acting_state", b.acting_state);
-    r.Bool("budget_feature", b.budget_feature);
-    r.String("value_form", b.value_form, {"separate", "shared", "afterstate", "tiled"});
-    r.Int("budget_tiles", b.budget_tiles, 0, kMaxBudgetTiles);
-    r.Int("tilings", b.tilings, 1, 64);
-    r.Int("episode_bins", b.episode_bins, 1, 100000);
-    r.Int("advice_bins", b.advice_bins, 1, 100000);
-    r.Bool("keep_best", b.keep_best);
-    // Zimmer's tiled teacher explores at a constant rate, its own default
-    if (b.value_form == "tiled" && !t.contains("epsilon"))
-      b.epsilon = FindTeacherEntry(b.kind, "kind").training_defaults().params.epsilon;
-    std::string intention_feature = b.intention_one_hot ? "one-hot" : "indicator";
-    r.String("intention_feature", intention_feature, {"indicator", "one-hot"});
-    b.intention_one_hot = intention_feature == "one-hot";
-    r.Int("candidates", b.candidates, 1, 1000);
-    r.Int("validation_trials", b.validation_trials, 1, 1000);
+    r.Int("sessions", s.sessions, 1, 10000000);
+    r.Int("horizon", s.horizon, 1, 100000000);
+    r.Int("span", s.zimmer_span, 1, 100000000);
+    r.Int("budget", s.budget, 1, 100000000);
+    const char* const epsilon = LearnerParamFieldOf(&LearnerParams::epsilon).key.data();
+    r.Double(epsilon, s.epsilon_start, 0, 1);
+    ReadTeachingOptions(r, s.options);
+    // the tiled teacher (Zimmer's) explores at a constant rate, its own default unless
+    // given; the others decay from epsilon_start and their learner's own rate stays 0
+    if (s.options.tiled() && !t.contains(epsilon))
+      s.epsilon_start = entry.training_defaults().params.epsilon;
+    s.options.params.epsilon = s.options.tiled() ? s.epsilon_start : 0.0;
+    r.Int("candidates", b.selection.candidates, 1, 1000);
+    r.Int("validation_trials", b.selection.validation_trials, 1, 1000);
+    b.selection.protocol.episodes = c_.episodes;
     r.NoOthers();
     try {
-      StudentSpec::Parse(b.student, domain_.get());
+      s.student = StudentSpec::Parse(student, *domain_);
     } catch (const Error& e) {
       r.Fail(t.get("student"), "student", e.what());
     }
     if (!c_.FindActing(b.acting))
       r.Fail(t.get("acting"), "acting", "'" + b.acting + "': no [[acting]] with that name");
-    if (FindTeacherEntry(b.kind, "kind").needs_intention && b.intention != "known")
+    if (entry.needs_intention && !IsKnown(s.intention))
       r.Fail(t.get("intention"), "intention",
-             b.kind + " needs the student's intended action: use \"known\"");
+             s.kind + " needs the student's intended action: use \"known\"");
     c_.teachers.push_back(b);
   }
 
+  // an [[acting]] block's learner parameters, each by its schema's key; an open lower bound
+  // (alpha's) reads as 1e-12
+  static void ReadLearnerParams(Reader& r, LearnerParams& p) {
+    for (const LearnerParamField& f : LearnerParamFields())
+      r.Double(f.key.data(), p.*f.member, f.lo_open ? 1e-12 : f.lo, f.hi);
+  }
+
+  // the teacher's own learner and teaching state, as [[teacher]] keys; its epsilon key is
+  // the training's epsilon_start, read with the training
+  static void ReadTeachingOptions(Reader& r, LearnedTeacherConfig& o) {
+    for (double LearnerParams::*member :
+         {&LearnerParams::alpha, &LearnerParams::gamma, &LearnerParams::lambda})
+      r.Double(LearnerParamFieldOf(member).key.data(), o.params.*member, 0, 1);
+    r.DoubleOrAuto("gap_feature", o.gap_scale, 0, 1e9, kAutoGapScale);
+    r.Bool("acting_state", o.acting_state);
+    r.Bool("budget_feature", o.budget_feature);
+    std::string value_form = TeachingValueFormName(o.value_form);
+    r.String("value_form", value_form, {"separate", "shared", "afterstate", "tiled"});
+    o.value_form = ParseTeachingValueForm(value_form);
+    r.Int("budget_tiles", o.budget_tiles, 0, kMaxBudgetTiles);
+    r.Int("tilings", o.tilings, 1, 64);
+    r.Int("episode_bins", o.episode_bins, 1, 100000);
+    r.Int("advice_bins", o.advice_bins, 1, 100000);
+    r.Bool("keep_best", o.keep_best);
+    std::string intention_feature = o.intention_one_hot ? "one-hot" : "indicator";
+    r.String("intention_feature", intention_feature, {"indicator", "one-hot"});
+    o.intention_one_hot = intention_feature == "one-hot";
+  }
+
+  static void ReadIntention(Reader& r, Intention& out) {
+    std::string text = IntentionName(out);
+    r.String("intention", text, {"known", "unknown"});
+    out = ParseIntention(text);
+  }
+
+  // An [[arm]] block, read straight into its TrialSpec.
   void ReadArm(const toml::table& t, const std::string& prefix, const ArmSource* source) {
     ArmBlock a;
-    a.student = domain_->default_student();
+    TrialSpec& trial = a.trial;
+    std::string student = domain_->default_student();
     Reader r(path_, t, prefix, source);
     r.Required("name");
     r.Name("name", a.name);
@@ -599,35 +604,45 @@ class Loader {
       r.Fail(t.get("name"), "name",
              "'" + a.name + "': arm names may not start with acting/, select/ or teacher/");
     r.String("panel", a.panel);
-    r.String("student", a.student);
-    r.String("teacher", a.teacher);
+    r.String("student", student);
+    r.String("teacher", trial.teacher);
     r.String("learned", a.learned);
     r.String("acting", a.acting);
     r.Bool("acting_per_trial", a.acting_per_trial);
-    r.Int("budget", a.budget, 0, 100000000);
-    r.String("intention", a.intention, {"known", "unknown"});
-    r.Bool("update_acting", a.update_acting);
+    r.Int("budget", trial.budget, 0, 100000000);
+    ReadIntention(r, trial.intention);
+    r.Bool("update_acting", trial.update_acting);
     r.NoOthers();
+    try {
+      trial.student = StudentSpec::Parse(student, *domain_);
+    } catch (const Error& e) {
+      r.Fail(t.get("student"), "student", e.what());
+    }
+    trial.protocol = Protocol();
     CheckArm(r, t, a);
     c_.arms.push_back(a);
   }
 
+  TrainingProtocol Protocol() const {
+    TrainingProtocol p;
+    p.episodes = c_.episodes;
+    p.eval_every = c_.eval_every;
+    p.eval_games = c_.eval_games;
+    return p;
+  }
+
   // what an arm names exists and fits together
   void CheckArm(const Reader& r, const toml::table& t, const ArmBlock& a) const {
-    try {
-      StudentSpec::Parse(a.student, domain_.get());
-    } catch (const Error& e) {
-      r.Fail(t.get("student"), "student", e.what());
-    }
+    const std::string& teacher = a.trial.teacher;
     TeacherSpec spec;
     try {
-      spec = ParseTeacherSpec(a.teacher);
+      spec = ParseTeacherSpec(teacher);
     } catch (const Error& e) {
       r.Fail(t.get("teacher"), "teacher", e.what());
     }
     if (spec.name != "none" && a.acting.empty())
       r.Fail(t.get("teacher"), "acting",
-             "missing: teacher '" + a.teacher + "' needs an acting policy");
+             "missing: teacher '" + teacher + "' needs an acting policy");
     // checked for every teacher: a trial loads the named policy even when it gives no advice
     if (!a.acting.empty() && !c_.FindActing(a.acting))
       r.Fail(t.get("acting"), "acting", "'" + a.acting + "': no [[acting]] with that name");
@@ -643,23 +658,23 @@ class Loader {
       const TeacherBlock* tb = c_.FindTeacher(a.learned);
       if (!tb)
         r.Fail(t.get("learned"), "learned",
-               "'" + a.learned + "': teacher '" + a.teacher +
+               "'" + a.learned + "': teacher '" + teacher +
                    "' needs learned = the name of a [[teacher]]");
-      if (tb->kind != spec.name)
-        r.Fail(
-            t.get("learned"), "learned",
-            "'" + a.learned + "' is a " + tb->kind + " teacher, the arm's teacher is " + spec.name);
+      if (tb->training.kind != spec.name)
+        r.Fail(t.get("learned"), "learned",
+               "'" + a.learned + "' is a " + tb->training.kind + " teacher, the arm's teacher is " +
+                   spec.name);
     }
-    if (spec.needs_intention() && a.intention != "known")
+    if (spec.needs_intention() && !IsKnown(a.trial.intention))
       r.Fail(t.get("teacher"), "intention",
-             "teacher '" + a.teacher +
+             "teacher '" + teacher +
                  "' needs the student's intended action: set intention = \"known\"");
     const ActingBlock* acting_block = c_.FindActing(a.acting);
     const ViewInfo* acting_view =
         acting_block ? domain_->FindView(acting_block->features) : nullptr;
     if (acting_view && spec.entry->dense_acting && acting_view->sparse)
       r.Fail(t.get("teacher"), "teacher",
-             "'" + a.teacher + "' reads the acting policy's feature values, and view '" +
+             "'" + teacher + "' reads the acting policy's feature values, and view '" +
                  acting_view->name + "' of " + domain_->name() +
                  " is sparse: use a teacher that reads only Q-values");
   }

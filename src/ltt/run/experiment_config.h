@@ -11,9 +11,10 @@
 #include <string>
 #include <vector>
 
-namespace ltt {
+#include "ltt/run/teacher_training_spec.h"
+#include "ltt/run/trial_spec.h"
 
-class Domain;
+namespace ltt {
 
 struct ActingBlock {  // [[acting]]: an acting policy, trained or given
   std::string name;
@@ -28,45 +29,35 @@ struct ActingBlock {  // [[acting]]: an acting policy, trained or given
   // evaluation mean (ties: the lowest index) is the one every user gets (the reference
   // harness's "find best teacher"; docs/experiments.md, "Selecting the best instance")
   std::string select = "each";
-  double alpha = 0.001, epsilon = 0.05, gamma = 0.999, lambda = 0.0, beta = 0.0001;
+  // alpha, epsilon, gamma, lambda, beta (learn/learner_param_schema.h): the domain's acting
+  // settings for the learner unless the block gives them
+  LearnerParams params;
 };
 
 struct TeacherBlock {  // [[teacher]]: a learned teacher trained before the arms
   std::string name;
-  std::string kind = "qteach-off";  // qteach-off | qteach-on | zimmer
-  std::string intention = "unknown";
-  std::string student = "sarsa:depth";
   std::string acting;  // an [[acting]] name (instance 0, or the selected one)
-  int sessions = 500, horizon = 500, span = 1000, budget = 1000;
-  // exploration: Q-Teaching's (and the linear forms') rate at the first session, decaying
-  // linearly to 0; the tiled form's constant rate (default 0.0001)
-  double epsilon = 0.5;
-  // the teacher's own learner; every field below starts from the kind's training defaults
-  // (DefaultTeachingConfig, applied when the block is read)
-  double alpha = 0.002, gamma = 0.999, lambda = 0.9;
-  double gap_feature = 0.0;    // > 0: the importance gap / this joins the teaching state; "auto"
-  bool acting_state = true;    // the acting policy's features of a* in the teaching state
-  bool budget_feature = true;  // the budget left in the teaching state (the paper's f2)
-  std::string value_form = "separate";  // separate | shared (Q(advise) = V + A)
-  int budget_tiles = 0;                 // > 0: f2 as that many + 1 hat functions over b / B
-  bool intention_one_hot = false;       // f4 as the announced action one-hot (else the indicator)
-  int tilings = 8, episode_bins = 30, advice_bins = 16;  // the tiled form's (Zimmer's) state
-  bool keep_best = false;     // the best of greedy sessions after each learning one is kept
-  int candidates = 5;         // teachers trained, the best by validation kept
-  int validation_trials = 3;  // validation students per candidate (the protocol's episodes)
+  // The block's keys, read straight into the training: kind, intention, student (on the
+  // experiment's domain), sessions, horizon, span, budget, epsilon (epsilon_start: Q-Teaching's
+  // and the linear forms' rate at the first session, decaying to 0; the tiled form's
+  // constant rate, default 0.0001) and the teacher's own settings (options, starting from
+  // the kind's training defaults, DefaultTeachingConfig). Its domain and acting policy are
+  // each job's.
+  TeacherTrainingSpec training;
+  // candidates and validation_trials; the validation students train for [protocol]'s episodes
+  TeacherSelection selection;
 };
 
 struct ArmBlock {  // [[arm]]: one condition, run for every trial index
   std::string name;
   std::string panel = "default";  // arms compared together in the statistics
-  std::string student = "sarsa:depth";
-  std::string teacher = "none";   // teacher spec; learned kinds need `learned`
-  std::string learned;            // a [[teacher]] name
+  std::string learned;            // a [[teacher]] name (for a learned teacher)
   std::string acting;             // an [[acting]] name (needed unless teacher = none)
   bool acting_per_trial = false;  // trial i uses acting instance i (mod count)
-  int budget = 1000;
-  std::string intention = "unknown";
-  bool update_acting = false;  // learn the acting policy while teaching (off: frozen)
+  // The block's keys, read straight into the trial: student (on the experiment's domain),
+  // teacher, budget, intention, update_acting, and [protocol]. Its domain, acting policy and
+  // learned teacher's file are each job's.
+  TrialSpec trial;
 };
 
 struct ExperimentConfig {

@@ -39,15 +39,18 @@ double ExpectedCost(const ExperimentConfig& config, const Job& job) {
       return 1.0;  // reads the instances' records
     case JobKind::kTeacher: {
       const TeacherBlock& t = config.teachers[b];
-      const double per_session = t.kind == "zimmer" ? t.span : t.horizon;
-      const double validation = t.validation_trials * ProtocolEpisodes(config);
-      return t.candidates * (t.sessions * per_session + validation) *
-             FeatureCost(StudentFeatures(t.student)) * 1.2;
+      const TeacherTrainingSpec& s = t.training;
+      const double per_session = s.kind == "zimmer" ? s.zimmer_span : s.horizon;
+      const double validation = t.selection.validation_trials * ProtocolEpisodes(config);
+      return t.selection.candidates * (s.sessions * per_session + validation) *
+             FeatureCost(StudentFeatures(s.student.text)) * 1.2;
     }
     case JobKind::kTrial: {
       const ArmBlock& arm = config.arms[b];
-      const double teaching = arm.teacher == "none" ? 1.0 : 1.2;  // teach-custom / sarsa-custom
-      return ProtocolEpisodes(config) * FeatureCost(StudentFeatures(arm.student)) * teaching;
+      const double teaching =
+          arm.trial.teacher == "none" ? 1.0 : 1.2;  // teach-custom / sarsa-custom
+      return ProtocolEpisodes(config) * FeatureCost(StudentFeatures(arm.trial.student.text)) *
+             teaching;
     }
   }
   return 1.0;

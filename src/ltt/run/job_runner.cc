@@ -4,6 +4,7 @@
 
 #include "ltt/core/distribution.h"
 #include "ltt/core/error.h"
+#include "ltt/learn/learner_param_schema.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
@@ -39,11 +40,7 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
     learner = LearnerFromPolicy(*domain, policy);
   } else {
     LearnerParams p = domain->StudentParams(a.learner);
-    p.alpha = a.alpha;
-    p.epsilon = a.epsilon;
-    p.gamma = a.gamma;
-    p.lambda = a.lambda;
-    p.beta = a.beta;
+    for (const LearnerParamField& f : LearnerParamFields()) p.*f.member = a.params.*f.member;
     learner =
         MakeRegisteredLearner(a.learner, env.ViewSize(0), p, domain->StudentValueForm(a.features));
     Student student(*learner, 0);
@@ -141,43 +138,17 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
   const TeacherBlock& t = c.teachers[static_cast<std::size_t>(job.block)];
   const std::string acting_name = ActingInput(c, t.acting, 0);
   const Policy acting = ParsePolicy(Artifact(artifacts, acting_name), acting_name);
-  TeacherTrainingConfig training;
-  training.domain = c.MakeDomain();
-  training.student = StudentSpec::Parse(t.student, training.domain.get());
-  training.kind = t.kind;
+  TeacherTrainingSpec training = t.training;
+  training.domain = c.MakeDomain();  // each job its own
   training.acting = &acting;
-  training.setup.sessions = t.sessions;
-  training.setup.horizon = t.horizon;
-  training.setup.zimmer_span = t.span;
-  training.setup.budget = t.budget;
-  training.setup.intention_known = t.intention == "known";
-  training.setup.epsilon_start = t.epsilon;
-  training.options.params.alpha = t.alpha;
-  training.options.params.gamma = t.gamma;
-  training.options.params.lambda = t.lambda;
-  training.options.gap_scale = t.gap_feature;
-  training.options.acting_state = t.acting_state;
-  training.options.budget_feature = t.budget_feature;
-  training.options.value_form = ParseTeachingValueForm(t.value_form);
-  training.options.budget_tiles = t.budget_tiles;
-  training.options.intention_one_hot = t.intention_one_hot;
-  training.options.tilings = t.tilings;
-  training.options.episode_bins = t.episode_bins;
-  training.options.advice_bins = t.advice_bins;
-  training.options.keep_best = t.keep_best;
-  if (training.options.tiled()) training.options.params.epsilon = t.epsilon;
-  TeacherSelection selection;
-  selection.candidates = t.candidates;
-  selection.validation_trials = t.validation_trials;
-  selection.protocol.episodes = c.episodes;
-  TeacherFile file = TrainSelectedTeacher(training, selection, job.seed);
+  TeacherFile file = TrainSelectedTeacher(training, t.selection, job.seed);
   file.command = "experiment " + c.name + ", [[teacher]] " + t.name;
   JobOutput out;
   out.record.summary = {{"kind", "teacher"},
                         {"name", t.name},
-                        {"teacher_kind", t.kind},
-                        {"intention", t.intention},
-                        {"sessions", t.sessions},
+                        {"teacher_kind", t.training.kind},
+                        {"intention", IntentionName(t.training.intention)},
+                        {"sessions", t.training.sessions},
                         {"mean_session_episodes", file.mean_session_episodes},
                         {"mean_budget_finish", file.mean_budget_finish}};
   out.artifact_name = TeacherArtifact(t.name);
@@ -188,16 +159,8 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
 JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
                    const std::map<std::string, std::string>& artifacts) {
   const ArmBlock& arm = c.arms[static_cast<std::size_t>(job.block)];
-  TrialConfig tc;
-  tc.domain = c.MakeDomain();
-  tc.student = StudentSpec::Parse(arm.student, tc.domain.get());
-  tc.teacher = arm.teacher;
-  tc.setup.budget = arm.budget;
-  tc.setup.intention_known = arm.intention == "known";
-  tc.setup.protocol.episodes = c.episodes;
-  tc.setup.protocol.eval_every = c.eval_every;
-  tc.setup.protocol.eval_games = c.eval_games;
-  tc.update_acting = arm.update_acting;
+  TrialSpec tc = arm.trial;
+  tc.domain = c.MakeDomain();  // each job its own
   Policy acting;
   TeacherFile learned;
   int instance = ActingInstance(c, arm, job.trial);
@@ -228,8 +191,8 @@ JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
         {static_cast<int>(e) + 1, r.episodes[e].score, r.episodes[e].length, r.episodes[e].advice});
   rec.summary = {{"kind", "trial"},
                  {"panel", arm.panel},
-                 {"student", arm.student},
-                 {"teacher", arm.teacher},
+                 {"student", arm.trial.student.text},
+                 {"teacher", arm.trial.teacher},
                  {"average_score", r.average_score},
                  {"mean_training_score", r.mean_training_score},
                  {"advice_used", r.advice_used},

@@ -4,7 +4,6 @@
 #include <optional>
 
 #include "ltt/core/error.h"
-#include "ltt/domains/pacman/pacman_domain.h"
 #include "ltt/learn/make_learner.h"
 #include "ltt/registry/registry.h"
 #include "ltt/registry/teacher_spec.h"
@@ -12,10 +11,6 @@
 
 namespace ltt {
 namespace {
-
-std::shared_ptr<const Domain> OrPacman(const std::shared_ptr<const Domain>& d) {
-  return d ? d : std::make_shared<PacmanDomain>();
-}
 
 std::vector<std::string> Views(const std::string& student, const Policy* acting) {
   std::vector<std::string> views{student};
@@ -87,13 +82,14 @@ std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& p
   return learner;
 }
 
-TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const ProgressFn& progress) {
+TeachingTrialResult RunTrial(const TrialSpec& c, std::uint64_t seed, const ProgressFn& progress) {
   return RunTrial(c, seed, TrialParts{}, progress);
 }
 
-TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const TrialParts& parts,
+TeachingTrialResult RunTrial(const TrialSpec& c, std::uint64_t seed, const TrialParts& parts,
                              const ProgressFn& progress) {
-  const std::shared_ptr<const Domain> domain = OrPacman(c.domain);
+  c.Validate();
+  const std::shared_ptr<const Domain>& domain = c.domain;
   CheckView(*domain, c.student);
   // a ready teacher stands for itself: the spec is parsed only when the teacher is made here
   const TeacherSpec spec = parts.teacher ? TeacherSpec{} : ParseTeacherSpec(c.teacher);
@@ -102,14 +98,10 @@ TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const Tri
   const bool needs_intention =
       parts.teacher ? parts.teacher->needs_intention() : spec.needs_intention();
   if (advising && !c.acting) throw Error("teacher '" + teacher_name + "' needs an acting policy");
-  if (c.setup.budget < 0)
-    throw Error("budget " + std::to_string(c.setup.budget) + ": expected >= 0");
-  if (needs_intention && !c.setup.intention_known)
+  if (needs_intention && !IsKnown(c.intention))
     throw Error("teacher '" + teacher_name +
                 "' needs the student's intended action: set intention = known");
-  // recording the gaps needs the acting policy even when no advice is given
-  const bool gaps = c.setup.gaps != nullptr;
-  if (gaps && !c.acting) throw Error("recording the gaps needs an acting policy");
+  const bool gaps = c.gaps != nullptr;
   const Policy* acting_policy = advising || gaps ? c.acting : nullptr;
   if (acting_policy && spec.entry && spec.entry->dense_acting &&
       ActingView(*domain, *acting_policy).sparse)
@@ -129,14 +121,15 @@ TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const Tri
                 " weights, view " + c.student.features + " of " + domain->name() + " has " +
                 std::to_string(env->ViewSize(0)));
   const RunSeeds seeds{seed};
+  const TeachingSetup setup = c.Setup();
   if (!acting_policy)
-    return RunTeachingTrial(*env, learner, 0, nullptr, nullptr, c.setup, seeds, progress);
+    return RunTeachingTrial(*env, learner, 0, nullptr, nullptr, setup, seeds, progress);
   ActingPolicy acting = MakeActing(*domain, *acting_policy, *env);
   acting.set_learning(c.update_acting);
   if (!advising)
-    return RunTeachingTrial(*env, learner, 0, &acting, nullptr, c.setup, seeds, progress);
+    return RunTeachingTrial(*env, learner, 0, &acting, nullptr, setup, seeds, progress);
   if (parts.teacher)
-    return RunTeachingTrial(*env, learner, 0, &acting, parts.teacher, c.setup, seeds, progress);
+    return RunTeachingTrial(*env, learner, 0, &acting, parts.teacher, setup, seeds, progress);
   // a learned teacher's file is read here, once, and checked against the domain and the
   // acting policy before the trial starts
   std::optional<TeacherFile> from_disk;
@@ -161,13 +154,13 @@ TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const Tri
                   std::to_string(env->ViewSize(acting.view())));
     learned->set_domain(domain.get());
   }
-  return RunTeachingTrial(*env, learner, 0, &acting, teacher.get(), c.setup, seeds, progress);
+  return RunTeachingTrial(*env, learner, 0, &acting, teacher.get(), setup, seeds, progress);
 }
 
-TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t seed,
+TeacherFile TrainLearnedTeacher(const TeacherTrainingSpec& c, std::uint64_t seed,
                                 const ProgressFn& progress) {
-  if (!c.acting) throw Error("training a teacher needs an acting policy");
-  const std::shared_ptr<const Domain> domain = OrPacman(c.domain);
+  c.Validate();
+  const std::shared_ptr<const Domain>& domain = c.domain;
   CheckView(*domain, c.student);
   const ViewInfo& acting_view = ActingView(*domain, *c.acting);
   std::unique_ptr<Environment> env = domain->MakeEnvironment(Views(c.student.features, c.acting));
@@ -177,9 +170,9 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
     throw Error("teacher '" + c.kind + "' is not a learned teacher: it has nothing to train");
   LearnedTeacherConfig tc = c.options;
   tc.kind = ParseTeacherKind(c.kind);
-  tc.intention_known = c.setup.intention_known;
-  tc.budget = c.setup.budget;
-  tc.horizon = entry.session_spans_whole_run ? c.setup.zimmer_span : c.setup.horizon;
+  tc.intention_known = IsKnown(c.intention);
+  tc.budget = c.budget;
+  tc.horizon = entry.session_spans_whole_run ? c.zimmer_span : c.horizon;
   tc.acting_features = env->ViewSize(acting.view());
   // a sparse view's thousands of binary features do not fit a linear teaching state: the
   // teacher then sees the run (budget, episode, advice) and, when asked, the gap. Zimmer's
@@ -207,17 +200,17 @@ TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& c, std::uint64_t se
   const TeacherTrainingResult r = TrainTeacher(
       *env,
       [&] { return MakeRegisteredLearner(student.algorithm, size, student.params, student.form); },
-      0, acting, *teacher, c.setup, seed, progress);
+      0, acting, *teacher, c.Setup(), seed, progress);
   TeacherFile file = TeacherFile::FromTeacher(*teacher, c.acting->features);
   file.domain = domain->name();
-  file.sessions = c.setup.sessions;
+  file.sessions = c.sessions;
   file.seed = seed;
   file.mean_session_episodes = r.mean_session_episodes;
   file.mean_budget_finish = r.mean_budget_finish;
   return file;
 }
 
-TeacherFile TrainSelectedTeacher(const TeacherTrainingConfig& c, const TeacherSelection& selection,
+TeacherFile TrainSelectedTeacher(const TeacherTrainingSpec& c, const TeacherSelection& selection,
                                  std::uint64_t seed, const ProgressFn& progress) {
   if (selection.candidates < 1 || selection.candidates > 1000)
     throw Error("teacher candidates " + std::to_string(selection.candidates) +
@@ -234,19 +227,18 @@ TeacherFile TrainSelectedTeacher(const TeacherTrainingConfig& c, const TeacherSe
     const std::uint64_t candidate_seed =
         k == 0 ? seed : DeriveSeed(seed, static_cast<std::uint64_t>(k), 61);
     const ProgressFn each =
-        progress ? ProgressFn([&, k](int done) { progress(k * c.setup.sessions + done); })
-                 : ProgressFn{};
+        progress ? ProgressFn([&, k](int done) { progress(k * c.sessions + done); }) : ProgressFn{};
     files.push_back(TrainLearnedTeacher(c, candidate_seed, each));
-    TrialConfig trial;
+    TrialSpec trial;
     trial.domain = c.domain;
     trial.student = c.student;
     trial.teacher = TeacherKindName(files.back().config.kind);
     trial.acting = c.acting;
     trial.learned = &files.back();
-    trial.setup.budget = c.setup.budget;
-    trial.setup.intention_known = c.setup.intention_known;
-    trial.setup.protocol = selection.protocol;
-    trial.setup.protocol.eval_every = 0;
+    trial.budget = c.budget;
+    trial.intention = c.intention;
+    trial.protocol = selection.protocol;
+    trial.protocol.eval_every = 0;
     double total = 0.0;
     for (int t = 0; t < selection.validation_trials; ++t)
       total += RunTrial(trial, DeriveSeed(seed, static_cast<std::uint64_t>(k * 1000 + t), 62))

@@ -1,6 +1,7 @@
 // Teaching on any registered domain: builds the environment (student and acting feature
-// views), the student, the acting policy and the teacher from names and files, and runs one
-// trial or trains a learned teacher. What `ltt teach`, `ltt train-teacher` and the runner
+// views), the student, the acting policy and the teacher from a TrialSpec (trial_spec.h) or
+// a TeacherTrainingSpec (teacher_training_spec.h), and runs one trial or trains a learned
+// teacher. Each spec is validated first. What `ltt teach`, `ltt train-teacher` and the runner
 // call.
 #pragma once
 
@@ -10,66 +11,37 @@
 
 #include "ltt/learn/domain.h"
 #include "ltt/learn/policy_file.h"
-#include "ltt/registry/student_spec.h"
+#include "ltt/run/teacher_training_spec.h"
+#include "ltt/run/trial_spec.h"
 #include "ltt/teach/teacher_file.h"
 #include "ltt/teach/teaching_run.h"
 
 namespace ltt {
 
-struct TrialConfig {
-  std::shared_ptr<const Domain> domain;  // null: Pac-Man with the paper's rules
-  StudentSpec student;
-  std::string teacher = "none";          // teacher spec (teacher_spec.h)
-  const Policy* acting = nullptr;        // required unless the teacher is "none"
-  const TeacherFile* learned = nullptr;  // for learned teachers (else their policy=FILE)
-  TeachingSetup setup;
-  bool update_acting = false;  // learn Q_Sigma while teaching (off: it stays frozen)
-};
-
-TeachingTrialResult RunTrial(const TrialConfig& config, std::uint64_t seed,
+TeachingTrialResult RunTrial(const TrialSpec& spec, std::uint64_t seed,
                              const ProgressFn& progress = {});
 
 // A student or teacher made by the caller rather than by name: a program's own objects (the
-// Python module's learners and teachers). Null members are made from the config as above.
-// A ready student learns in place and looks through config.student.features; a ready
-// teacher replaces config.teacher and says itself whether it needs the intention.
+// Python module's learners and teachers). Null members are made from the spec as above.
+// A ready student learns in place and looks through spec.student.features; a ready
+// teacher replaces spec.teacher and says itself whether it needs the intention.
 struct TrialParts {
   Learner* student = nullptr;
   Teacher* teacher = nullptr;
 };
 
-TeachingTrialResult RunTrial(const TrialConfig& config, std::uint64_t seed, const TrialParts& parts,
+TeachingTrialResult RunTrial(const TrialSpec& spec, std::uint64_t seed, const TrialParts& parts,
                              const ProgressFn& progress = {});
 
-struct TeacherTrainingConfig {
-  std::shared_ptr<const Domain> domain;  // null: Pac-Man with the paper's rules
-  StudentSpec student;
-  std::string kind = "qteach-off";  // qteach-off | qteach-on | zimmer
-  const Policy* acting = nullptr;
-  TeacherTrainingSetup setup;
-  // the teacher's learner parameters and teaching-state options; its kind, intention,
-  // budget, horizon and acting size come from the fields above (on a domain whose acting
-  // view is sparse, the acting features stay out of the teaching state)
-  LearnedTeacherConfig options;
-};
-
 // Trains a learned teacher; the file records its settings (seed, sessions, session time).
-TeacherFile TrainLearnedTeacher(const TeacherTrainingConfig& config, std::uint64_t seed,
+TeacherFile TrainLearnedTeacher(const TeacherTrainingSpec& spec, std::uint64_t seed,
                                 const ProgressFn& progress = {});
 
-// Several teachers, each trained from its own seed, the best kept by a validation run: each
-// candidate teaches `validation_trials` students (the protocol's training episodes, no
-// evaluation games) on seeds of a stream no evaluation uses, scored by their mean
-// training-episode score. Every candidate's score is kept in the file, so the spread shows.
-struct TeacherSelection {
-  int candidates = 5;
-  int validation_trials = 3;
-  TrainingProtocol protocol;  // the validation students' training (episodes; no evaluation)
-};
-
-TeacherFile TrainSelectedTeacher(const TeacherTrainingConfig& config,
-                                 const TeacherSelection& selection, std::uint64_t seed,
-                                 const ProgressFn& progress = {});
+// Several teachers, each trained from its own seed, the best kept by a validation run
+// (TeacherSelection, teacher_training_spec.h). Every candidate's score is kept in the file,
+// so the spread shows.
+TeacherFile TrainSelectedTeacher(const TeacherTrainingSpec& spec, const TeacherSelection& selection,
+                                 std::uint64_t seed, const ProgressFn& progress = {});
 
 // Checks a policy against the domain it is used on, before anything runs: its domain line
 // (absent: Pac-Man), its feature view and its weight count; returns the view. Throws

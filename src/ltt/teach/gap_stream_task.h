@@ -11,11 +11,12 @@
 #include <span>
 
 #include "ltt/teach/learned_teacher.h"
+#include "ltt/teach/teaching_defaults.h"
 
 namespace ltt {
 
 struct GapTaskSetup {
-  int budget = 1000;
+  int budget = kDefaultBudget;
   int decisions_per_episode = 376;  // the student's decisions per episode (for f3)
   int horizon = 500;                // episodes: a session never runs longer
   int sessions = 500;               // training sessions

@@ -8,6 +8,7 @@
 
 #include "ltt/learn/learner.h"
 #include "ltt/learn/observation.h"
+#include "ltt/teach/teaching_defaults.h"
 
 namespace ltt {
 
@@ -44,9 +45,9 @@ struct LearnedTeacherConfig {
   // f4 as the announced action, one-hot over the kMaxActions action ids, instead of the
   // indicator "the announced action is not the acting policy's"
   bool intention_one_hot = false;
-  int budget = 1000;        // B, normaliser of f2
-  int horizon = 500;        // H, normaliser of f3 (Zimmer: episodes per session)
-  int acting_features = 7;  // size of phi_Sigma (a dense view's, up to kMaxActingFeatures)
+  int budget = kDefaultBudget;  // B, normaliser of f2
+  int horizon = 500;            // H, normaliser of f3 (Zimmer: episodes per session)
+  int acting_features = 7;      // size of phi_Sigma (a dense view's, up to kMaxActingFeatures)
   LearnerParams params = Defaults();
   // Beyond the paper's teaching state (each off by default, so the paper's state is kept):
   // gap_scale > 0 adds the acting policy's importance gap / gap_scale as a feature, so a

@@ -10,12 +10,13 @@
 #include "ltt/learn/training.h"
 #include "ltt/teach/advised_student.h"
 #include "ltt/teach/learned_teacher.h"
+#include "ltt/teach/teaching_defaults.h"
 
 namespace ltt {
 
 struct TeachingSetup {
   TrainingProtocol protocol;     // 1000 episodes, evaluation every 10 with 30 games
-  int budget = 1000;             // B
+  int budget = kDefaultBudget;   // B
   bool intention_known = false;  // does the student announce its intended action?
   // When set (and there is an acting policy), the acting policy's gap at every training
   // decision is appended here; a null teacher then becomes one that never advises.
@@ -47,14 +48,14 @@ TeachingTrialResult RunTeachingTrial(Environment& env, Learner& student, int stu
                                      const ProgressFn& progress = {});
 
 struct TeacherTrainingSetup {
-  int sessions = 500;
-  int horizon = 500;  // H: Q-Teaching sessions end at this student episode
+  int sessions = kDefaultTrainingSessions;
+  int horizon = kDefaultTeachingHorizon;  // H: Q-Teaching sessions end at this student episode
   // Zimmer: a session spans the student's whole training run, also after the budget ran
   // out, because the student's later scores are the teacher's reward
-  int zimmer_span = 1000;
-  int budget = 1000;
+  int zimmer_span = kDefaultZimmerSpan;
+  int budget = kDefaultBudget;
   bool intention_known = false;
-  double epsilon_start = 0.5;  // epsilon_k = epsilon_start * (1 - k / sessions)
+  double epsilon_start = kDefaultTeachingEpsilonStart;  // epsilon_k = start * (1 - k / sessions)
 };
 
 struct TeacherTrainingResult {
