@@ -508,9 +508,8 @@ py::dict RunTrialFromPython(const std::string& domain_spec, const py::object& st
   return Columns(r);
 }
 
-}  // namespace
-
-void BindLearning(py::module_& m) {
+// ltt.Policy and ltt.load_policy: a policy file's weights and parameters
+void BindPolicies(py::module_& m) {
   py::class_<Policy>(m, "Policy",
                      "A learner's weights as a policy file holds them (ltt.load_policy, "
                      "Learner.policy()).")
@@ -534,7 +533,10 @@ void BindLearning(py::module_& m) {
   m.def(
       "load_policy", [](const py::object& path) { return ReadPolicy(PathText(path)); },
       py::arg("path"), "Reads a policy file (either format); errors name the file and line.");
+}
 
+// ltt.Learner and ltt.train: the registered learners, made by name or from a policy
+void BindLearners(py::module_& m) {
   py::class_<LearnerHandle, std::shared_ptr<LearnerHandle>>(
       m, "Learner",
       "A registered learner: Learner(algorithm, domain='pacman', view=None, **params) with "
@@ -589,7 +591,10 @@ void BindLearning(py::module_& m) {
         py::arg("seed") = 1, py::arg("eval_every") = 0, py::arg("eval_games") = 30,
         "Trains a learner alone as `ltt train` does and returns it (a spec text makes a fresh "
         "one; an ltt.Learner is trained further in place).");
+}
 
+// ltt.Student: the base of students written in Python
+void BindStudents(py::module_& m) {
   py::class_<StudentBase, PyStudent>(
       m, "Student",
       "Base of students written in Python. Override start_episode(obs, test) and "
@@ -609,7 +614,10 @@ void BindLearning(py::module_& m) {
       .def(
           "begin_trial", [](StudentBase&, std::uint64_t) {}, py::arg("seed"),
           "Called once by run_trial with its seed, before the first episode.");
+}
 
+// ltt.AdviceContext and ltt.Teacher: what a teacher sees, and teachers by name or in Python
+void BindTeachers(py::module_& m) {
   py::class_<ContextView>(m, "AdviceContext",
                           "One training decision as a Python teacher sees it, readable only "
                           "during the should_advise call it is given to.")
@@ -697,11 +705,25 @@ void BindLearning(py::module_& m) {
       });
 
   // run_trial's default budget, the one every trial has (teach/teaching_defaults.h)
+}
+
+// ltt.run_trial's entry point and its default budget
+void BindTrials(py::module_& m) {
   m.attr("DEFAULT_BUDGET") = kDefaultBudget;
   m.def("_run_trial", &RunTrialFromPython, py::arg("domain"), py::arg("student"),
         py::arg("teacher"), py::arg("acting_policy"), py::arg("budget"), py::arg("episodes"),
         py::arg("eval_every"), py::arg("eval_games"), py::arg("intention"), py::arg("seed"),
         py::arg("update_acting"));
+}
+
+}  // namespace
+
+void BindLearning(py::module_& m) {
+  BindPolicies(m);
+  BindLearners(m);
+  BindStudents(m);
+  BindTeachers(m);
+  BindTrials(m);
 }
 
 }  // namespace ltt::python

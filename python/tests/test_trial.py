@@ -206,3 +206,15 @@ def test_a_python_students_errors():
         ltt.run_trial(domain="gridworld", student=Raises(), protocol=dict(episodes=1))
     with pytest.raises(ValueError, match="epsilon"):
         NumpySarsa(400, epsilon=2.0)
+
+
+def test_the_default_budget_is_the_one_the_library_declares():
+    import inspect
+    assert ltt.DEFAULT_BUDGET == 1000  # the paper's B
+    assert inspect.signature(ltt.run_trial).parameters["budget"].default == ltt.DEFAULT_BUDGET
+
+
+def test_learner_params_are_the_schemas_keys_in_order():
+    learner = ltt.Learner("sarsa", domain="gridworld", lambda_=0.5)
+    assert list(learner.params) == ["alpha", "epsilon", "gamma", "lambda", "beta"]
+    assert learner.params["lambda"] == 0.5

@@ -6,3 +6,12 @@ ltt_test(ltt_run_test
 target_compile_definitions(ltt_run_test PRIVATE LTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 LTT_BINARY="$<TARGET_FILE:ltt>")
 add_dependencies(ltt_run_test ltt)
+
+# the default budget and each learner hyperparameter's name are written once in the sources
+find_program(LTT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(LTT_PYTHON3)
+  add_test(NAME run.written_once
+           COMMAND ${LTT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_written_once.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(run.written_once PROPERTIES LABELS unit TIMEOUT 30)
+endif()

@@ -74,22 +74,23 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
     policy.eval_games = a.eval_games;
     policy.eval_mean = s.mean;
   }
-  out.record.summary = {{"kind", "acting"},
-                        {"group", a.name},
-                        {"index", job.trial},
-                        {"mean", s.mean},
-                        {"sd", s.sd},
-                        {"cv", s.cv},
-                        {"median", s.median},
-                        {"td_error_pct", s.mean_abs_td_error_pct},
-                        {"mean_length", s.mean_length},
-                        {"games", a.eval_games},
-                        {"gamma", policy.params.gamma},
-                        {"algorithm", policy.algorithm},
-                        {"gap_p50", g.quantiles[0]},
-                        {"gap_p90", g.quantiles[1]},
-                        {"gap_share_100", g.shares[0]},
-                        {"gap_share_200", g.shares[1]}};
+  out.record.summary = {
+      {"kind", "acting"},
+      {"group", a.name},
+      {"index", job.trial},
+      {"mean", s.mean},
+      {"sd", s.sd},
+      {"cv", s.cv},
+      {"median", s.median},
+      {"td_error_pct", s.mean_abs_td_error_pct},
+      {"mean_length", s.mean_length},
+      {"games", a.eval_games},
+      {std::string(LearnerParamFieldOf(&LearnerParams::gamma).key), policy.params.gamma},
+      {"algorithm", policy.algorithm},
+      {"gap_p50", g.quantiles[0]},
+      {"gap_p90", g.quantiles[1]},
+      {"gap_share_100", g.shares[0]},
+      {"gap_share_200", g.shares[1]}};
   out.artifact_name = ActingArtifact(a.name, job.trial);
   out.artifact_text = FormatPolicy(policy);
   return out;
