@@ -11,7 +11,7 @@ endfunction()
 
 ltt_fuzzer(fuzz_maze_text ltt_game)
 ltt_fuzzer(fuzz_state_string ltt_game ltt_features)
-ltt_fuzzer(fuzz_policy_file ltt_learn)
+ltt_fuzzer(fuzz_policy_file ltt_registry)
 ltt_fuzzer(fuzz_teacher_file ltt_teach)
 ltt_fuzzer(fuzz_specs ltt_registry)
 ltt_fuzzer(fuzz_experiment_toml ltt_run)

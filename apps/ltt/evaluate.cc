@@ -10,6 +10,7 @@
 #include "ltt/learn/make_learner.h"
 #include "ltt/learn/policy_file.h"
 #include "ltt/learn/training.h"
+#include "ltt/registry/registry.h"
 #include "ltt/run/trial.h"
 #include "seed_option.h"
 
@@ -24,7 +25,7 @@ struct EvaluateOptions {
 };
 
 void RunEvaluate(const EvaluateOptions& o) {
-  const Policy policy = ReadPolicy(o.policy);
+  const Policy policy = ReadPolicy(o.policy, {}, FileDomains());
   // the policy says its domain; --domain may add the domain's parameters (a tiling seed)
   const std::shared_ptr<const Domain> domain =
       MakeDomain(o.domain.empty() ? policy.domain : o.domain);

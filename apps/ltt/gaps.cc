@@ -73,7 +73,7 @@ void RunGaps(const GapsOptions& o) {
     throw Error("--teacher " + o.teacher +
                 ": --student self plays the acting policy's own games, "
                 "which no teacher advises");
-  const Policy policy = ReadPolicy(o.acting_policy);
+  const Policy policy = ReadPolicy(o.acting_policy, {}, FileDomains());
   CheckPolicyFits(*MakeDomain("pacman"), policy, o.acting_policy);  // gaps plays Pac-Man
   if (!o.write.empty()) {
     CheckNotSameFile(o.write, "gap file", {{o.acting_policy, "acting policy"}});

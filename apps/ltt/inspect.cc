@@ -35,7 +35,7 @@ void RunInspect(const InspectOptions& o) {
   std::optional<Policy> policy;
   LinearQ q;
   if (!o.policy.empty()) {
-    policy = ReadPolicy(o.policy);
+    policy = ReadPolicy(o.policy, {}, FileDomains());
     // the state is Pac-Man's: another domain's policy would read past its features
     CheckPolicyFits(*MakeDomain("pacman"), *policy, o.policy);
     q = LinearQ(static_cast<int>(policy->weights.size()));

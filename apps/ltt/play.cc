@@ -43,7 +43,7 @@ std::shared_ptr<const play::PlayConfig> MakeConfig(const PlayOptions& o) {
   if (c->advising()) {
     if (o.acting_policy.empty())
       throw Error("--teacher " + o.teacher + " needs --acting-policy FILE (what a hint says)");
-    c->acting = ReadPolicy(o.acting_policy);
+    c->acting = ReadPolicy(o.acting_policy, {}, FileDomains());
     CheckPolicyFits(*pacman, *c->acting, o.acting_policy);
   }
   if (c->teacher.learned()) {
@@ -54,7 +54,7 @@ std::shared_ptr<const play::PlayConfig> MakeConfig(const PlayOptions& o) {
     CheckTeacherFileFits(*pacman, *c->learned_teacher, *c->acting, path);
   }
   if (!o.policy.empty()) {
-    c->agent = ReadPolicy(o.policy);
+    c->agent = ReadPolicy(o.policy, {}, FileDomains());
     CheckPolicyFits(*pacman, *c->agent, o.policy);
     c->agent_name = std::filesystem::path(o.policy).stem().string();
   }

@@ -10,6 +10,7 @@
 #include "ltt/core/error.h"
 #include "ltt/core/text_file.h"
 #include "ltt/learn/policy_file.h"
+#include "ltt/registry/registry.h"
 #include "ltt/run/runner.h"
 #include "progress.h"
 
@@ -40,7 +41,7 @@ void RunRun(const RunCliOptions& o) {
   for (const ActingBlock& a : config.acting) {
     if (a.file.empty()) continue;
     try {
-      ParsePolicy(a.file_text, a.file);
+      ParsePolicy(a.file_text, a.file, {}, FileDomains());
     } catch (const Error& e) {
       throw Error(o.experiment + ": [[acting]] " + a.name + ": " + e.what());
     }

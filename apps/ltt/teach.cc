@@ -56,7 +56,7 @@ void RunTeach(TeachOptions o) {
   if (spec.name != "none") {
     if (o.acting_policy.empty())
       throw Error("--teacher " + o.teacher + " needs --acting-policy FILE");
-    acting = ReadPolicy(o.acting_policy);
+    acting = ReadPolicy(o.acting_policy, {}, FileDomains());
     c.acting = &acting;
   }
   c.domain = TeachingDomain(o.domain, c.acting, o.acting_policy);
@@ -135,7 +135,7 @@ struct TrainTeacherOptions {
 void RunTrainTeacher(TrainTeacherOptions o) {
   TeacherTrainingConfig c;
   c.kind = o.teacher;
-  const Policy acting = ReadPolicy(o.acting_policy);
+  const Policy acting = ReadPolicy(o.acting_policy, {}, FileDomains());
   c.acting = &acting;
   c.domain = TeachingDomain(o.domain, c.acting, o.acting_policy);
   o.student = DefaultStudent(*c.domain, o.student);

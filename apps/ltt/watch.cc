@@ -22,6 +22,7 @@
 #include "ltt/registry/teacher_spec.h"
 #include "ltt/run/trial.h"
 #include "ltt/teach/acting_policy.h"
+#include "ltt/teach/advising_session.h"
 #include "ltt/teach/learned_teacher.h"
 #include "seed_option.h"
 
@@ -65,7 +66,7 @@ std::unique_ptr<Teacher> TeacherFor(const WatchOptions& o, const Domain& pacman,
   if (spec.name == "none") return nullptr;
   if (o.acting_policy.empty())
     throw Error("--teacher " + o.teacher + " needs --acting-policy FILE");
-  acting = ReadPolicy(o.acting_policy);
+  acting = ReadPolicy(o.acting_policy, {}, FileDomains());
   CheckPolicyFits(pacman, *acting, o.acting_policy);
   std::optional<TeacherFile> learned;
   if (spec.learned()) {
@@ -85,7 +86,7 @@ std::unique_ptr<Teacher> TeacherFor(const WatchOptions& o, const Domain& pacman,
 void RunWatch(const WatchOptions& o) {
   // watch plays Pac-Man: every file is checked against it before the game starts
   const std::shared_ptr<const Domain> pacman = MakeDomain("pacman");
-  const Policy policy = ReadPolicy(o.policy);
+  const Policy policy = ReadPolicy(o.policy, {}, FileDomains());
   CheckPolicyFits(*pacman, policy, o.policy);
   std::optional<Policy> acting_file;
   std::unique_ptr<Teacher> teacher = TeacherFor(o, *pacman, acting_file);
@@ -118,26 +119,25 @@ void RunWatch(const WatchOptions& o) {
   const bool tty = isatty(STDOUT_FILENO) != 0;
   const Palette colour = MakePalette(tty);
   const auto frame = std::chrono::duration<double>(o.speed > 0 ? 1.0 / o.speed : 0.0);
-  int budget_left = o.budget, advised_steps = 0;
-  bool consulted_episode = false;
-  if (teacher) teacher->BeginStudentEpisode(0);
+  // the teacher is asked while budget is left, as in training, through the same session
+  Budget budget(o.budget);
+  std::optional<AdvisingSession> session;
+  if (teacher) {
+    session.emplace(*teacher, budget, o.intention == "known");
+    session->BeginEpisode(0, /*evaluation=*/false);
+  }
   while (!env.terminal() && (o.max_steps == 0 || env.episode_steps() < o.max_steps)) {
-    // the teacher is asked while budget is left, as in training (teaching_run.h)
-    bool advised = false, consulted = false;
-    if (teacher && budget_left > 0) {
+    bool advised = false;
+    if (session && session->NextDecision() != AdvisingSession::Role::kNone) {
       env.Observe(acting->view(), acting_obs);
       const ActingValues values = acting->Evaluate(acting_obs);
       std::optional<int> intended;
-      if (o.intention == "known") intended = learner->chosen();
-      const AdviceContext context{acting_obs, values,        intended,           budget_left,
-                                  o.budget,   /*episode*/ 0, env.episode_steps()};
-      consulted = consulted_episode = true;
-      if (teacher->ShouldAdvise(context, teacher_rng)) {
+      if (session->intention_known()) intended = learner->chosen();
+      if (session->Decide(acting_obs, values, intended, {}, teacher_rng)) {
         advised = true;
-        --budget_left;
-        ++advised_steps;
         learner->Override(values.best);
       }
+      session->Executed(learner->executed());
     }
     const int played = learner->executed();
     const Move move = MoveFromIndex(learner->current().action(played));
@@ -149,12 +149,12 @@ void RunWatch(const WatchOptions& o) {
         std::cout << "  " << colour.advised << "ADVISED (the policy chose "
                   << MoveName(MoveFromIndex(learner->current().action(learner->chosen()))) << ")"
                   << colour.reset;
-      std::cout << "  budget left " << budget_left << " of " << o.budget;
+      std::cout << "  budget left " << budget.remaining() << " of " << o.budget;
     }
     std::cout << "\n" << QLine(*learner, played, colour) << "\n";
     std::cout.flush();
     const double reward = env.Step(Index(move));
-    if (consulted) teacher->AfterStudentStep(reward, env.terminal());
+    if (session) session->AfterStep(reward, env.terminal());
     if (env.terminal()) {
       learner->AfterStep(reward, nullptr, rng);
     } else {
@@ -163,12 +163,12 @@ void RunWatch(const WatchOptions& o) {
     }
     if (tty && o.speed > 0) std::this_thread::sleep_for(frame);
   }
-  if (teacher) {
-    if (consulted_episode) teacher->EndStudentEpisode(env.state().score);
-    teacher->EndSession();
+  if (session) {
+    session->EndEpisode(env.state().score);
+    session->Stop();
   }
   const std::string advice = teacher ? fmt::format("; {} steps advised, budget left {} of {}",
-                                                   advised_steps, budget_left, o.budget)
+                                                   budget.used(), budget.remaining(), o.budget)
                                      : std::string();
   if (!env.terminal()) {  // --max-steps ended it, not the game
     std::cout << "stopped at the step limit (--max-steps " << o.max_steps << ") after "

@@ -20,49 +20,41 @@ HintAdvisor::HintAdvisor(const PlayConfig& config, std::uint64_t seed)
       features_(MakeFeatureSet(config.acting->features, config.game->maze_ptr())),
       acting_(MakeActing(*config.acting)),
       budget_(config.budget),
+      // a player announces no intention; for a teacher that needs one, the key's move is it
+      session_(*teacher_, budget_, teacher_->needs_intention()),
       rng_(seed) {
   LTT_CHECK(config.advising());
-  if (!budget_.exhausted()) teacher_->BeginStudentEpisode(0);
+  session_.BeginEpisode(0, /*evaluation=*/false);
 }
 
 std::optional<Move> HintAdvisor::Consider(const GameState& state, std::optional<Move> intended) {
-  consulted_ = false;
-  if (budget_.exhausted() || session_ended_ || state.game_over) return std::nullopt;
+  if (state.game_over || session_.NextDecision() == AdvisingSession::Role::kNone)
+    return std::nullopt;
   const MoveList& legal = game_.LegalMoves(state);
   obs_.Reset(legal.size(), features_->size());
   for (int i = 0; i < legal.size(); ++i) obs_.set_action(i, Index(legal[i]));
   features_->ExtractAll(state, legal, obs_.mutable_rows());
   const ActingValues values = acting_.Evaluate(obs_);
   std::optional<int> intended_index;
-  if (teacher_->needs_intention() && intended) {
+  if (session_.intention_known() && intended) {
     const int i = legal.IndexOf(*intended);
     if (i >= 0) intended_index = i;
   }
-  const AdviceContext context{obs_, values, intended_index, budget_.remaining(), budget_.total(),
-                              0,    step_};
-  ++step_;
-  consulted_ = episode_consulted_ = true;
-  if (!teacher_->ShouldAdvise(context, rng_)) return std::nullopt;
-  budget_.Spend();
+  if (!session_.Decide(obs_, values, intended_index, {}, rng_)) return std::nullopt;
   return MoveFromIndex(obs_.action(values.best));
 }
 
-void HintAdvisor::AfterStep(double reward, bool game_over) {
-  if (!consulted_) return;
-  consulted_ = false;
-  teacher_->AfterStudentStep(reward, game_over);
-  if (budget_.exhausted() && !session_ended_) {
-    teacher_->EndSession();
-    session_ended_ = true;
+void HintAdvisor::AfterStep(std::optional<Move> executed, double reward, bool game_over) {
+  if (executed) {
+    for (int i = 0; i < obs_.num_actions(); ++i)
+      if (obs_.action(i) == Index(*executed)) session_.Executed(i);
   }
+  session_.AfterStep(reward, game_over);
 }
 
 void HintAdvisor::EndGame(double score) {
-  if (episode_consulted_) teacher_->EndStudentEpisode(score);
-  if (!session_ended_) {
-    teacher_->EndSession();
-    session_ended_ = true;
-  }
+  session_.EndEpisode(score);
+  session_.Stop();
 }
 
 }  // namespace ltt::play

@@ -195,6 +195,14 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
       store_(store),
       table_(config, options_.table, store),
       impl_(std::make_unique<Impl>(LimitsOf(options_))) {
+  ConfigureConnections();
+  RoutePages();
+  RouteNewGames();
+  RouteGameControls();
+}
+
+// Limits, headers and error answers of every connection.
+void PlayServer::ConfigureConnections() {
   httplib::Server& http = impl_->http;
   // a kept-alive connection holds a worker thread while it lasts (a page keeps one or two
   // open): the workers grow with the connections, and slow ones are cut off (guarded_http.h)
@@ -244,14 +252,18 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
     }
     SendError(res, 500, what);
   });
+}
 
+// The page, the maze, the configuration and the statistics.
+void PlayServer::RoutePages() {
+  httplib::Server& http = impl_->http;
   http.Get("/", [](const Request&, Response& res) {
     res.set_header("Content-Security-Policy",
                    "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; "
                    "connect-src 'self'; img-src 'self' data:");
     res.set_content(std::string(kPlayPage), "text/html; charset=utf-8");
   });
-  const nlohmann::json maze = MazeJson(config->game->maze());
+  const nlohmann::json maze = MazeJson(config_->game->maze());
   http.Get("/api/maze", [maze](const Request&, Response& res) { SendJson(res, 200, maze); });
   http.Get("/api/config", [this](const Request&, Response& res) {
     const PlayConfig& c = *config_;
@@ -269,7 +281,11 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
   });
   http.Get("/api/stats",
            [this](const Request&, Response& res) { SendJson(res, 200, StatsJson()); });
+}
 
+// Starting a game and reading its state.
+void PlayServer::RouteNewGames() {
+  httplib::Server& http = impl_->http;
   http.Post("/api/game", [this](const Request& req, Response& res) {
     const auto body = JsonBody(req, res, options_.max_body, true);
     if (!body) return;
@@ -296,7 +312,11 @@ PlayServer::PlayServer(std::shared_ptr<const PlayConfig> config, ServerOptions o
       return SendError(res, 404, "no such game (it ended long ago or never existed)");
     SendJson(res, 200, state);
   });
+}
 
+// Keys, pauses, manual steps and leaving a game.
+void PlayServer::RouteGameControls() {
+  httplib::Server& http = impl_->http;
   http.Post(std::string("/api/game/") + kId + "/key", [this](const Request& req, Response& res) {
     const auto body = JsonBody(req, res, options_.max_body, false);
     if (!body) return;

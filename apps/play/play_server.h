@@ -81,6 +81,11 @@ class PlayServer {
 
  private:
   struct Impl;
+  // the constructor's stages: the HTTP server's settings, then its routes
+  void ConfigureConnections();
+  void RoutePages();
+  void RouteNewGames();
+  void RouteGameControls();
   void Keep();  // the pace keeper and idle sweeper
 
   std::shared_ptr<const PlayConfig> config_;

@@ -59,8 +59,11 @@ bool PlaySession::Step() {
   if (hint_ && key_ == hint_->move) hint_->followed = true;
   const Move command = record.move;
   steps_.push_back(std::move(record));
+  // the move the command makes, read before the step changes the state
+  const std::optional<Move> executed =
+      advisor_ ? EffectiveMove(*config_->game, before, command) : std::nullopt;
   const double reward = env_.Step(Index(command));
-  if (advisor_) advisor_->AfterStep(reward, env_.terminal());
+  if (advisor_) advisor_->AfterStep(executed, reward, env_.terminal());
   if (hint_ && env_.state().total_time >= hint_->until) CloseHint();
   if (env_.terminal()) {
     CloseHint();

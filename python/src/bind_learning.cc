@@ -358,6 +358,9 @@ class PyTeacher final : public TeacherBase {
   void BeginStudentEpisode(int episode) override {
     PYBIND11_OVERRIDE_NAME(void, TeacherBase, "begin_episode", BeginStudentEpisode, episode);
   }
+  void AfterDecision(int executed, bool advised) override {
+    PYBIND11_OVERRIDE_NAME(void, TeacherBase, "after_decision", AfterDecision, executed, advised);
+  }
   void AfterStudentStep(double reward, bool episode_end) override {
     PYBIND11_OVERRIDE_NAME(void, TeacherBase, "after_step", AfterStudentStep, reward, episode_end);
   }
@@ -380,7 +383,7 @@ std::optional<Policy> ActingOf(const py::object& acting) {
   if (acting.is_none()) return std::nullopt;
   if (py::isinstance<Policy>(acting)) return acting.cast<Policy>();
   if (py::isinstance<LearnerHandle>(acting)) return PolicyOf(acting.cast<const LearnerHandle&>());
-  return ReadPolicy(PathText(acting));
+  return ReadPolicy(PathText(acting), {}, FileDomains());
 }
 
 py::dict Columns(const TeachingTrialResult& r) {
@@ -530,7 +533,8 @@ void BindLearning(py::module_& m) {
                std::to_string(p.weights.size()) + " weights>";
       });
   m.def(
-      "load_policy", [](const py::object& path) { return ReadPolicy(PathText(path)); },
+      "load_policy",
+      [](const py::object& path) { return ReadPolicy(PathText(path), {}, FileDomains()); },
       py::arg("path"), "Reads a policy file (either format); errors name the file and line.");
 
   py::class_<LearnerHandle, std::shared_ptr<LearnerHandle>>(
@@ -683,6 +687,11 @@ void BindLearning(py::module_& m) {
       .def(
           "begin_episode", [](TeacherBase&, int) {}, py::arg("episode"),
           "Called before each training episode (from 0); does nothing unless overridden.")
+      .def(
+          "after_decision", [](TeacherBase&, int, bool) {}, py::arg("action"), py::arg("advised"),
+          "Called after each decision should_advise saw, with the index of the action executed "
+          "there (in the context's order) and whether it was this teacher's advice; does "
+          "nothing unless overridden.")
       .def(
           "after_step", [](TeacherBase&, double, bool) {}, py::arg("reward"),
           py::arg("episode_end"),

@@ -172,6 +172,36 @@ def test_a_python_teacher_sees_the_context_and_the_lifecycle():
         recorder.kept.gap  # noqa: B018
 
 
+class Alternate(ltt.Teacher):
+    """Advises at every other decision and records what after_decision says was executed."""
+
+    def __init__(self):
+        super().__init__()
+        self.asked = []    # (greedy, intended, advised) at each should_advise
+        self.decided = []  # (action, advised) at each after_decision
+
+    def should_advise(self, context):
+        advise = len(self.asked) % 2 == 1
+        self.asked.append((context.greedy, context.intended, advise))
+        return advise
+
+    def after_decision(self, action, advised):
+        self.decided.append((action, advised))
+
+
+def test_after_decision_names_the_executed_action():
+    teacher = Alternate()
+    r = ltt.run_trial(teacher=teacher, intention=True,
+                      **dict(PACMAN, budget=25, protocol=dict(episodes=2, eval_every=1,
+                                                              eval_games=2)))
+    # one after_decision for each decision shown, none in the evaluation games
+    assert len(teacher.decided) == len(teacher.asked) == 50
+    assert r["advice_used"] == 25 == sum(advised for _, advised in teacher.decided)
+    for (greedy, intended, advise), (action, advised) in zip(teacher.asked, teacher.decided):
+        assert advised == advise
+        assert action == (greedy if advise else intended)
+
+
 def test_sparse_acting_features_are_refused_with_a_clear_error(grid_acting):
     class ReadsFeatures(ltt.Teacher):
         def should_advise(self, context):

@@ -1,4 +1,6 @@
-// Policy files: exact round trip, the reference's plain format, and malformed files.
+// Policy files: exact round trip, the reference's plain format, and malformed files. Files
+// that name Pac-Man (or nothing) are read with the Pac-Man domain at hand, as the commands
+// read them (FileDomains), so its views and sizes are checked as the file is read.
 #include "ltt/learn/policy_file.h"
 
 #include <gtest/gtest.h>
@@ -7,10 +9,24 @@
 #include <fstream>
 
 #include "ltt/core/error.h"
+#include "ltt/domains/pacman/pacman_domain.h"
 #include "reference.h"
 
 namespace ltt {
 namespace {
+
+std::shared_ptr<const Domain> PacmanOnly(const std::string& name) {
+  return name == "pacman" ? std::make_shared<PacmanDomain>() : nullptr;
+}
+
+Policy ParsePolicy(const std::string& text, const std::string& source,
+                   const std::optional<std::string>& features = {}) {
+  return ltt::ParsePolicy(text, source, features, PacmanOnly);
+}
+
+Policy ReadPolicy(const std::string& path, const std::optional<std::string>& features = {}) {
+  return ltt::ReadPolicy(path, features, PacmanOnly);
+}
 
 Policy Example() {
   Policy p;

@@ -3,4 +3,4 @@
 file(GLOB LTT_LEARN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 ltt_library(ltt_learn
   SOURCES ${LTT_LEARN_SOURCES}
-  DEPS ltt_core ltt_features)
+  DEPS ltt_core)

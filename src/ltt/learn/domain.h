@@ -59,6 +59,14 @@ class Domain {
   virtual double ZimmerStepReward(double student_reward) const = 0;
   virtual double ZimmerEpisodeReward(double score, const double* recent_mean) const = 0;
 
+  // The view of a policy file in the reference's plain format (the bias, then one weight a
+  // line), which names no view, from its number of weights: "" when this domain reads no such
+  // files (the default) or none of that size. Files without a domain line are Pac-Man's.
+  virtual std::string PlainFileView(std::size_t /*weights*/) const { return ""; }
+  // Whether the views are the same whatever the domain's parameters: then a file that names
+  // this domain is checked against its views when it is read (FileDomains in the registry).
+  virtual bool views_fixed() const { return false; }
+
   // The view with this name, or null.
   const ViewInfo* FindView(const std::string& view) const {
     for (const ViewInfo& v : views())
@@ -74,6 +82,11 @@ class Domain {
 #include "ltt/core/param_schema.h"
 
 namespace ltt {
+
+// The domain a file (a policy file) names, found by its name as the file is read: the
+// registry's FileDomains() finds those whose views are fixed (Domain::views_fixed); null when
+// the file's views wait for the domain it is used on.
+using FileDomainLookup = std::function<std::shared_ptr<const Domain>(const std::string& name)>;
 
 // What the registry holds of one domain: its name, a line for help texts, its parameters
 // and its factory. Each domain defines its entry in its own source file.

@@ -19,7 +19,7 @@ namespace ltt {
 
 // Actions per state: the learners keep their cached Q-values in arrays of this size.
 inline constexpr int kMaxActions = 4;
-// The most features of a Pac-Man feature set (what its policy files check); other domains'
+// The most features of a Pac-Man feature set (its environment checks them); other domains'
 // dense views and all sparse views may have any number of features.
 inline constexpr int kMaxFeatures = 32;
 

@@ -64,6 +64,17 @@ std::shared_ptr<const Domain> MakeDomain(const std::string& spec) {
   return entry.make(params);
 }
 
+FileDomainLookup FileDomains() {
+  return [](const std::string& name) -> std::shared_ptr<const Domain> {
+    for (const DomainEntry& entry : DomainEntries()) {
+      if (entry.name != name) continue;
+      std::shared_ptr<const Domain> domain = entry.make(ParamValues(&entry.params, {}));
+      return domain->views_fixed() ? domain : nullptr;
+    }
+    return nullptr;
+  };
+}
+
 std::string DescribeRegistry() {
   std::ostringstream out;
   out << "Domains (--domain NAME[:key=value,...], experiment key `domain`):\n";

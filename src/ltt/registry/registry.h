@@ -42,6 +42,11 @@ std::unique_ptr<Learner> MakeRegisteredLearner(const std::string& algorithm, int
 // "NAME[:key=value,...]" -> the domain, its parameters checked against its schema.
 std::shared_ptr<const Domain> MakeDomain(const std::string& spec);
 
+// How file readers find the domain a file names (ReadPolicy): a registered domain whose
+// views are fixed, made with its defaults; null for any other name (a domain with parameters,
+// or one not registered, is checked where the file is used).
+FileDomainLookup FileDomains();
+
 // Everything registered, with parameters and defaults: what `ltt list` prints.
 std::string DescribeRegistry();
 

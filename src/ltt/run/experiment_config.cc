@@ -524,7 +524,7 @@ class Loader {
     }
     // its domain, view and size are checked now, once, not in every job that would use it
     try {
-      const Policy given = ParsePolicy(a.file_text, a.file);
+      const Policy given = ParsePolicy(a.file_text, a.file, {}, FileDomains());
       CheckPolicyFits(*domain_, given, a.file);
       a.features = given.features;
     } catch (const Error& e) {

@@ -26,7 +26,7 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
   Policy policy;
   const std::shared_ptr<const Domain> domain = c.MakeDomain();
   if (!a.file.empty()) {
-    policy = ParsePolicy(a.file_text, a.file);
+    policy = ParsePolicy(a.file_text, a.file, {}, FileDomains());
     CheckPolicyFits(*domain, policy, a.file);  // as when the experiment was loaded
   } else {
     policy.features = a.features;
@@ -109,7 +109,7 @@ JobOutput RunSelect(const ExperimentConfig& c, const Job& job,
   double best_mean = 0.0;
   for (int i = 0; i < a.count; ++i) {
     const std::string name = ActingArtifact(a.name, i);
-    const Policy p = ParsePolicy(Artifact(artifacts, name), name);
+    const Policy p = ParsePolicy(Artifact(artifacts, name), name, {}, FileDomains());
     if (p.eval_games != a.eval_games)
       throw Error(name + ": records an evaluation of " + std::to_string(p.eval_games) +
                   " games, expected " + std::to_string(a.eval_games));
@@ -140,7 +140,8 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
                      const std::map<std::string, std::string>& artifacts) {
   const TeacherBlock& t = c.teachers[static_cast<std::size_t>(job.block)];
   const std::string acting_name = ActingInput(c, t.acting, 0);
-  const Policy acting = ParsePolicy(Artifact(artifacts, acting_name), acting_name);
+  const Policy acting =
+      ParsePolicy(Artifact(artifacts, acting_name), acting_name, {}, FileDomains());
   TeacherTrainingConfig training;
   training.domain = c.MakeDomain();
   training.student = StudentSpec::Parse(t.student, training.domain.get());
@@ -203,7 +204,7 @@ JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
   int instance = ActingInstance(c, arm, job.trial);
   if (!arm.acting.empty()) {
     const std::string name = ActingInput(c, arm.acting, instance);
-    acting = ParsePolicy(Artifact(artifacts, name), name);
+    acting = ParsePolicy(Artifact(artifacts, name), name, {}, FileDomains());
     tc.acting = &acting;
     if (const ActingBlock* a = c.FindActing(arm.acting); a->select == "best")
       instance = SelectedInstance(c, *a, acting);

@@ -66,6 +66,12 @@ void CheckTeacherFileFits(const Domain& domain, const TeacherFile& file, const P
   if (file.domain != domain.name())
     throw Error(source + ": a teacher trained on " + file.domain + ", used on " + domain.name() +
                 ": expected a " + domain.name() + " teacher file");
+  // the file's acting size against its own acting view, as the domain sizes it
+  if (const ViewInfo* own = domain.FindView(file.acting_features);
+      own && file.config.acting_features != own->features)
+    throw Error(source + ": acting-size " + std::to_string(file.config.acting_features) +
+                " does not match acting-features " + own->name + " (" +
+                std::to_string(own->features) + " features)");
   const ViewInfo* v = domain.FindView(acting.features);
   if (file.acting_features != acting.features)
     throw Error(source + ": a teacher trained with an acting policy over view " +

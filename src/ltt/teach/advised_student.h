@@ -1,17 +1,17 @@
 // A student wrapped by a teacher: the Agent that teaching runs drive.
-// At each training decision while budget is left it shows the teacher the state under the
-// acting policy's features (computed only then), the acting values, the budget and, only
-// when the student announces it, the intended action. Advice is the acting policy's greedy
-// action, always legal and always executed; it replaces the student's move, so Sarsa
-// bootstraps on it and Q(lambda) cuts its traces. Test episodes are never advised.
+// Its AdvisingSession asks the teacher and spends the budget; at each decision the teacher
+// sees, this shows it the state under the acting policy's features (computed only then), the
+// acting values and, only when the student announces it, the intended action. Advice is the
+// acting policy's greedy action, always legal and always executed; it replaces the student's
+// move, so Sarsa bootstraps on it and Q(lambda) cuts its traces. Test episodes are never
+// advised.
 #pragma once
 
 #include <optional>
 #include <vector>
 
 #include "ltt/learn/agent.h"
-#include "ltt/teach/budget.h"
-#include "ltt/teach/teacher.h"
+#include "ltt/teach/advising_session.h"
 
 namespace ltt {
 
@@ -34,27 +34,19 @@ class AdvisedStudent final : public Agent {
   void AfterStep(Environment& env, double reward, Rng& rng) override;
   void EndEpisode(Environment& env, bool test) override;
 
-  int advice_this_episode() const { return advice_this_episode_; }
+  int advice_this_episode() const { return session_.advice_this_episode(); }
   // The 0-based training episode in which the last piece of advice was spent, if it was.
-  std::optional<int> budget_finish_episode() const { return finish_episode_; }
-  const Budget& budget() const { return budget_; }
+  std::optional<int> budget_finish_episode() const { return session_.budget_finish_episode(); }
+  const Budget& budget() const { return session_.budget(); }
 
  private:
-  // after the budget ran out, a teacher that observes the whole run still gets its rewards
-  bool Observing() const {
-    return !test_ && teaching_ && !session_ended_ && teacher_.observes_whole_run();
-  }
-
   Learner& student_;
   int view_;
   ActingPolicy& acting_;
-  Teacher& teacher_;
-  Budget& budget_;
-  bool intention_known_;
+  AdvisingSession session_;
   Observation obs_, acting_obs_;
-  int episode_ = 0, step_ = 0, advice_this_episode_ = 0;
-  bool test_ = false, consulted_step_ = false, consulted_episode_ = false;
-  bool teaching_ = true, session_ended_ = false;
+  int episode_ = 0;
+  bool test_ = false;
   // the last consulted transition, for the optional Q_Sigma updates
   bool acting_pending_ = false;
   int acting_action_ = 0;

@@ -1,10 +1,12 @@
 // A teacher decides WHEN to advise; the acting policy decides WHAT (its greedy action).
 // Teachers see observations and numbers, never the game, so other domains plug in.
 //
-// Lifecycle within one student training run (the advised student drives it):
+// Lifecycle within one student training run (an AdvisingSession drives it):
 //   BeginStudentEpisode(e)      at each training episode that starts with budget left (or
 //                               that it observes, below)
 //   ShouldAdvise(context)       at each training decision while budget is left
+//   AfterDecision(action, adv)  after each decision it was asked about or shown: the action
+//                               executed there (advised, or the student's or player's own)
 //   AfterStudentStep(r, end)    after the step that followed a consulted decision
 //   EndStudentEpisode(score)    after a training episode in which it was consulted
 //   EndSession()                once: the budget ran out, or the run stops consulting it
@@ -52,6 +54,10 @@ class Teacher {
   virtual void ObserveDecision(const AdviceContext& /*context*/) {}
   virtual void BeginStudentEpisode(int /*episode*/) {}
   virtual bool ShouldAdvise(const AdviceContext& context, Rng& rng) = 0;
+  // The action index executed at the decision just shown (in the context's action order),
+  // and whether it was this teacher's advice: a player may ignore a hint, and a teacher that
+  // learns from what was done needs to know.
+  virtual void AfterDecision(int /*executed*/, bool /*advised*/) {}
   virtual void AfterStudentStep(double /*reward*/, bool /*episode_end*/) {}
   virtual void EndStudentEpisode(double /*score*/) {}
   virtual void EndSession() {}

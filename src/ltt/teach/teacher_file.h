@@ -21,13 +21,14 @@
 #include <string>
 #include <vector>
 
+#include "ltt/core/line_file.h"
 #include "ltt/teach/learned_teacher.h"
 
 namespace ltt {
 
 struct TeacherFile {
   LearnedTeacherConfig config;
-  std::string domain = "pacman";  // files without a domain line are Pac-Man's
+  std::string domain = kDomainOfUnnamedFiles;  // the domain it was trained on
   std::string acting_features = "custom";
   int sessions = 0;
   std::uint64_t seed = 0;

@@ -24,6 +24,9 @@ class AdviceMapTeacher final : public Teacher {
   bool observes_whole_run() const override { return inner_.observes_whole_run(); }
   void BeginStudentEpisode(int episode) override { inner_.BeginStudentEpisode(episode); }
   bool ShouldAdvise(const AdviceContext& context, Rng& rng) override;
+  void AfterDecision(int executed, bool advised) override {
+    inner_.AfterDecision(executed, advised);
+  }
   void AfterStudentStep(double reward, bool episode_end) override {
     inner_.AfterStudentStep(reward, episode_end);
   }

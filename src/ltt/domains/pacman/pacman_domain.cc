@@ -24,6 +24,12 @@ std::unique_ptr<Environment> PacmanDomain::MakeEnvironment(
   return std::make_unique<PacmanEnvironment>(game, std::make_shared<StandardGhosts>(), views);
 }
 
+std::string PacmanDomain::PlainFileView(std::size_t weights) const {
+  for (const ViewInfo& v : views_)
+    if (static_cast<std::size_t>(v.features) == weights) return v.name;
+  return "";
+}
+
 LearnerParams PacmanDomain::ActingParams(const std::string& /*algorithm*/) const {
   LearnerParams p;
   p.alpha = 0.001;

@@ -20,6 +20,11 @@ class PacmanDomain final : public Domain {
   // the paper's acting policies, whatever the algorithm: alpha 0.001, epsilon 0.05,
   // gamma 0.999, no traces (docs/experiments.md)
   LearnerParams ActingParams(const std::string& algorithm) const override;
+  // the reference's plain policy files: their weight count names the feature set (7 custom,
+  // 16 depth)
+  std::string PlainFileView(std::size_t weights) const override;
+  // the rule set changes no feature set
+  bool views_fixed() const override { return true; }
   std::unique_ptr<Environment> MakeEnvironment(
       const std::vector<std::string>& views) const override;
   // The reward of our Zimmer stand-in on Pac-Man: the student's score per step / 100, and

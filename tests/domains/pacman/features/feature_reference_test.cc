@@ -11,6 +11,7 @@
 #include "ltt/domains/pacman/engine/state_string.h"
 #include "ltt/domains/pacman/features/custom_features.h"
 #include "ltt/domains/pacman/features/depth_features.h"
+#include "ltt/domains/pacman/pacman_domain.h"
 #include "ltt/learn/linear_q.h"
 #include "ltt/learn/policy_file.h"
 #include "reference.h"
@@ -99,7 +100,8 @@ void CheckCases(const std::vector<StateCase>& cases) {
   DepthFeatures depth(maze);
   CustomFeatures custom(maze);
   const Policy teacher =
-      ReadPolicy(testing::ReferenceFile("teacher-policies/customQ.txt"), "custom");
+      ReadPolicy(testing::ReferenceFile("teacher-policies/customQ.txt"), "custom",
+                 [](const std::string&) { return std::make_shared<PacmanDomain>(); });
   LinearQ teacher_q(7);
   teacher_q.SetWeights(teacher.bias, teacher.weights);
   // the project's shipped copy of that teacher, the paper's acting policy, in its own format
