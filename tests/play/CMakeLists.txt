@@ -1,6 +1,7 @@
 # ltt play: the session and store logic, the JSON API over loopback, a load test, the real
 # binary's command line and the page in a real (headless) browser.
-ltt_test(ltt_play_test SOURCES play_session_test.cc session_table_test.cc play_api_test.cc DEPS ltt_play
+ltt_test(ltt_play_test SOURCES play_session_test.cc session_table_test.cc play_api_test.cc
+         hint_advisor_test.cc DEPS ltt_play
          PkgConfig::HTTPLIB)
 target_compile_definitions(ltt_play_test PRIVATE LTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,5 +1,6 @@
 ltt_test(ltt_teach_test
   SOURCES heuristic_teachers_test.cc advised_student_test.cc advising_session_test.cc
+          file_domains_test.cc
           learned_teacher_test.cc
           teacher_files_test.cc teaching_end_to_end_test.cc predictive_advising_test.cc
           optimal_teaching_test.cc afterstate_value_test.cc sparse_sarsa_test.cc

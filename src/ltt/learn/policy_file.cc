@@ -59,6 +59,7 @@ Policy ParsePlain(const LineFileReader& file, const std::optional<std::string>& 
              "one weight per line)");
     values.push_back(ParseWeight(source, last_line, "weight", t));
   }
+  if (values.empty()) FailAt(source, 1, "empty policy file");
   p.bias = values.front();
   p.weights.assign(values.begin() + 1, values.end());
   const std::shared_ptr<const Domain> domain = domains ? domains(p.domain) : nullptr;
@@ -227,8 +228,8 @@ Policy ParsePolicy(const std::string& text, const std::string& source,
   if ((p.eval_games > 0) != r.have_eval_mean)
     FailAt(source, last, "eval_games and eval_mean come together: one of them is missing");
   // a domain not found here has its sizes checked when the policy is used on it
-  const int needed =
-      r.domain ? r.domain->FindView(p.features)->features : static_cast<int>(p.weights.size());
+  const ViewInfo* view = r.domain ? r.domain->FindView(p.features) : nullptr;
+  const int needed = view ? view->features : static_cast<int>(p.weights.size());
   if (static_cast<int>(p.weights.size()) != needed)
     FailAt(source, last,
            std::to_string(p.weights.size()) + " weights for feature set '" + p.features +
