@@ -8,7 +8,10 @@
 //     training episode);
 //   - the advice it gives is the advice the trial counts, per episode and in total, and
 //     never more than the budget;
-//   - while budget is left it is consulted at every decision of a training episode.
+//   - while budget is left it is consulted at every decision of a training episode;
+//   - after each decision it was asked about or shown, and before anything else, it hears
+//     which action was executed (AfterDecision): the acting policy's greedy one when it
+//     advised.
 // The tests enumerate the registry: a new teacher is checked by being registered.
 #include <gtest/gtest.h>
 
@@ -40,7 +43,18 @@ class SpyTeacher final : public Teacher {
   }
   void ObserveDecision(const AdviceContext& c) override {
     if (c.budget_left != 0) Violation("shown a decision after the budget with budget left");
+    Shown(c, false);
     inner_->ObserveDecision(c);
+  }
+  void AfterDecision(int executed, bool advised) override {
+    if (!pending_) Violation("told of a decision it was not shown");
+    if (advised != pending_advised_) Violation("told the advice was otherwise than it said");
+    if (executed < 0 || executed >= pending_actions_)
+      Violation("told of an action " + std::to_string(executed) + " the state does not have");
+    if (advised && executed != pending_best_)
+      Violation("advised, and another action than the acting policy's greedy one executed");
+    pending_ = false;
+    inner_->AfterDecision(executed, advised);
   }
   void BeginStudentEpisode(int episode) override {
     if (in_episode_) Violation("a training episode began inside another");
@@ -63,6 +77,7 @@ class SpyTeacher final : public Teacher {
     if (c.budget_left <= 0) Violation("consulted with no budget left" + at);
     next_step_ = c.episode_step + 1;
     const bool advise = inner_->ShouldAdvise(c, rng);
+    Shown(c, advise);
     Grow();
     ++consulted_[static_cast<std::size_t>(episode_)];
     if (advise) {
@@ -72,6 +87,7 @@ class SpyTeacher final : public Teacher {
     return advise;
   }
   void AfterStudentStep(double reward, bool episode_end) override {
+    if (pending_) Violation("a step followed a decision before AfterDecision");
     inner_->AfterStudentStep(reward, episode_end);
   }
   void EndStudentEpisode(double score) override {
@@ -97,6 +113,14 @@ class SpyTeacher final : public Teacher {
     if (consulted_.size() < n) consulted_.resize(n, 0);
     if (advised_.size() < n) advised_.resize(n, 0);
   }
+  // a decision the teacher saw: AfterDecision must come next
+  void Shown(const AdviceContext& c, bool advised) {
+    if (pending_) Violation("a decision shown before the last one's AfterDecision");
+    pending_ = true;
+    pending_advised_ = advised;
+    pending_actions_ = c.acting.num_actions();
+    pending_best_ = c.values.best;
+  }
   void Violation(const std::string& what) {
     if (violations_.size() < 5) violations_.push_back(what);
   }
@@ -105,6 +129,8 @@ class SpyTeacher final : public Teacher {
   int budget_;
   int episode_ = -1, next_step_ = 0, given_ = 0;
   bool in_episode_ = false, ended_ = false;
+  bool pending_ = false, pending_advised_ = false;
+  int pending_actions_ = 0, pending_best_ = 0;
   std::vector<int> consulted_, advised_;
   std::vector<std::string> violations_;
 };
