@@ -1,6 +1,6 @@
 // The hint system's teacher goes through the same advising session as a training run's: a
-// teacher registered at run time hints at every other state under play's budget, and its
-// after-decision hook hears the move the player's command made, which in hint mode is the
+// teacher registered at run time hints at every other state (from the first) under play's budget,
+// and its after-decision hook hears the move the player's command made, which in hint mode is the
 // player's key (a hint may be ignored) and in obey mode the hint.
 #include <gtest/gtest.h>
 
@@ -29,7 +29,7 @@ class EveryOther final : public Teacher {
     Decision d;
     for (int i = 0; i < c.acting.num_actions(); ++i) d.legal.push_back(c.acting.action(i));
     d.best = c.acting.action(c.values.best);
-    d.hinted = g_decisions->size() % 2 == 1;
+    d.hinted = g_decisions->size() % 2 == 0;
     g_decisions->push_back(d);
     return d.hinted;
   }
@@ -44,7 +44,7 @@ void RegisterOnce() {
   static const bool registered = [] {
     TeacherEntry e;
     e.name = "every-other-test";
-    e.summary = "hints at every other state (a test's)";
+    e.summary = "hints at every other state from the first (a test's)";
     e.make = [](const ParamValues&, const TeacherFile*) { return std::make_unique<EveryOther>(); };
     RegisterTeacher(std::move(e));
     return true;
@@ -66,19 +66,19 @@ std::vector<Decision> Play(HintMode mode, Move key) {
 }
 
 TEST(HintAdvisor, TheHookHearsTheMoveThePlayerMade) {
-  const std::vector<Decision> decisions = Play(HintMode::kHint, Move::kLeft);
-  ASSERT_EQ(decisions.size(), 12u);  // asked until the sixth hint, never after
-  int ignored = 0;
-  int told = 0;
-  for (const Decision& d : decisions) {
-    if (d.executed < 0) continue;  // Pac-Man stood still (a wall ahead): no move was made
-    ++told;
-    const bool key_legal =
-        std::find(d.legal.begin(), d.legal.end(), Index(Move::kLeft)) != d.legal.end();
-    if (key_legal) {
-      EXPECT_EQ(d.executed, Index(Move::kLeft));
+  int told = 0, ignored = 0;
+  for (const Move key : kDirections) {  // a player holding one key, whatever the hints say
+    const std::vector<Decision> decisions = Play(HintMode::kHint, key);
+    ASSERT_EQ(decisions.size(), 11u);  // asked until the sixth hint, never after
+    for (const Decision& d : decisions) {
+      if (d.executed < 0) continue;  // Pac-Man stood still (a wall ahead): no move was made
+      ++told;
+      const bool key_legal = std::find(d.legal.begin(), d.legal.end(), Index(key)) != d.legal.end();
+      if (key_legal) {
+        EXPECT_EQ(d.executed, Index(key));
+      }
+      if (d.hinted && d.executed != d.best) ++ignored;
     }
-    if (d.hinted && d.executed != d.best) ++ignored;
   }
   EXPECT_GT(told, 0);
   EXPECT_GT(ignored, 0);  // a hint the player did not follow: the hook hears the player's move

@@ -79,9 +79,11 @@ Policy ParsePlain(const LineFileReader& file, const std::optional<std::string>& 
     std::vector<std::string> sizes;
     for (const ViewInfo* v : plain)
       sizes.push_back(std::to_string(v->features) + " (" + v->name + ")");
-    FailAt(source, last_line,
-           std::to_string(p.weights.size()) + " weights after the bias: expected " +
-               (sizes.empty() ? "no plain file for " + p.domain : NameList(sizes)));
+    if (sizes.empty())
+      FailAt(source, last_line, "a plain policy file, and " + p.domain + " reads none");
+    FailAt(
+        source, last_line,
+        std::to_string(p.weights.size()) + " weights after the bias: expected " + NameList(sizes));
   }
   CheckFeatures(source, last_line, p, expected);
   return p;
