@@ -1,5 +1,6 @@
 // The advice budget of one trial: B pieces of advice, never reset between episodes. The
-// advised student is the only place that spends it, so no teacher can overspend.
+// advising session (advising_session.h) is the only place that spends it, so no teacher can
+// overspend.
 #pragma once
 
 #include "ltt/core/check.h"
