@@ -189,6 +189,48 @@ TEST(ArmMatrixTest, ScalesAndOverridesApplyToExpandedArms) {
             "arm.NAME.KEY for one arm)");
 }
 
+// [[teacher_matrix]]: the [[teacher]] tables it abbreviates, in file order among the
+// hand-written ones, each usable by name from an arm (here, from an arm matrix).
+TEST(ArmMatrixTest, TeacherMatricesEqualTheirHandWrittenTeachers) {
+  TempDir dir;
+  const std::string first =
+      "[[teacher]]\nname = \"first\"\nkind = \"zimmer\"\nintention = \"known\"\nacting = \"p\"\n";
+  const ExperimentConfig m = LoadText(
+      dir,
+      std::string(kHeader) + first +
+          "[[teacher_matrix]]\nname = \"{kind}-b{budget}\"\nacting = \"p\"\nintention = \"known\"\n"
+          "kind = [\"qteach-off\", \"zimmer\"]\nbudget = [5, 50]\nsessions = 3\n"
+          "[[matrix]]\nname = \"{t}-b{budget}\"\nacting = \"p\"\nintention = \"known\"\n"
+          "learned = \"{t}-b{budget}\"\nteacher = \"{t}\"\n"
+          "t = [\"qteach-off\", \"zimmer\"]\nbudget = [5, 50]\n");
+  std::string hand = std::string(kHeader) + first;
+  const std::vector<std::string> kinds = {"qteach-off", "zimmer"}, budgets = {"5", "50"};
+  for (const std::string& kind : kinds)
+    for (const std::string& budget : budgets)
+      hand += "[[teacher]]\nname = \"" + kind + "-b" + budget +
+              "\"\nacting = \"p\"\nintention = \"known\"\nkind = \"" + kind +
+              "\"\nbudget = " + budget + "\nsessions = 3\n";
+  for (const std::string& kind : kinds)
+    for (const std::string& budget : budgets)
+      hand += "[[arm]]\nname = \"" + kind + "-b" + budget +
+              "\"\nacting = \"p\"\nintention = \"known\"\nlearned = \"" + kind + "-b" + budget +
+              "\"\nteacher = \"" + kind + "\"\nbudget = " + budget + "\n";
+  const ExperimentConfig h = LoadText(dir, hand);
+  ASSERT_EQ(m.teachers.size(), 5u);
+  EXPECT_EQ(m.teachers[0].name, "first");
+  EXPECT_EQ(m.teachers[1].name, "qteach-off-b5");
+  EXPECT_EQ(m.teachers[4].name, "zimmer-b50");
+  for (std::size_t i = 0; i < m.teachers.size(); ++i) {
+    SCOPED_TRACE(m.teachers[i].name);
+    EXPECT_EQ(m.teachers[i].kind, h.teachers[i].kind);
+    EXPECT_EQ(m.teachers[i].budget, h.teachers[i].budget);
+    EXPECT_EQ(m.teachers[i].sessions, h.teachers[i].sessions);
+    EXPECT_EQ(m.teachers[i].value_form, h.teachers[i].value_form);
+    EXPECT_EQ(m.teachers[i].epsilon, h.teachers[i].epsilon);
+  }
+  ExpectSamePlans(h, m);
+}
+
 class ArmMatrixErrorTest : public ::testing::Test {
  protected:
   std::string ErrorFor(const std::string& block) {
@@ -259,6 +301,22 @@ TEST_F(ArmMatrixErrorTest, AnExpandedArmsErrorNamesTheLineOfItsValueAndTheArm) {
             "FILE:8: matrix[0].budget: -2: expected 0..100000000 (arm 'b-2')");
   EXPECT_EQ(ErrorFor("[[matrix]]\nname = \"x/{t}\"\nt = [\"..\"]\n"),
             "FILE:7: matrix[0].name: 'x/..': a name may not have a part '..' (arm 'x/..')");
+}
+
+TEST_F(ArmMatrixErrorTest, TeacherMatrixErrorsNameTheBlockTheLineAndTheTeacher) {
+  EXPECT_EQ(ErrorFor("[[teacher_matrix]]\nname = \"t{budget}\"\nacting = \"p\"\n"
+                     "budget = [1, 2]\nbudgt = 3\n"),
+            "FILE:10: teacher_matrix[0].budgt: unknown key (expected a teacher key: acting, "
+            "acting_state, advice_bins, alpha, budget, budget_feature, budget_tiles, "
+            "candidates, episode_bins, epsilon, gamma, gap_feature, horizon, intention, "
+            "intention_feature, keep_best, kind, lambda, name, sessions, span, student, "
+            "tilings, validation_trials, value_form; or a variable that a {pattern} of the "
+            "block names)");
+  EXPECT_EQ(ErrorFor("[[teacher_matrix]]\nname = \"t{budget}\"\nacting = \"p\"\n"
+                     "budget = [1,\n  0]\n"),
+            "FILE:10: teacher_matrix[0].budget: 0: expected 1..100000000 (teacher 't0')");
+  EXPECT_EQ(ErrorFor("[[teacher_matrix]]\nname = \"t\"\nacting = \"p\"\nbudget = [1, 2]\n"),
+            "FILE:7: teacher_matrix[0].name: 't' is made twice by this block");
 }
 
 TEST_F(ArmMatrixErrorTest, TooManyCombinationsAreRefusedBeforeAnyIsMade) {

@@ -83,6 +83,11 @@ std::vector<Piece> ParsePattern(std::string_view s, std::string& error) {
   return pieces;
 }
 
+// "an arm", "a teacher"
+std::string Article(const std::string& noun) {
+  return noun.empty() || std::string("aeiou").find(noun[0]) == std::string::npos ? "a" : "an";
+}
+
 // A value as a pattern shows it: the TOML text of a number or a boolean.
 std::string ValueText(const toml::node& n) {
   if (const auto s = n.value<std::string>(); s && n.is_string()) return *s;
@@ -96,10 +101,11 @@ std::string ValueText(const toml::node& n) {
 class BlockExpander {
  public:
   BlockExpander(const std::string& path, const toml::table& block, int index,
-                const std::set<std::string>& arm_keys)
+                const MatrixKind& kind, const std::set<std::string>& arm_keys)
       : path_(path),
         block_(block),
-        prefix_("matrix[" + std::to_string(index) + "]."),
+        prefix_(kind.block + "[" + std::to_string(index) + "]."),
+        noun_(kind.noun),
         arm_keys_(arm_keys) {}
 
   [[noreturn]] void Fail(int line, const std::string& key, const std::string& what) const {
@@ -119,12 +125,12 @@ class BlockExpander {
         std::string list;
         for (const auto& k : arm_keys_) list += (list.empty() ? "" : ", ") + k;
         Fail(line, key,
-             "unknown key (expected an arm key: " + list +
+             "unknown key (expected " + Article(noun_) + " " + noun_ + " key: " + list +
                  "; or a variable that a {pattern} of the block names)");
       }
     if (!set_.count("name"))
       Fail(LineOf(block_), "name",
-           "missing (required): the arms' name pattern, e.g. \"{student}-{teacher}\"");
+           "missing (required): the " + noun_ + "s' name pattern, e.g. \"{student}-{teacher}\"");
     if (Count(block_, max_arms + 1) > max_arms)
       Fail(LineOf(block_), "name",
            "more than " + std::to_string(max_arms) + " combinations: split the sweep");
@@ -142,7 +148,8 @@ class BlockExpander {
       for (const Bound& b : combination)
         if (!bound.emplace(b.key, &b).second)
           Fail(b.line, b.key,
-               "set twice for one arm (also on line " + std::to_string(bound[b.key]->line) + ")");
+               "set twice for one " + noun_ + " (also on line " +
+                   std::to_string(bound[b.key]->line) + ")");
       std::map<std::string, std::string> text;
       auto resolve = [&](const std::string& key) { return Resolve(key, bound, text, {}); };
       bool skip = false;
@@ -163,6 +170,7 @@ class BlockExpander {
       source.prefix = prefix_;
       source.line = LineOf(block_);
       source.arm = resolve("name");
+      source.noun = noun_;
       if (!made.emplace(source.arm, 0).second)
         Fail(bound["name"]->line, "name",
              "'" + Shorten(source.arm) + "' is made twice by this block");
@@ -184,8 +192,9 @@ class BlockExpander {
     }
     for (std::size_t e = 0; e < excluded_by.size(); ++e)
       if (excluded_by[e] == 0)
-        Fail(LineOf((*exclude)[e]), "exclude", "matches no arm of the block");
-    if (sources.empty()) Fail(LineOf(block_), "exclude", "excludes every arm of the block");
+        Fail(LineOf((*exclude)[e]), "exclude", "matches no " + noun_ + " of the block");
+    if (sources.empty())
+      Fail(LineOf(block_), "exclude", "excludes every " + noun_ + " of the block");
     return sources;
   }
 
@@ -200,11 +209,12 @@ class BlockExpander {
   void CheckTable(const toml::table& t, bool top) {
     for (const auto& [key, node] : InFileOrder(t)) {
       if (key == "exclude") {
-        if (!top) Fail(LineOf(*node), key, "only the block itself may exclude arms");
+        if (!top) Fail(LineOf(*node), key, "only the block itself may exclude " + noun_ + "s");
         continue;  // checked once everything else is known
       }
       const toml::array* list = node->as_array();
-      if (list && list->empty()) Fail(LineOf(*node), key, "an empty list (it would make no arms)");
+      if (list && list->empty())
+        Fail(LineOf(*node), key, "an empty list (it would make no " + noun_ + "s)");
       // a list of tables is a list of alternatives: its key only names it, it sets nothing
       const bool tables = list && (*list)[0].is_table();
       if (!tables) {
@@ -341,6 +351,7 @@ class BlockExpander {
   const std::string& path_;
   const toml::table& block_;
   std::string prefix_;
+  std::string noun_;
   const std::set<std::string>& arm_keys_;
   std::vector<std::pair<std::string, int>> keys_;  // every key of the block and its elements
   std::set<std::string> set_;                      // the keys set somewhere in the block
@@ -361,27 +372,44 @@ int ArmSource::LineOf(const toml::node* node) const {
   return 0;
 }
 
+const MatrixKind& ArmMatrixKind() {
+  static const MatrixKind kind{"matrix", "arm", "arm"};
+  return kind;
+}
+
+const MatrixKind& TeacherMatrixKind() {
+  static const MatrixKind kind{"teacher_matrix", "teacher", "teacher"};
+  return kind;
+}
+
 std::vector<ArmSource> ExpandArmMatrices(toml::table& root, const std::string& path,
                                          const std::vector<std::string>& arm_keys, long max_arms) {
-  toml::node* matrix = root.get("matrix");
+  return ExpandMatrices(root, path, ArmMatrixKind(), arm_keys, max_arms);
+}
+
+std::vector<ArmSource> ExpandMatrices(toml::table& root, const std::string& path,
+                                      const MatrixKind& kind, const std::vector<std::string>& keys,
+                                      long max_tables) {
+  toml::node* matrix = root.get(kind.block);
   if (!matrix) return {};
   toml::array* blocks = matrix->as_array();
-  if (!blocks) Fail(path, *matrix, "matrix", "expected [[matrix]] tables");
+  if (!blocks) Fail(path, *matrix, kind.block, "expected [[" + kind.block + "]] tables");
   for (const toml::node& b : *blocks)
-    if (!b.is_table()) Fail(path, b, "matrix", "expected a table");
+    if (!b.is_table()) Fail(path, b, kind.block, "expected a table");
   toml::array empty;
   toml::array* hand = &empty;
-  if (toml::node* arm = root.get("arm")) {
-    hand = arm->as_array();
-    if (!hand) Fail(path, *arm, "arm", "expected [[arm]] tables");
+  if (toml::node* target = root.get(kind.target)) {
+    hand = target->as_array();
+    if (!hand) Fail(path, *target, kind.target, "expected [[" + kind.target + "]] tables");
     for (const toml::node& a : *hand)
-      if (!a.is_table()) Fail(path, a, "arm", "expected a table");
+      if (!a.is_table()) Fail(path, a, kind.target, "expected a table");
   }
-  // every block is checked whole before any arm is made: the first error is the first problem
-  const std::set<std::string> keys(arm_keys.begin(), arm_keys.end());
+  // every block is checked whole before any table is made: the first error is the first problem
+  const std::set<std::string> key_set(keys.begin(), keys.end());
   for (std::size_t i = 0; i < blocks->size(); ++i)
-    BlockExpander(path, *(*blocks)[i].as_table(), static_cast<int>(i), keys).Check(max_arms);
-  // hand-written arms and blocks in file order
+    BlockExpander(path, *(*blocks)[i].as_table(), static_cast<int>(i), kind, key_set)
+        .Check(max_tables);
+  // hand-written tables and blocks in file order
   struct Entry {
     int line;
     bool is_block;
@@ -396,18 +424,19 @@ std::vector<ArmSource> ExpandArmMatrices(toml::table& root, const std::string& p
   std::vector<ArmSource> sources;
   for (const Entry& e : order) {
     if (e.is_block) {
-      BlockExpander block(path, *(*blocks)[e.index].as_table(), static_cast<int>(e.index), keys);
+      BlockExpander block(path, *(*blocks)[e.index].as_table(), static_cast<int>(e.index), kind,
+                          key_set);
       for (ArmSource& s : block.Expand(tables)) sources.push_back(std::move(s));
     } else {
       // moved, not copied: a moved node keeps its source position for later errors
       tables.push_back(std::move(*(*hand)[e.index].as_table()));
-      sources.push_back({"arm[" + std::to_string(e.index) + "].", "", 0, {}});
+      sources.push_back({kind.target + "[" + std::to_string(e.index) + "].", "", 0, {}});
     }
   }
-  toml::array arms;
-  for (toml::table& t : tables) arms.push_back(std::move(t));
-  root.insert_or_assign("arm", std::move(arms));
-  root.erase("matrix");
+  toml::array made;
+  for (toml::table& t : tables) made.push_back(std::move(t));
+  root.insert_or_assign(kind.target, std::move(made));
+  root.erase(kind.block);
   return sources;
 }
 

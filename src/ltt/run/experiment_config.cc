@@ -105,8 +105,9 @@ class Reader {
     else
       where += ":(override)";
     // an expanded arm's error names the arm: the block's line alone does not say which one
-    const std::string arm =
-        source_ && !source_->arm.empty() ? " (arm '" + Shorten(source_->arm) + "')" : "";
+    const std::string arm = source_ && !source_->arm.empty()
+                                ? " (" + source_->noun + " '" + Shorten(source_->arm) + "')"
+                                : "";
     throw Error(where + ": " + prefix_ + key + ": " + what + arm);
   }
 
@@ -265,6 +266,11 @@ void Assign(toml::table& root, const std::string& dotted, const toml::node& valu
     throw Error(origin + ": " + quoted +
                 ": a [[matrix]] is expanded into its arms before scales and overrides apply: "
                 "set the arms' keys instead (arm.KEY, or arm.NAME.KEY for one arm)");
+  if (section_name == "teacher_matrix")
+    throw Error(origin + ": " + quoted +
+                ": a [[teacher_matrix]] is expanded into its teachers before scales and "
+                "overrides apply: set the teachers' keys instead (teacher.KEY, or "
+                "teacher.NAME.KEY for one teacher)");
   toml::node* section = root.get(section_name);
   // [experiment] and [protocol] are optional tables: their keys can be set even when absent
   if (!section && !named && (section_name == "experiment" || section_name == "protocol"))
@@ -346,6 +352,36 @@ const std::vector<std::string>& ArmKeys() {
   return keys;
 }
 
+// The keys of a [[teacher]] table; a [[teacher_matrix]] block sets any of them.
+const std::vector<std::string>& TeacherKeys() {
+  static const std::vector<std::string> keys = {"name",
+                                                "kind",
+                                                "intention",
+                                                "student",
+                                                "acting",
+                                                "sessions",
+                                                "horizon",
+                                                "span",
+                                                "budget",
+                                                "epsilon",
+                                                "alpha",
+                                                "gamma",
+                                                "lambda",
+                                                "gap_feature",
+                                                "acting_state",
+                                                "budget_feature",
+                                                "value_form",
+                                                "budget_tiles",
+                                                "tilings",
+                                                "episode_bins",
+                                                "advice_bins",
+                                                "keep_best",
+                                                "intention_feature",
+                                                "candidates",
+                                                "validation_trials"};
+  return keys;
+}
+
 // The most arms one [[matrix]] may make: its combinations are held in memory while it
 // expands, and the job limit (kMaxJobs) is checked only once the trials are known; at 30
 // trials an experiment has room for some 33,000 arms.
@@ -359,6 +395,8 @@ class Loader {
   ExperimentConfig Load(const std::vector<std::string>& overrides) {
     root_ = ParseFile(path_);
     sources_ = ExpandArmMatrices(root_, path_, ArmKeys(), kMaxMatrixArms);
+    teacher_sources_ =
+        ExpandMatrices(root_, path_, TeacherMatrixKind(), TeacherKeys(), kMaxMatrixArms);
     ApplyScale();
     ApplyOverrides(overrides);
     CheckSections();
@@ -367,8 +405,9 @@ class Loader {
     Each("acting", [&](const toml::table& t, const std::string& prefix, std::size_t) {
       ReadActing(t, prefix);
     });
-    Each("teacher", [&](const toml::table& t, const std::string& prefix, std::size_t) {
-      ReadTeacher(t, prefix);
+    Each("teacher", [&](const toml::table& t, const std::string& prefix, std::size_t i) {
+      const ArmSource* source = i < teacher_sources_.size() ? &teacher_sources_[i] : nullptr;
+      ReadTeacher(t, source ? source->prefix : prefix, source);
     });
     Each("arm", [&](const toml::table& t, const std::string& prefix, std::size_t i) {
       // an expanded tree: hand-written arms keep their own index, expanded ones their block's
@@ -424,7 +463,7 @@ class Loader {
         Reader(path_, root_, "")
             .Fail(&v, key,
                   "unknown section (expected experiment, protocol, acting, teacher, arm, matrix, "
-                  "scale)");
+                  "teacher_matrix, scale)");
     }
   }
 
@@ -533,10 +572,10 @@ class Loader {
     a.count = 1;
   }
 
-  void ReadTeacher(const toml::table& t, const std::string& prefix) {
+  void ReadTeacher(const toml::table& t, const std::string& prefix, const ArmSource* source) {
     TeacherBlock b;
     b.student = domain_->default_student();
-    Reader r(path_, t, prefix);
+    Reader r(path_, t, prefix, source);
     r.Required("name");
     r.Required("acting");
     r.Name("name", b.name);
@@ -700,6 +739,8 @@ class Loader {
   std::string path_;
   toml::table root_;
   std::vector<ArmSource> sources_;  // one per [[arm]] when the file has [[matrix]] blocks
+  // one per [[teacher]] when the file has [[teacher_matrix]] blocks
+  std::vector<ArmSource> teacher_sources_;
   ExperimentConfig c_;
   std::shared_ptr<const Domain> domain_;
   std::set<std::string> names_;  // "kind/name" of every block read, for duplicates
