@@ -46,4 +46,10 @@ if(LTT_PYTHON3)
            COMMAND ${LTT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plot_report_test.py
                    ${PROJECT_SOURCE_DIR}/scripts/plot_report.py)
   set_tests_properties(cli.plot_report PROPERTIES LABELS cli TIMEOUT 120)
+  # the budget-sweep tables and figures on a tiny run of the Mountain Car sweep
+  add_test(NAME cli.plot_sweep
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_sweep_test.sh $<TARGET_FILE:ltt>
+                   ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py
+                   ${PROJECT_SOURCE_DIR}/experiments/budget-sweep-mountain-car.toml)
+  set_tests_properties(cli.plot_sweep PROPERTIES LABELS cli TIMEOUT 300)
 endif()
