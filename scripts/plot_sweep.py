@@ -51,8 +51,14 @@ def load(store):
             "method": teacher,
             "learned": teacher.split(":")[0] in LEARNED,
             "budget": a.get("budget", 1000),
+            "acting": a.get("acting", ""),
             "trials": {},
         }
+    # arms that differ by their acting policy are different methods
+    if len({a["acting"] for a in arms.values() if a["method"] != "none"}) > 1:
+        for a in arms.values():
+            if a["method"] != "none":
+                a["method"] += f" ({a['acting']})"
     for arm, trial, failed, summary in rows:
         if arm not in arms or failed:
             continue
