@@ -1,6 +1,6 @@
 add_executable(ltt main.cc progress.cc simulate.cc inspect.cc replay.cc bench.cc train.cc
                evaluate.cc watch.cc teach.cc gaps.cc optimal_teacher.cc run.cc report.cc plot.cc
-               stats.cc export.cc merge.cc list.cc playthrough.cc usage_errors.cc)
+               stats.cc export.cc merge.cc list.cc playthrough.cc teach_cohort.cc usage_errors.cc)
 target_link_libraries(ltt PRIVATE ltt_game ltt_features ltt_learn ltt_pacman ltt_teach ltt_registry ltt_vec ltt_run ltt_report ltt_run_stats ltt_store ltt_core fmt::fmt CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 ltt_configure_target(ltt)

@@ -16,6 +16,7 @@
 #include "ltt/run/trial.h"
 #include "progress.h"
 #include "seed_option.h"
+#include "teach_cohort.h"
 #include "teaching_flags.h"
 
 namespace ltt::cli {
@@ -44,6 +45,8 @@ struct TeachOptions {
   std::string student, teacher = "none", acting_policy, intention = "unknown";
   std::string curve;
   int budget = 1000, episodes = 1000, eval_every = 10, eval_games = 30;
+  int students = 1;  // more than one: a cohort taught side by side
+  std::string budget_sharing = "each";
   std::uint64_t seed = 1;
   bool json = false, update_acting = false;
 };
@@ -68,6 +71,14 @@ void RunTeach(TeachOptions o) {
   c.setup.protocol.eval_every = o.eval_every;
   c.setup.protocol.eval_games = o.eval_games;
   c.update_acting = o.update_acting;
+  if (o.students > 1) {
+    if (!o.curve.empty())
+      throw Error("--curve writes one student's curve: with --students " +
+                  std::to_string(o.students) + " use --json for every student's scores");
+    RunTeachCohort(c, o.students, o.seed,
+                   {o.student, o.teacher, o.intention, o.budget_sharing, o.json});
+    return;
+  }
   if (!o.curve.empty()) {
     CheckWritable(o.curve, "curve file");
     std::vector<NamedFile> inputs;
@@ -249,6 +260,14 @@ void AddTeach(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--update-acting", o->update_acting,
                 "Q-learning updates of the acting policy while teaching (default: frozen)");
+  cmd->add_option("--students", o->students,
+                  "Students taught side by side by the same teaching policy (a cohort)")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  cmd->add_option("--budget-sharing", o->budget_sharing,
+                  "With --students N: a budget per student (each) or one for the cohort (shared)")
+      ->check(CLI::IsMember({"each", "shared"}))
+      ->capture_default_str();
   cmd->add_option("--curve", o->curve, "Write the learning curve (CSV) here");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] { RunTeach(*o); });

@@ -11,6 +11,7 @@ add_test(NAME cli.bad_inputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.curve_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/curve_files_test.sh $<TARGET_FILE:ltt>)
+add_test(NAME cli.cohort COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cohort_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.gaps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gaps_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.learned_teaching
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/learned_teaching_test.sh $<TARGET_FILE:ltt>)
@@ -35,7 +36,7 @@ add_test(NAME cli.install
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
                  ${PROJECT_VERSION})
 set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.arm_matrix_stores
-                     cli.bad_inputs cli.curve_files
+                     cli.bad_inputs cli.curve_files cli.cohort
                      cli.gaps cli.install cli.dump_states cli.playthrough cli.progress cli.plot cli.watch
                      cli.pacman_unchanged cli.pacman_mixed_unchanged cli.learned_teaching
                      PROPERTIES LABELS cli TIMEOUT 600)

@@ -1,7 +1,9 @@
 ltt_test(ltt_run_test
   SOURCES run_test_util.cc experiment_config_test.cc plan_test.cc runner_test.cc crash_test.cc
-          same_teachers_test.cc arm_matrix_test.cc job_cost_test.cc
+          same_teachers_test.cc arm_matrix_test.cc job_cost_test.cc cohort_trial_test.cc
   DEPS ltt_run)
+# the examples' short acting-policy training, for the cohort tests
+target_include_directories(ltt_run_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
 # the shipped acting policy, and the real ltt binary that the crash test kills and resumes
 target_compile_definitions(ltt_run_test PRIVATE LTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 LTT_BINARY="$<TARGET_FILE:ltt>")

@@ -1,5 +1,5 @@
 find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
 ltt_library(ltt_run
-  SOURCES trial.cc arm_matrix.cc experiment_config.cc plan.cc job_cost.cc job_runner.cc runner.cc
+  SOURCES trial.cc cohort_trial.cc arm_matrix.cc experiment_config.cc plan.cc job_cost.cc job_runner.cc runner.cc
   DEPS ltt_registry ltt_store tomlplusplus::tomlplusplus Threads::Threads)

@@ -17,21 +17,8 @@ std::shared_ptr<const Domain> OrPacman(const std::shared_ptr<const Domain>& d) {
   return d ? d : std::make_shared<PacmanDomain>();
 }
 
-std::vector<std::string> Views(const std::string& student, const Policy* acting) {
-  std::vector<std::string> views{student};
-  if (acting && acting->features != student) views.push_back(acting->features);
-  return views;
-}
-
 const ViewInfo& ActingView(const Domain& domain, const Policy& policy) {
   return CheckPolicyFits(domain, policy, "acting policy");
-}
-
-ActingPolicy MakeActing(const Domain& domain, const Policy& policy, const Environment& env) {
-  ActingView(domain, policy);
-  LinearQ q(static_cast<int>(policy.weights.size()), domain.StudentValueForm(policy.features));
-  q.SetWeights(policy.bias, policy.weights);
-  return ActingPolicy(std::move(q), env.ViewIndex(policy.features), policy.params.gamma);
 }
 
 void CheckView(const Domain& domain, const StudentSpec& student) {
@@ -87,6 +74,49 @@ std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& p
   return learner;
 }
 
+std::vector<std::string> Views(const std::string& student, const Policy* acting) {
+  std::vector<std::string> views{student};
+  if (acting && acting->features != student) views.push_back(acting->features);
+  return views;
+}
+
+ActingPolicy MakeActing(const Domain& domain, const Policy& policy, const Environment& env) {
+  ActingView(domain, policy);
+  LinearQ q(static_cast<int>(policy.weights.size()), domain.StudentValueForm(policy.features));
+  q.SetWeights(policy.bias, policy.weights);
+  return ActingPolicy(std::move(q), env.ViewIndex(policy.features), policy.params.gamma);
+}
+
+std::unique_ptr<Teacher> MakeTrialTeacher(const TrialConfig& c, const Domain& domain,
+                                          const Environment& env, const ActingPolicy& acting) {
+  const TeacherSpec spec = ParseTeacherSpec(c.teacher);
+  // a learned teacher's file is read here, once, and checked against the domain and the
+  // acting policy before the trial starts
+  std::optional<TeacherFile> from_disk;
+  const TeacherFile* learned_file = c.learned;
+  std::string learned_source = "teacher '" + c.teacher + "'";
+  if (spec.learned() && !learned_file) {
+    const std::string path = spec.Get("policy", "");
+    if (path.empty())
+      throw Error("teacher '" + c.teacher + "': a learned teacher needs policy=FILE");
+    from_disk = ReadTeacherFile(path);
+    learned_file = &*from_disk;
+    learned_source = path;
+  }
+  if (spec.learned()) CheckTeacherFileFits(domain, *learned_file, *c.acting, learned_source);
+  std::unique_ptr<Teacher> teacher = MakeTeacher(spec, learned_file);
+  if (auto* learned = dynamic_cast<LearnedTeacher*>(teacher.get())) {
+    if (learned->config().acting_state &&
+        learned->config().acting_features != env.ViewSize(acting.view()))
+      throw Error("teacher '" + c.teacher + "' was trained with " +
+                  std::to_string(learned->config().acting_features) +
+                  " acting features, the acting policy has " +
+                  std::to_string(env.ViewSize(acting.view())));
+    learned->set_domain(&domain);
+  }
+  return teacher;
+}
+
 TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const ProgressFn& progress) {
   return RunTrial(c, seed, TrialParts{}, progress);
 }
@@ -137,30 +167,7 @@ TeachingTrialResult RunTrial(const TrialConfig& c, std::uint64_t seed, const Tri
     return RunTeachingTrial(*env, learner, 0, &acting, nullptr, c.setup, seeds, progress);
   if (parts.teacher)
     return RunTeachingTrial(*env, learner, 0, &acting, parts.teacher, c.setup, seeds, progress);
-  // a learned teacher's file is read here, once, and checked against the domain and the
-  // acting policy before the trial starts
-  std::optional<TeacherFile> from_disk;
-  const TeacherFile* learned_file = c.learned;
-  std::string learned_source = "teacher '" + c.teacher + "'";
-  if (spec.learned() && !learned_file) {
-    const std::string path = spec.Get("policy", "");
-    if (path.empty())
-      throw Error("teacher '" + c.teacher + "': a learned teacher needs policy=FILE");
-    from_disk = ReadTeacherFile(path);
-    learned_file = &*from_disk;
-    learned_source = path;
-  }
-  if (spec.learned()) CheckTeacherFileFits(*domain, *learned_file, *acting_policy, learned_source);
-  std::unique_ptr<Teacher> teacher = MakeTeacher(spec, learned_file);
-  if (auto* learned = dynamic_cast<LearnedTeacher*>(teacher.get())) {
-    if (learned->config().acting_state &&
-        learned->config().acting_features != env->ViewSize(acting.view()))
-      throw Error("teacher '" + c.teacher + "' was trained with " +
-                  std::to_string(learned->config().acting_features) +
-                  " acting features, the acting policy has " +
-                  std::to_string(env->ViewSize(acting.view())));
-    learned->set_domain(domain.get());
-  }
+  std::unique_ptr<Teacher> teacher = MakeTrialTeacher(c, *domain, *env, acting);
   return RunTeachingTrial(*env, learner, 0, &acting, teacher.get(), c.setup, seeds, progress);
 }
 

@@ -86,4 +86,14 @@ void CheckTeacherFileFits(const Domain& domain, const TeacherFile& file, const P
 // weights. Throws when the policy's view is not the domain's or its size differs.
 std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& policy);
 
+// The pieces a trial is built of, for a program that runs several students at once (a
+// cohort, run/cohort_trial.h): the views an environment needs (the student's, then the
+// acting policy's when it differs), the acting policy on `env` (checked against the
+// domain), and the trial's teacher with its learned file read and checked. A learned
+// teacher keeps a pointer to `domain`, which must outlive it.
+std::vector<std::string> Views(const std::string& student, const Policy* acting);
+ActingPolicy MakeActing(const Domain& domain, const Policy& policy, const Environment& env);
+std::unique_ptr<Teacher> MakeTrialTeacher(const TrialConfig& config, const Domain& domain,
+                                          const Environment& env, const ActingPolicy& acting);
+
 }  // namespace ltt
