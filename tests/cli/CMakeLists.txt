@@ -53,4 +53,9 @@ if(LTT_PYTHON3)
                    ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py
                    ${PROJECT_SOURCE_DIR}/experiments/budget-sweep-mountain-car.toml)
   set_tests_properties(cli.plot_sweep PROPERTIES LABELS cli TIMEOUT 300)
+  # the open questions' experiment files run at tiny scale, the budget sweep's tables
+  add_test(NAME cli.open_questions_tiny
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/open_questions_tiny_test.sh $<TARGET_FILE:ltt>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.open_questions_tiny PROPERTIES LABELS cli TIMEOUT 300)
 endif()
