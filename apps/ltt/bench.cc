@@ -8,6 +8,7 @@
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "commands.h"
@@ -21,6 +22,7 @@
 #include "ltt/registry/registry.h"
 #include "ltt/teach/advised_student.h"
 #include "ltt/teach/importance_advising.h"
+#include "ltt/teach/learned_teacher.h"
 #include "ltt/vec/vector_environment.h"
 
 namespace ltt::cli {
@@ -30,6 +32,7 @@ struct BenchOptions {
   std::vector<std::string> workloads;
   std::string domain;  // empty: every domain
   double seconds = 1.0;
+  long steps = 0;   // > 0: play whole games until this many steps, whatever the time
   int threads = 1;  // for vec-random
   bool json = false;
 };
@@ -40,6 +43,15 @@ struct BenchOptions {
 struct Rate {
   double steps_per_second = 0;
   double cpu_ns_per_step = 0;
+  long steps = 0;  // steps taken (0 where the workload does not count them: vec-random)
+};
+
+// How long a workload runs: for `seconds`, or, with `steps` > 0, for that many steps (whole
+// games, so slightly more), the same games every time: under an instruction counter such as
+// valgrind, two step counts give the instructions per step without the start-up's.
+struct Limit {
+  double seconds = 1.0;
+  long steps = 0;
 };
 
 double CpuSeconds() {
@@ -58,42 +70,49 @@ Rate Timed(const std::function<double()>& run) {
   return {sps, (CpuSeconds() - cpu) * 1e9 / (sps * wall)};
 }
 
-// Runs `play_one(g)` (one whole game, returning its steps) until `seconds` have passed.
-Rate StepsPerSecond(double seconds, const std::function<long(std::uint64_t)>& play_one) {
-  return Timed([&] {
+// Runs `play_one(g)` (one whole game, returning its steps) until the limit is reached.
+Rate StepsPerSecond(const Limit& limit, const std::function<long(std::uint64_t)>& play_one) {
+  long steps = 0;
+  Rate rate = Timed([&] {
     using Clock = std::chrono::steady_clock;
-    long steps = 0;
     std::uint64_t g = 0;
     const auto start = Clock::now();
     double elapsed = 0;
-    do {
-      for (int batch = 0; batch < 16; ++batch) steps += play_one(g++);
+    if (limit.steps > 0) {
+      while (steps < limit.steps) steps += play_one(g++);
       elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    } while (elapsed < seconds);
+    } else {
+      do {
+        for (int batch = 0; batch < 16; ++batch) steps += play_one(g++);
+        elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+      } while (elapsed < limit.seconds);
+    }
     return static_cast<double>(steps) / elapsed;
   });
+  rate.steps = steps;
+  return rate;
 }
 
 struct Workload {
   std::string name, description;
-  std::function<Rate(double)> run;  // seconds -> its rate
+  std::function<Rate(const Limit&)> run;
   std::string domain = "pacman";
 };
 
 std::vector<Workload> AllWorkloads(int threads) {
   std::vector<Workload> all;
   all.push_back(
-      {"engine", "standard ghosts, uniformly random legal Pac-Man moves", [](double seconds) {
+      {"engine", "standard ghosts, uniformly random legal Pac-Man moves", [](const Limit& limit) {
          const Game game(Maze::A());
          StandardGhosts ghosts;
          RandomLegalPacman pacman;
-         return StepsPerSecond(seconds, [&](std::uint64_t g) {
+         return StepsPerSecond(limit, [&](std::uint64_t g) {
            return static_cast<long>(PlayGame(game, ghosts, pacman, GameSeeds::For(1, g)).length);
          });
        }});
   // learning steps with feature extraction for every legal move; epsilon 0.05
   auto learning = [](const std::string& features, bool learn) {
-    return [features, learn](double seconds) {
+    return [features, learn](const Limit& limit) {
       auto game = std::make_shared<const Game>(Maze::A());
       PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {features});
       auto learner = MakeLearner("sarsa", env.ViewSize(0), LearnerParams::Defaults("sarsa"));
@@ -105,7 +124,7 @@ std::vector<Workload> AllWorkloads(int threads) {
         warm.eval_every = 0;
         Train(env, student, warm, RunSeeds{9}, rng);
       }
-      return StepsPerSecond(seconds, [&](std::uint64_t g) {
+      return StepsPerSecond(limit, [&](std::uint64_t g) {
         return static_cast<long>(
             RunEpisode(env, student, /*test=*/!learn, DeriveSeed(5, g), rng).length);
       });
@@ -122,7 +141,7 @@ std::vector<Workload> AllWorkloads(int threads) {
   // possible); compare with sarsa-custom for the cost of teaching
   all.push_back(
       {"teach-custom", "Sarsa(lambda) custom student, importance advising consulted every step",
-       [](double seconds) {
+       [](const Limit& limit) {
          auto game = std::make_shared<const Game>(Maze::A());
          PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {"custom"});
          auto learner = MakeLearner("sarsa", env.ViewSize(0), LearnerParams::Defaults("sarsa"));
@@ -135,19 +154,58 @@ std::vector<Workload> AllWorkloads(int threads) {
          Budget budget(1 << 30);
          AdvisedStudent advised(*learner, 0, acting, teacher, budget, false);
          Rng rng(1);
-         return StepsPerSecond(seconds, [&](std::uint64_t g) {
+         return StepsPerSecond(limit, [&](std::uint64_t g) {
            return static_cast<long>(
                RunEpisode(env, advised, /*test=*/false, DeriveSeed(5, g), rng).length);
          });
        }});
+  // the same student and acting policy with a learned teacher that is training: consulted at
+  // every decision and updating its own value each time (a new session, with a full budget,
+  // whenever the budget runs out, as in teacher training); compare with teach-custom for the
+  // cost of the teacher's update
+  auto learned_teaching = [](TeacherKind kind) {
+    return [kind](const Limit& limit) {
+      auto game = std::make_shared<const Game>(Maze::A());
+      PacmanEnvironment env(game, std::make_shared<StandardGhosts>(), {"custom"});
+      auto learner = MakeLearner("sarsa", env.ViewSize(0), LearnerParams::Defaults("sarsa"));
+      LinearQ q(7);
+      q.SetWeights(1500.0, {74.0, 36.0, 28.0, 33.0, 147.0, 57.0, 144.0});
+      ActingPolicy acting(q, 0);
+      LearnedTeacherConfig config = DefaultTeachingConfig(kind);
+      config.acting_features = 7;
+      config.gap_scale = 20.0;  // fixed here: training would measure it first
+      config.intention_known = kind == TeacherKind::kZimmer;  // Zimmer's state holds it
+      const auto teacher = MakeLearnedTeacher(config);
+      teacher->SetTraining(true, 0.1);
+      std::optional<Budget> budget;
+      std::optional<AdvisedStudent> advised;
+      Rng rng(1);
+      return StepsPerSecond(limit, [&](std::uint64_t g) {
+        if (!budget || budget->exhausted()) {
+          if (advised) advised->StopTeaching();
+          teacher->BeginSession();
+          budget.emplace(config.budget);
+          advised.emplace(*learner, 0, acting, *teacher, *budget, teacher->needs_intention());
+        }
+        return static_cast<long>(
+            RunEpisode(env, *advised, /*test=*/false, DeriveSeed(5, g), rng).length);
+      });
+    };
+  };
+  all.push_back({"teach-qteach",
+                 "Sarsa(lambda) custom student, Q-Teaching (afterstate form) training every step",
+                 learned_teaching(TeacherKind::kQTeachOff)});
+  all.push_back({"teach-zimmer",
+                 "Sarsa(lambda) custom student, Zimmer's teacher (tiled form) training every step",
+                 learned_teaching(TeacherKind::kZimmer)});
   // Zimmer's tile-coded student learning, 8 tilings x 3 actions evaluated per step
   all.push_back({"sarsa-tiles", "Sarsa(lambda) learning, Mountain Car tile coding, epsilon 0.05",
-                 [](double seconds) {
+                 [](const Limit& limit) {
                    MountainCarEnvironment env;
                    auto learner = MakeMountainCarStudent(env);
                    Student student(*learner, 0);
                    Rng rng(1);
-                   return StepsPerSecond(seconds, [&](std::uint64_t g) {
+                   return StepsPerSecond(limit, [&](std::uint64_t g) {
                      return static_cast<long>(
                          RunEpisode(env, student, /*test=*/false, DeriveSeed(5, g), rng).length);
                    });
@@ -155,12 +213,12 @@ std::vector<Workload> AllWorkloads(int threads) {
                  "mountain-car"});
   // the gridworld's tabular student: one active feature per action, a Q-table in effect
   all.push_back({"sarsa-table", "Sarsa(lambda) learning, gridworld one-hot table, epsilon 0.1",
-                 [](double seconds) {
+                 [](const Limit& limit) {
                    GridworldEnvironment env;
                    auto learner = MakeGridworldStudent(env);
                    Student student(*learner, 0);
                    Rng rng(1);
-                   return StepsPerSecond(seconds, [&](std::uint64_t g) {
+                   return StepsPerSecond(limit, [&](std::uint64_t g) {
                      return static_cast<long>(
                          RunEpisode(env, student, /*test=*/false, DeriveSeed(5, g), rng).length);
                    });
@@ -168,13 +226,13 @@ std::vector<Workload> AllWorkloads(int threads) {
                  "gridworld"});
   // the vector environment under a uniformly random legal action per environment: what
   // python/bench_vec.py times through Python beside this same loop
-  all.push_back({"vec-random",
-                 "64 Pac-Man environments, custom features, random legal actions (--threads)",
-                 [threads](double seconds) {
-                   VectorEnvironment vec(MakeDomain("pacman"), "custom", 64, threads, 1);
-                   Rng rng(1);
-                   return Timed([&] { return RandomPolicyStepsPerSecond(vec, rng, seconds); });
-                 }});
+  all.push_back(
+      {"vec-random", "64 Pac-Man environments, custom features, random legal actions (--threads)",
+       [threads](const Limit& limit) {
+         VectorEnvironment vec(MakeDomain("pacman"), "custom", 64, threads, 1);
+         Rng rng(1);
+         return Timed([&] { return RandomPolicyStepsPerSecond(vec, rng, limit.seconds); });
+       }});
   return all;
 }
 
@@ -200,7 +258,7 @@ void RunBench(const BenchOptions& o) {
   }
   nlohmann::json j = {{"workloads", nlohmann::json::array()}};
   for (const Workload* w : chosen) {
-    const Rate rate = w->run(o.seconds);
+    const Rate rate = w->run(Limit{o.seconds, o.steps});
     const double sps = rate.steps_per_second;
     // ns per step beside the rate: what a change saves reads directly off it
     const double ns = 1e9 / sps;
@@ -209,10 +267,12 @@ void RunBench(const BenchOptions& o) {
                                 {"steps_per_second", sps},
                                 {"ns_per_step", ns},
                                 {"cpu_ns_per_step", rate.cpu_ns_per_step},
+                                {"steps", rate.steps},
                                 {"description", w->description}});
     else
-      fmt::print("{:<14} {:>14.0f} steps/s {:>9.1f} ns/step {:>9.1f} cpu ns/step   ({})\n", w->name,
-                 sps, ns, rate.cpu_ns_per_step, w->description);
+      fmt::print(
+          "{:<14} {:>14.0f} steps/s {:>9.1f} ns/step {:>9.1f} cpu ns/step {:>11} steps   ({})\n",
+          w->name, sps, ns, rate.cpu_ns_per_step, rate.steps, w->description);
   }
   if (o.json) std::cout << j.dump(2) << "\n";
 }
@@ -227,6 +287,10 @@ void AddBench(CLI::App& app) {
   cmd->add_option("--seconds", opts->seconds, "Minimum time per workload")
       ->check(CLI::Range(0.01, 3600.0))
       ->capture_default_str();
+  cmd->add_option("--steps", opts->steps,
+                  "Play whole games until this many steps instead of timing by --seconds: the "
+                  "same games every run (vec-random: by --seconds only)")
+      ->check(CLI::Range(1L, 1L << 40));
   cmd->add_option("--threads", opts->threads, "Worker threads of vec-random")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();

@@ -28,6 +28,8 @@ add_test(NAME cli.pacman_unchanged
 add_test(NAME cli.pacman_mixed_unchanged
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pacman_unchanged_test.sh $<TARGET_FILE:ltt>
                  ${PROJECT_SOURCE_DIR}/tests/golden/pacman-mixed)
+add_test(NAME cli.bench_steps
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_steps_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.plot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.watch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/watch_test.sh $<TARGET_FILE:ltt>
                               ${PROJECT_SOURCE_DIR}/data/policies/acting-custom-q.policy)
@@ -38,7 +40,7 @@ set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.arm_matrix_
                      cli.bad_inputs cli.curve_files
                      cli.gaps cli.install cli.dump_states cli.playthrough cli.progress cli.plot cli.watch
                      cli.pacman_unchanged cli.pacman_mixed_unchanged cli.learned_teaching
-                     PROPERTIES LABELS cli TIMEOUT 600)
+                     cli.bench_steps PROPERTIES LABELS cli TIMEOUT 600)
 # The figure script's styles and a figure from synthetic data, with Debian's python3.
 find_program(LTT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(LTT_PYTHON3)
