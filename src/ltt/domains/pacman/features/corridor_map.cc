@@ -73,7 +73,7 @@ void CorridorMap::AddBranches(int c, int depth, int before, int begin) {
     branches_.push_back({static_cast<std::int16_t>(next), static_cast<std::int16_t>(n.end_id),
                          static_cast<std::int16_t>(before),
                          static_cast<std::int16_t>(before + n.length),
-                         static_cast<std::int8_t>(depth), 0});
+                         static_cast<std::uint8_t>(depth), 0});
     AddBranches(next, depth + 1, before + n.length, begin);
     const int skip = static_cast<int>(branches_.size()) - begin;
     LTT_CHECK_LT(skip, 1 << 15);

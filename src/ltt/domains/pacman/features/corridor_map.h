@@ -51,7 +51,7 @@ class CorridorMap {
     std::int16_t end_id;  // the corridor's
     std::int16_t before;  // nodes stepped on between the given corridor's end and its start
     std::int16_t after;   // ... and its end: before + its length
-    std::int8_t depth;    // corridors after the given one, 1..kBranchLevels
+    std::uint8_t depth;   // corridors after the given one, 1..kBranchLevels
     std::int16_t skip;    // the index after its own branches
   };
   static constexpr int kBranchLevels = 4;
@@ -60,10 +60,12 @@ class CorridorMap {
 
   int num_corridors() const { return static_cast<int>(corridors_.size()); }
   const Corridor& corridor(int c) const { return corridors_[static_cast<std::size_t>(c)]; }
-  int node(const Corridor& c, int i) const { return nodes_[static_cast<std::size_t>(c.begin + i)]; }
+  int node(const Corridor& c, int i) const {
+    return nodes_[static_cast<std::size_t>(c.begin) + static_cast<std::size_t>(i)];
+  }
   // The move that stepped onto node i (after any corner turn before it).
   Move heading(const Corridor& c, int i) const {
-    return headings_[static_cast<std::size_t>(c.begin + i)];
+    return headings_[static_cast<std::size_t>(c.begin) + static_cast<std::size_t>(i)];
   }
   std::span<const Item> pills(const Corridor& c) const {
     return {pills_.data() + c.pills_begin, static_cast<std::size_t>(c.pills_end - c.pills_begin)};

@@ -50,7 +50,7 @@ void CustomFeatures::ExtractAll(const GameState& state, const MoveList& moves,
   // future feast does not depend on the move; only its divisor does
   const double future = FutureFeast() / 2500.0;
   for (int i = 0; i < moves.size(); ++i) {
-    const auto row = out.subspan(static_cast<std::size_t>(i * kSize), kSize);
+    const auto row = out.subspan(static_cast<std::size_t>(i) * kSize, kSize);
     ExtractMove(moves[i], row);
     row[6] = future / static_cast<double>(power_depth_ + 1);
   }

@@ -44,10 +44,11 @@ void DepthFeatures::Extract(const GameState& state, Move move, std::span<double>
     for (const DepthReach::PillWord& w : reach.pills(row, k))
       pills += PopCount64(state.pills.word(w.word) & w.mask);
     const int powers = PopCount8(state.power_pills & reach.powers(row, k));
-    out[static_cast<std::size_t>(k)] = kPillShares.value[static_cast<std::size_t>(pills)];
-    out[static_cast<std::size_t>(4 + k)] = static_cast<double>(powers) / 2.0;
-    out[static_cast<std::size_t>(8 + k)] = static_cast<double>(ghosts[k]) / 4.0;
-    out[static_cast<std::size_t>(12 + k)] = static_cast<double>(edible[k]) / 4.0;
+    const auto i = static_cast<std::size_t>(k);
+    out[i] = kPillShares.value[static_cast<std::size_t>(pills)];
+    out[4 + i] = static_cast<double>(powers) / 2.0;
+    out[8 + i] = static_cast<double>(ghosts[k]) / 4.0;
+    out[12 + i] = static_cast<double>(edible[k]) / 4.0;
   }
 }
 

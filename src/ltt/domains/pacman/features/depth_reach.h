@@ -58,7 +58,8 @@ class DepthReach {
     const auto n = static_cast<std::size_t>(node);
     const int unit = unit_[n];
     if (unit == r.own_unit && position_[n] >= r.ahead_lo && position_[n] <= r.ahead_hi) return 0;
-    const std::uint8_t pair = unit_depths_[static_cast<std::size_t>(r.units + unit / 2)];
+    const std::uint8_t pair =
+        unit_depths_[static_cast<std::size_t>(r.units) + static_cast<std::size_t>(unit / 2)];
     return (unit & 1) ? pair >> 4 : pair & 15;
   }
 
