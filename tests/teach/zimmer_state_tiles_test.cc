@@ -99,5 +99,48 @@ TEST(ZimmerStateTilesTest, DenseStatesEnterWithTheirValues) {
   }
 }
 
+// Active reads the episode's and the advice's bins from tables for the counts a session
+// reaches and bins the others directly: both ways must give the same features, at every
+// count up to past the tables (here the episode range is longer than the tables, the advice
+// range shorter), and negative ones.
+TEST(ZimmerStateTilesTest, TabledBinsAreTheDirectBins) {
+  ZimmerTilesShape s = Shape();
+  s.episodes = ZimmerStateTiles::kTabled + 500;
+  const ZimmerStateTiles tiles(s);
+  FeatureRow state;
+  state.sparse = true;
+  std::vector<ActiveFeature> out(static_cast<std::size_t>(tiles.max_active()));
+  for (int count = -3; count < ZimmerStateTiles::kTabled + 100; ++count) {
+    const int n = tiles.Active(state, 1, count, count, 0, out);
+    ASSERT_EQ(n, 3 * 8);
+    for (int t = 0; t < 8; ++t) {
+      const auto at = static_cast<std::size_t>(3 * t);
+      ASSERT_EQ(out[at + 1].index, tiles.EpisodeFeature(count, t)) << count << " " << t;
+      ASSERT_EQ(out[at + 2].index, tiles.AdviceFeature(count, t)) << count << " " << t;
+    }
+  }
+}
+
+// Zimmer's teacher takes the advise action's features as no-advise's one block on, without
+// binning them again: that is Active's layout.
+TEST(ZimmerStateTilesTest, AdvisingIsNoAdviceOneBlockOn) {
+  ZimmerTilesShape s = Shape();
+  s.state_features = 3;
+  s.state_sparse = false;
+  const ZimmerStateTiles tiles(s);
+  const std::vector<double> phi{0.5, -1.0, 2.0};
+  FeatureRow state;
+  state.dense = phi;
+  std::vector<ActiveFeature> wait(static_cast<std::size_t>(tiles.max_active())), advise = wait;
+  for (int episode : {0, 7, 99, 150}) {
+    const int n = tiles.Active(state, 3, episode, episode / 3, 0, wait);
+    ASSERT_EQ(tiles.Active(state, 3, episode, episode / 3, 1, advise), n);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+      EXPECT_EQ(advise[i].index, wait[i].index + tiles.block_size());
+      EXPECT_EQ(advise[i].value, wait[i].value);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ltt

@@ -17,17 +17,6 @@ SparseSarsa::SparseSarsa(int num_weights, double alpha, double gamma, double lam
   LTT_CHECK(num_weights >= 1);
 }
 
-double SparseSarsa::Weight(int i) const {
-  const auto k = static_cast<std::size_t>(i);
-  return base_[k] + trace_[k] * (sum_ - sum_at_[k]);
-}
-
-void SparseSarsa::Fold(int i) const {
-  const auto k = static_cast<std::size_t>(i);
-  base_[k] += trace_[k] * (sum_ - sum_at_[k]);
-  sum_at_[k] = sum_;
-}
-
 void SparseSarsa::FoldAll() const {
   for (std::size_t k = 0; k < base_.size(); ++k) {
     base_[k] += trace_[k] * (sum_ - sum_at_[k]);

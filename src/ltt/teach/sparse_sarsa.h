@@ -52,8 +52,16 @@ class SparseSarsa final : public TeachingWeights {
   static constexpr double kRescaleBelow = 1e-3;
 
  private:
-  double Weight(int i) const;
-  void Fold(int i) const;  // moves feature i's pending credit into base_i
+  // inline: asked for every active feature of both teaching actions at every step
+  double Weight(int i) const {
+    const auto k = static_cast<std::size_t>(i);
+    return base_[k] + trace_[k] * (sum_ - sum_at_[k]);
+  }
+  void Fold(int i) const {  // moves feature i's pending credit into base_i
+    const auto k = static_cast<std::size_t>(i);
+    base_[k] += trace_[k] * (sum_ - sum_at_[k]);
+    sum_at_[k] = sum_;
+  }
   void FoldAll() const;
   void Replace(std::span<const ActiveFeature> features);
   void Apply(double delta);

@@ -19,12 +19,35 @@ ZimmerStateTiles::ZimmerStateTiles(const ZimmerTilesShape& shape) : shape_(shape
   advice_base_ = episode_base_ + shape.tilings * (shape.episode_bins + 2);
   block_ = advice_base_ + shape.tilings * (shape.advice_bins + 2);
   Rng rng(DeriveSeed(shape.seed, 0, 71));
-  const double episode_width = shape.episodes / shape.episode_bins;
-  const double advice_width = shape.budget / shape.advice_bins;
+  episode_width_ = shape.episodes / shape.episode_bins;
+  advice_width_ = shape.budget / shape.advice_bins;
   for (int t = 0; t < shape.tilings; ++t) {
-    episode_offset_.push_back(episode_width * (2.0 * rng.Uniform() - 1.0));
-    advice_offset_.push_back(advice_width * (2.0 * rng.Uniform() - 1.0));
+    episode_offset_.push_back(episode_width_ * (2.0 * rng.Uniform() - 1.0));
+    advice_offset_.push_back(advice_width_ * (2.0 * rng.Uniform() - 1.0));
   }
+  // the counts a session mostly reaches: episodes up to the range (the horizon), advice up
+  // to the budget, at most kTabled (capped as doubles: a range may be larger than an int)
+  const auto tabled = [](double range) {
+    return static_cast<int>(std::min<double>(kTabled, std::ceil(range) + 1.0));
+  };
+  episodes_tabled_ = tabled(shape.episodes);
+  advice_tabled_ = tabled(shape.budget);
+  for (int e = 0; e < episodes_tabled_; ++e)
+    for (int t = 0; t < shape.tilings; ++t) episode_features_.push_back(EpisodeFeature(e, t));
+  for (int a = 0; a < advice_tabled_; ++a)
+    for (int t = 0; t < shape.tilings; ++t) advice_features_.push_back(AdviceFeature(a, t));
+}
+
+int ZimmerStateTiles::EpisodeFeature(int episode, int t) const {
+  return episode_base_ + t * (shape_.episode_bins + 2) +
+         Bin(episode, episode_width_, shape_.episode_bins,
+             episode_offset_[static_cast<std::size_t>(t)]);
+}
+
+int ZimmerStateTiles::AdviceFeature(int advice, int t) const {
+  return advice_base_ + t * (shape_.advice_bins + 2) +
+         Bin(advice, advice_width_, shape_.advice_bins,
+             advice_offset_[static_cast<std::size_t>(t)]);
 }
 
 int ZimmerStateTiles::max_active() const {
@@ -53,20 +76,16 @@ int ZimmerStateTiles::Active(const FeatureRow& state, int intended_action, int e
     for (std::size_t i = 0; i < state.dense.size(); ++i)
       out[static_cast<std::size_t>(n++)] = {base + static_cast<int>(i), state.dense[i]};
   }
-  const double episode_width = shape_.episodes / shape_.episode_bins;
-  const double advice_width = shape_.budget / shape_.advice_bins;
+  const int* episode_row = TabledRow(episode_features_, episodes_tabled_, episode);
+  const int* advice_row = TabledRow(advice_features_, advice_tabled_, advice_this_episode);
   for (int t = 0; t < shape_.tilings; ++t) {
     const auto k = static_cast<std::size_t>(t);
     out[static_cast<std::size_t>(n++)] = {
         base + action_base_ + t * shape_.actions + intended_action, 1.0};
     out[static_cast<std::size_t>(n++)] = {
-        base + episode_base_ + t * (shape_.episode_bins + 2) +
-            Bin(episode, episode_width, shape_.episode_bins, episode_offset_[k]),
-        1.0};
+        base + (episode_row ? episode_row[k] : EpisodeFeature(episode, t)), 1.0};
     out[static_cast<std::size_t>(n++)] = {
-        base + advice_base_ + t * (shape_.advice_bins + 2) +
-            Bin(advice_this_episode, advice_width, shape_.advice_bins, advice_offset_[k]),
-        1.0};
+        base + (advice_row ? advice_row[k] : AdviceFeature(advice_this_episode, t)), 1.0};
   }
   return n;
 }

@@ -13,7 +13,9 @@
 //
 // A bin's tiling offset is uniform in [-w, w) for bin width w, as theirs; values past the
 // range fall in an end bin. Active features are written into a caller's buffer: nothing is
-// allocated per decision.
+// allocated per decision. The episode's and the advice's bins of every tiling are read from
+// tables of the same bins worked out once (for counts up to kTabled; larger ones are binned
+// directly), since a division and a floor per bin cost more than the rest of a decision.
 #pragma once
 
 #include <cstdint>
@@ -52,13 +54,31 @@ class ZimmerStateTiles {
   int Active(const FeatureRow& state, int intended_action, int episode, int advice_this_episode,
              int teacher_action, std::span<ActiveFeature> out) const;
 
+  // The episode's (advice's) feature in tiling t, relative to the teacher action's block,
+  // binned directly: what the tables hold, and what Active uses past them.
+  int EpisodeFeature(int episode, int t) const;
+  int AdviceFeature(int advice, int t) const;
+  // The tables cover counts 0..kTabled - 1 at most (episode_bins and advice_bins are
+  // limited by Validate, but not the ranges they are spread over).
+  static constexpr int kTabled = 4096;
+
  private:
   int Bin(double value, double width, int bins, double offset) const;
+  // a count's row of the table (tilings entries), or null when the count is not tabled
+  const int* TabledRow(const std::vector<int>& table, int tabled, int count) const {
+    if (count < 0 || count >= tabled) return nullptr;
+    return table.data() +
+           static_cast<std::size_t>(count) * static_cast<std::size_t>(shape_.tilings);
+  }
 
   ZimmerTilesShape shape_;
   int block_ = 0;
   int action_base_ = 0, episode_base_ = 0, advice_base_ = 0;
   std::vector<double> episode_offset_, advice_offset_;  // one per tiling
+  double episode_width_ = 1.0, advice_width_ = 1.0;
+  // [count][tiling]: EpisodeFeature / AdviceFeature for the counts tabled
+  std::vector<int> episode_features_, advice_features_;
+  int episodes_tabled_ = 0, advice_tabled_ = 0;
 };
 
 }  // namespace ltt

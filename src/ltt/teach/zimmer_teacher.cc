@@ -68,10 +68,17 @@ bool ZimmerTeacher::DecideTiled(const AdviceContext& c, bool may_advise, Rng* rn
   const int intended = c.acting.action(c.intended.value_or(c.values.best));
   const int actions = may_advise ? 2 : 1;
   double q[2] = {0.0, 0.0};
+  active_count_[0] =
+      tiles_.Active(state, intended, c.student_episode, advice_this_episode_, 0, active_[0]);
+  if (actions == 2) {
+    // advising's features are no-advise's one block on (ZimmerStateTiles' layout): copied,
+    // not binned again
+    active_count_[1] = active_count_[0];
+    for (std::size_t i = 0; i < static_cast<std::size_t>(active_count_[0]); ++i)
+      active_[1][i] = {active_[0][i].index + tiles_.block_size(), active_[0][i].value};
+  }
   for (int a = 0; a < actions; ++a) {
     const auto k = static_cast<std::size_t>(a);
-    active_count_[k] =
-        tiles_.Active(state, intended, c.student_episode, advice_this_episode_, a, active_[k]);
     q[k] = sarsa_.Value({active_[k].data(), static_cast<std::size_t>(active_count_[k])});
   }
   bool advise = may_advise && q[1] > q[0];  // ties: keep the budget
