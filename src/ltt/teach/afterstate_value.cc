@@ -72,9 +72,15 @@ void AfterstateValue::Update(double delta) {
   // the x part of a step stays the same size however many teaching features there are
   const double step = alpha_ * delta;
   const double feature_step = step / (1.0 + features_);
+  // block by block rather than by the index's remainder: a division per weight cost more
+  // than the rest of the update
   const std::size_t block = static_cast<std::size_t>(features_) + 1;
-  for (std::size_t i = 0; i < weights_.size(); ++i)
-    weights_[i] += (i % block == 0 ? step : feature_step) * trace_[i];
+  double* const w = weights_.data();
+  const double* const e = trace_.data();
+  for (std::size_t begin = 0; begin < weights_.size(); begin += block) {
+    w[begin] += step * e[begin];
+    for (std::size_t i = begin + 1; i < begin + block; ++i) w[i] += feature_step * e[i];
+  }
 }
 
 void AfterstateValue::Learn(double target, int next_budget, std::span<const double> next_x,
