@@ -1,7 +1,7 @@
 // The fast feature sets (src/ltt/domains/pacman/features) against the straightforward node-by-node
 // code they replaced (simple_features.h), on every legal move of every state of many seeded random
-// games, with exact equality; and the ghost distance index against Maze::ghost_distance on every
-// triple.
+// games, with exact equality (the depth features with both of their bit counts); and the ghost
+// distance index against Maze::ghost_distance on every triple.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -39,9 +39,14 @@ class Comparison {
   explicit Comparison(std::shared_ptr<const Maze> maze)
       : maze_(std::move(maze)),
         depth_(maze_),
+        portable_depth_(maze_),
         custom_(maze_),
         simple_depth_(maze_),
-        simple_custom_(maze_) {}
+        simple_custom_(maze_) {
+    // the depth features with either bit count: the processor's instruction where it has
+    // one (depth_) and the portable count (portable_depth_)
+    portable_depth_.UsePortableBitCount();
+  }
 
   // Every legal move of `s`, one at a time and all at once, in both sets.
   void Check(const GameState& s, Coverage& coverage) {
@@ -54,8 +59,8 @@ class Comparison {
     }
     coverage.edible_states += edible;
     coverage.outside_ghost_states += outside;
-    const std::pair<FeatureSet*, FeatureSet*> pairs[] = {{&depth_, &simple_depth_},
-                                                         {&custom_, &simple_custom_}};
+    const std::pair<FeatureSet*, FeatureSet*> pairs[] = {
+        {&depth_, &simple_depth_}, {&portable_depth_, &simple_depth_}, {&custom_, &simple_custom_}};
     for (const auto& [fast, simple] : pairs) {
       const auto n = static_cast<std::size_t>(fast->size());
       // different fillers, so an unwritten value cannot pass
@@ -78,7 +83,7 @@ class Comparison {
 
  private:
   std::shared_ptr<const Maze> maze_;
-  DepthFeatures depth_;
+  DepthFeatures depth_, portable_depth_;
   CustomFeatures custom_;
   testing::SimpleDepthFeatures simple_depth_;
   testing::SimpleCustomFeatures simple_custom_;
@@ -151,6 +156,18 @@ TEST(FastFeaturesTest, EqualTheSimpleCodeOnAnotherMaze) {
     if (HasFatalFailure()) return;
   }
   EXPECT_GT(coverage.states, 1000);
+}
+
+// Where the processor has POPCNT the depth features count with it (the comparisons above
+// then cover both counts); UsePortableBitCount switches to the portable one.
+TEST(FastFeaturesTest, DepthFeaturesCountWithTheInstructionWhereThereIsOne) {
+  DepthFeatures depth(Maze::A());
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  EXPECT_EQ(depth.counts_with_instruction(), __builtin_cpu_supports("popcnt") != 0);
+#endif
+  depth.UsePortableBitCount();
+  EXPECT_FALSE(depth.counts_with_instruction());
 }
 
 TEST(GhostDistanceIndexTest, EqualsTheMazeOnEveryTriple) {

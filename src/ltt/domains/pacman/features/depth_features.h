@@ -5,6 +5,7 @@
 // the objects a state still has along them.
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "ltt/domains/pacman/features/depth_reach.h"
@@ -27,9 +28,22 @@ class DepthFeatures final : public FeatureSet {
   int size() const override { return kSize; }
   void Extract(const GameState& state, Move move, std::span<double> out) override;
 
+  // The pills and power pills a state still has at each depth of a row. Extract counts their
+  // bits with the processor's POPCNT instruction where it has one (checked once, at
+  // construction) and with the portable count of core/bits.h otherwise: the same integers
+  // either way. Tests call UsePortableBitCount() to compare the two.
+  struct DepthCounts {
+    std::array<int, kDepth> pills{}, powers{};
+  };
+  using CountFn = void (*)(const GameState&, const DepthReach&, const DepthReach::Row&,
+                           DepthCounts&);
+  void UsePortableBitCount();
+  bool counts_with_instruction() const;
+
  private:
   std::shared_ptr<const Maze> maze_;
   std::shared_ptr<const DepthReach> reach_;  // where the walks go; shared per maze
+  CountFn count_;
 };
 
 }  // namespace ltt
