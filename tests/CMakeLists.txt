@@ -6,6 +6,7 @@ target_compile_definitions(ltt_test_support PRIVATE
   LTT_FRAMEWORK_DIR_DEFAULT="${LTT_FRAMEWORK_DIR}")
 ltt_configure_target(ltt_test_support)
 
+add_subdirectory(architecture)
 add_subdirectory(core)
 add_subdirectory(learn)
 # every domain's own tests: tests/domains/NAME for each of LTT_DOMAINS

@@ -18,6 +18,12 @@ add_test(NAME cli.dump_states
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dump_states_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.playthrough
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/playthrough_test.sh $<TARGET_FILE:ltt>)
+add_test(NAME cli.playthrough_checker
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/playthrough_checker_test.sh $<TARGET_FILE:ltt>)
+list(LENGTH LTT_DOMAINS ltt_domain_count)
+add_test(NAME cli.list_domains
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/list_domains_test.sh $<TARGET_FILE:ltt>
+                 ${ltt_domain_count})
 add_test(NAME cli.progress
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:ltt>)
 add_test(NAME cli.pacman_unchanged
@@ -36,7 +42,8 @@ add_test(NAME cli.install
                  ${PROJECT_VERSION})
 set_tests_properties(cli.experiments_validate cli.reproduce_tiny cli.arm_matrix_stores
                      cli.bad_inputs cli.curve_files
-                     cli.gaps cli.install cli.dump_states cli.playthrough cli.progress cli.plot cli.watch
+                     cli.gaps cli.install cli.dump_states cli.playthrough cli.playthrough_checker
+                     cli.list_domains cli.progress cli.plot cli.watch
                      cli.pacman_unchanged cli.pacman_mixed_unchanged cli.learned_teaching
                      PROPERTIES LABELS cli TIMEOUT 600)
 # The figure script's styles and a figure from synthetic data, with Debian's python3.

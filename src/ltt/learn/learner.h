@@ -64,7 +64,8 @@ class Learner {
   const Observation& current() const { return current_; }
   bool test_mode() const { return test_; }
 
-  // The one-step TD error of a greedy evaluation step (learners.md §7), for model selection.
+  // The one-step TD error of a greedy evaluation step, r + gamma max Q(s', .) - Q(s, a) (0 for
+  // the next value at an episode end): evaluate's mean |TD-error %|, for model selection.
   virtual double TdError(double reward, double q_sa, double next_max, bool terminal) const;
 
   LinearQ& q() { return q_; }

@@ -1,5 +1,5 @@
 // Shortest paths, the ghost distance g(a, b, L) and the junction table against the
-// reference recordings (distances-and-ghosts §2-3).
+// reference recordings (tests/data/reference).
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -1,4 +1,4 @@
-// Score distributions against the reference's measurements (pacman-engine.md §7):
+// Score distributions against the reference framework's, measured on it:
 // first-legal Pac-Man ~ 260 and random-legal ~ 40 over 2000 games with standard ghosts.
 // The tolerance is four standard errors of the difference of two 2000-game means
 // (ours and the reference's, whose SD we take to equal ours), plus 1 for the rounding of

@@ -19,7 +19,8 @@ class Game {
 
   GameState NewGame() const;
   // Advances `state` by one step. `game_rng` serves only the ghosts' last-resort random
-  // move (§4 step 4c). A state that is already over is left unchanged.
+  // move (step 4 of game.cc: a ghost that can neither take its command nor keep going). A
+  // state that is already over is left unchanged.
   StepEvents Step(GameState& state, Move pacman, const GhostCommands& ghosts, Rng& game_rng) const;
 
   // The moves Pac-Man may choose from: legal(Pac-Man's node), reversal included.
@@ -27,7 +28,7 @@ class Game {
     return maze_->legal(state.pacman_node);
   }
   // A ghost controller is asked only for ghosts that need a decision
-  // (distances-and-ghosts §5): at a junction, or just out of the lair, and not in an
+  // (as in the reference framework): at a junction, or just out of the lair, and not in an
   // edible skip step.
   bool NeedsDecision(const GhostState& ghost) const;
 

@@ -1,5 +1,5 @@
 // The reference framework's ghost distance g(a, b, L): a no-reversal approximation built
-// from corridor entries and a junction-to-junction table (distances-and-ghosts §3).
+// from corridor entries and a junction-to-junction table (steps 1-5 below).
 // It is deliberately not the exact no-reversal distance; the custom features depend on
 // its exact values, including the reference table's inexact entries (kept as overrides in
 // the maze file).

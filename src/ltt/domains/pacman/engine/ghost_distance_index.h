@@ -1,7 +1,7 @@
 // The ghost distance g(a, b, L) of Maze::ghost_distance in constant time, for callers that ask
 // it thousands of times per step (the custom features). Maze::ghost_distance stays the
-// readable transcription of distances-and-ghosts §3; this index gives the same value for
-// every triple from tables worked out once:
+// readable transcription of the reference framework's (ghost_distance.cc, steps 1-5); this
+// index gives the same value for every triple from tables worked out once:
 // - per node, its corridor entries reduced to (junction, entering move, length, the move
 //   from the junction back into the corridor);
 // - "b lies on a's start path" becomes "b has an entry ending on the same junction with the

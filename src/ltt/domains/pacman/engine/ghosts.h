@@ -17,9 +17,9 @@ class GhostController {
   virtual GhostCommands Decide(const Game& game, const GameState& state, Rng& rng) const = 0;
 };
 
-// The standard ghosts of the paper (distances-and-ghosts §6): a random enumeration value is
-// always drawn first; then with probability 0.8 the ghost chases Pac-Man (flees when
-// edible) greedily by shortest path, otherwise the random value stands.
+// The standard ghosts of the paper's experiments, as the reference framework plays them: a
+// random enumeration value is always drawn first; then with probability 0.8 the ghost chases
+// Pac-Man (flees when edible) greedily by shortest path, otherwise the random value stands.
 class StandardGhosts final : public GhostController {
  public:
   explicit StandardGhosts(double chase_probability = 0.8) : chase_(chase_probability) {}

@@ -46,7 +46,8 @@ class MoveList {
   int size_ = 0;
 };
 
-// One corridor entry of a node (distances-and-ghosts §3, "Corridor entries").
+// One corridor entry of a node: the walk from it to the first junction in one direction,
+// the building block of the ghost distance (ghost_distance.cc).
 struct CorridorEntry {
   int junction = kNoNode;  // the junction the walk ends on
   Move first_move = Move::kNeutral;
@@ -111,7 +112,7 @@ class Maze {
     return &distances_[Idx(a) * static_cast<std::size_t>(num_nodes()) + Idx(b)];
   }
 
-  // The reference framework's ghost distance g(a, b, last) (distances-and-ghosts §3).
+  // The reference framework's ghost distance g(a, b, last), step by step in ghost_distance.cc.
   int ghost_distance(int a, int b, Move last) const;
   // Junction table D(J, m, K); -1 when m is not legal at J.
   int junction_distance(int j, Move m, int k) const;
@@ -121,7 +122,8 @@ class Maze {
   const std::vector<CorridorEntry>& corridor_entries(int n) const { return entries_[Idx(n)]; }
 
   // Greedy ghost move from n towards (or away from) target, never reversing `last`
-  // (distances-and-ghosts §4). NEUTRAL when there is no candidate.
+  // (by shortest-path distance, as the reference framework's ghosts move). NEUTRAL when
+  // there is no candidate.
   Move GreedyMove(int n, int target, Move last, bool towards) const;
 
  private:

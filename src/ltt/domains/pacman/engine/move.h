@@ -1,7 +1,8 @@
 // Moves of the Ms. Pac-Man framework. Directions come first, always in the order
 // UP, RIGHT, DOWN, LEFT; NEUTRAL means "no move / keep going". The human-study fork adds
 // seven GUI values to the same enumeration; they are never legal, but a controller that
-// draws a uniformly random enumeration value can draw them (distances-and-ghosts §6-7).
+// draws a uniformly random enumeration value can draw them (the standard ghosts of
+// ghosts.h draw one at every decision).
 #pragma once
 
 #include <array>
