@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The checks CI runs after the test suite: the unit tests under AddressSanitizer and
 # UndefinedBehaviorSanitizer (the end-to-end suites, cli, play and python, run in Release
-# only: at -O0 under ASan they cost more than the rest of CI together), the runner's and the vector environment's tests under
-# ThreadSanitizer, the formatting check and a brief run of every fuzzer. Each stage builds in
-# its own folder.
+# only: at -O0 under ASan they cost more than the rest of CI together), the runner's and the
+# vector environment's tests under ThreadSanitizer, the formatting check, clang-tidy over src/
+# (a compile database only, nothing compiled) and a brief run of every fuzzer. Each stage
+# builds in its own folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
@@ -33,6 +34,9 @@ dirs=(src apps tests)
 [ -d python ] && dirs+=(python)
 find "${dirs[@]}" \( -name '*.cc' -o -name '*.h' \) -print0 | xargs -0 clang-format --dry-run --Werror
 echo "formatting ok"
+
+stage "clang-tidy: naming and bug-prone patterns in src/ (scripts/tidy.sh)"
+scripts/tidy.sh build-tidy -j 2
 
 if command -v clang++-14 >/dev/null && [ -x scripts/fuzz.sh ]; then
   stage "fuzzing (briefly)"

@@ -18,8 +18,9 @@ packages=(
   pybind11-dev python3-pybind11 python3-pytest python3-torch
   # pip install --no-build-isolation . (pyproject.toml), into a virtual environment
   python3-pip python3-setuptools python3-wheel python3-venv
-  # CI's checks: the formatting check and the fuzzers (clang's libFuzzer)
-  clang-format clang-14 libclang-rt-14-dev
+  # CI's checks: the formatting check, clang-tidy (scripts/tidy.sh) and the fuzzers
+  # (clang's libFuzzer)
+  clang-format clang-tidy clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs, builds and runs the tests; fails when none ran.
 #   scripts/test.sh          every test (what CI runs first)
-#   scripts/test.sh quick    the unit tests and the formatting check, for iteration
+#   scripts/test.sh quick    the unit tests, the formatting check and clang-tidy, for iteration
 # The build is always configured with the tests on, whatever an earlier main job left in
 # the CMake cache.
 set -euo pipefail
@@ -18,6 +18,7 @@ if [ "$tier" = quick ]; then
   find src apps tests fuzz examples python \( -name '*.cc' -o -name '*.h' \) -print0 |
     xargs -0 clang-format --dry-run --Werror
   echo "formatting ok"
+  scripts/tidy.sh build-tidy -j 2
 else
   ctest --test-dir build --output-on-failure --no-tests=error -j "$(nproc)"
 fi

@@ -66,8 +66,10 @@ void GridworldEnvironment::Observe(int view, Observation& out) {
     out.set_action(a, a);
     std::span<double> row = out.mutable_features(a);
     for (double& v : row) v = 0.0;
-    for (int k = 0; k < kCoordsPerAction; ++k)
-      row[static_cast<std::size_t>(a * kCoordsPerAction + k)] = own[k];
+    for (int k = 0; k < kCoordsPerAction; ++k) {
+      const int feature = a * kCoordsPerAction + k;
+      row[static_cast<std::size_t>(feature)] = own[k];
+    }
   }
 }
 

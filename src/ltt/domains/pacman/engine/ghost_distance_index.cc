@@ -43,7 +43,7 @@ GhostDistanceIndex::GhostDistanceIndex(const Maze& maze) {
           }
         }
       }
-      ne.start[static_cast<std::size_t>(li)] = static_cast<std::int8_t>(start);
+      ne.start[static_cast<std::size_t>(li)] = static_cast<std::uint8_t>(start);
     }
   }
 

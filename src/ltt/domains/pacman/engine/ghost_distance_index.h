@@ -70,7 +70,7 @@ class GhostDistanceIndex {
     int junction_id = -1;            // the node's, when it is a junction
     std::array<Entry, 2> entries{};  // a junction has one, other nodes one per move
     int count = 0;
-    std::array<std::int8_t, 5> start{};  // by last move (direction index, 4 = any other)
+    std::array<std::uint8_t, 5> start{};  // by last move (direction index, 4 = any other)
   };
   static int LastIndex(Move m) { return IsDirection(m) ? Index(m) : 4; }
   void CheckPathKeys(const Maze& maze) const;

@@ -11,7 +11,8 @@ namespace ltt {
 int Maze::NodeAt(int x, int y) const {
   if (x < 0 || y < 0 || x >= width_ || y >= height_) return kNoNode;
   if (lair_ != kNoNode && x == x_[Idx(lair_)] && y == y_[Idx(lair_)]) return lair_;
-  return cell_to_node_[static_cast<std::size_t>(y * width_ + x)];
+  const int cell = y * width_ + x;
+  return cell_to_node_[static_cast<std::size_t>(cell)];
 }
 
 Move Maze::MoveTo(int a, int b) const {

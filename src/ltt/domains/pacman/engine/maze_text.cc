@@ -98,13 +98,15 @@ class MazeBuilder {
     }
 
     // number corridor cells in row-major order; the lair comes last
-    m.cell_to_node_.assign(static_cast<std::size_t>(width * height), kNoNode);
+    m.cell_to_node_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
+                           kNoNode);
     int lair_row = -1, lair_col = -1;
     auto add_node = [&](int r, int c) {
       const int n = static_cast<int>(m.x_.size());
       m.x_.push_back(c);
       m.y_.push_back(r);
-      m.cell_to_node_[static_cast<std::size_t>(r * width + c)] = n;
+      const int cell = r * width + c;
+      m.cell_to_node_[static_cast<std::size_t>(cell)] = n;
       return n;
     };
     std::vector<std::pair<int, int>> where;  // (line, col) of each node, for errors
@@ -147,7 +149,8 @@ class MazeBuilder {
     auto node_at = [&](int r, int c) {
       if (r < 0 || r >= height) return kNoNode;
       c = (c + width) % width;  // only reached across an edge for wrapping rows
-      return m.cell_to_node_[static_cast<std::size_t>(r * width + c)];
+      const int cell = r * width + c;
+      return m.cell_to_node_[static_cast<std::size_t>(cell)];
     };
     for (int n = 0; n < n_nodes; ++n) {
       if (n == m.lair_) continue;

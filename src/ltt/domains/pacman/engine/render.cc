@@ -10,7 +10,8 @@ std::string DrawState(const Maze& maze, const GameState& s) {
   std::vector<char> cell(static_cast<std::size_t>(w * h), '#');
   std::vector<int> rank(static_cast<std::size_t>(w * h), 0);
   auto put = [&](int node, char c, int r) {
-    const auto i = static_cast<std::size_t>((maze.y(node) / 2) * w + maze.x(node) / 2);
+    const int drawn = (maze.y(node) / 2) * w + maze.x(node) / 2;
+    const auto i = static_cast<std::size_t>(drawn);
     if (r > rank[i]) {
       rank[i] = r;
       cell[i] = c;
@@ -37,7 +38,10 @@ std::string DrawState(const Maze& maze, const GameState& s) {
   for (int r = 0; r < h; ++r) {
     // drop rows that are all wall (the maze's margin)
     bool any = false;
-    for (int c = 0; c < w; ++c) any |= cell[static_cast<std::size_t>(r * w + c)] != '#';
+    for (int c = 0; c < w; ++c) {
+      const int drawn = r * w + c;
+      any |= cell[static_cast<std::size_t>(drawn)] != '#';
+    }
     if (!any) continue;
     out.append(cell.begin() + r * w, cell.begin() + (r + 1) * w);
     out += '\n';

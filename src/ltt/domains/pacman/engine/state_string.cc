@@ -36,6 +36,11 @@ std::size_t MaxLength(const Maze& maze) {
   return 28 * 12 + static_cast<std::size_t>(maze.num_pills() + maze.num_power_pills());
 }
 
+// Field `index` of a split state string (the index is a field number, never negative).
+std::string_view Field(const std::vector<std::string_view>& f, int index) {
+  return f[static_cast<std::size_t>(index)];
+}
+
 // What the engine relies on in every ghost it steps (and the game always keeps): a ghost is on
 // the lair node exactly while its lair time is positive, and there it is neither edible nor
 // moving; outside, a NEUTRAL last move only on the ghost start (just released), and any other
@@ -43,7 +48,7 @@ std::size_t MaxLength(const Maze& maze) {
 // a node. A ghost on the lair with lair time 0 would be moved off it to node -1.
 void CheckGhost(const Maze& maze, int base, const std::vector<std::string_view>& f,
                 const GhostState& ghost) {
-  const auto field = [&](int k) { return f[static_cast<std::size_t>(base + k)]; };
+  const auto field = [&](int k) { return Field(f, base + k); };
   const std::string lair = std::to_string(maze.lair());
   if (ghost.lair_time > 0 && ghost.node != maze.lair())
     Bad(base, field(0), "the lair node " + lair + " while the lair time is positive");
@@ -160,13 +165,10 @@ GameState ParseState(const Maze& maze, std::string_view text) {
   for (int g = 0; g < kNumGhosts; ++g) {
     const int base = 9 + 4 * g;
     GhostState& ghost = s.ghosts[static_cast<std::size_t>(g)];
-    ghost.node =
-        static_cast<std::int16_t>(ParseInt(base, f[static_cast<std::size_t>(base)], 0, max_node));
-    ghost.edible_time = static_cast<std::int16_t>(
-        ParseInt(base + 1, f[static_cast<std::size_t>(base + 1)], 0, 29999));
-    ghost.lair_time = static_cast<std::int16_t>(
-        ParseInt(base + 2, f[static_cast<std::size_t>(base + 2)], 0, 29999));
-    ghost.last_move = ParseDirectionOrNeutral(base + 3, f[static_cast<std::size_t>(base + 3)]);
+    ghost.node = static_cast<std::int16_t>(ParseInt(base, Field(f, base), 0, max_node));
+    ghost.edible_time = static_cast<std::int16_t>(ParseInt(base + 1, Field(f, base + 1), 0, 29999));
+    ghost.lair_time = static_cast<std::int16_t>(ParseInt(base + 2, Field(f, base + 2), 0, 29999));
+    ghost.last_move = ParseDirectionOrNeutral(base + 3, Field(f, base + 3));
     CheckGhost(maze, base, f, ghost);
   }
   auto bits = [&](int field, int count) {
