@@ -65,7 +65,7 @@ while read -r domain; do
     continue
   fi
   if "$ltt" playthrough --domain "$domain" --seed 3 --episodes "$episodes" --out "$work/$name"; then
-    settle "$name" "$work/$name" "$domain playthrough ($episodes episodes)"
+    settle "$name" "$work/$name" "the $domain playthrough ($episodes episode(s))"
   else
     fail "ltt playthrough --domain $domain --seed 3 --episodes $episodes failed"
   fi

@@ -31,7 +31,7 @@ fresh
 sed -i '5s/ -1$/ -2/' "$work/golden/mountain-car-random-seed-3.txt"
 if "$check" check "$ltt" "$work/golden" >"$work/out" 2>&1; then
   fail "a changed mountain-car reward passes"
-elif ! grep -q "mountain-car playthrough (1 episodes) differs" "$work/out"; then
+elif ! grep -qF "the mountain-car playthrough (1 episode(s)) differs" "$work/out"; then
   fail "the changed file's failure does not name it: $(cat "$work/out")"
 fi
 

@@ -248,9 +248,11 @@ TeacherFile TrainSelectedTeacher(const TeacherTrainingConfig& c, const TeacherSe
     trial.setup.protocol = selection.protocol;
     trial.setup.protocol.eval_every = 0;
     double total = 0.0;
-    for (int t = 0; t < selection.validation_trials; ++t)
-      total += RunTrial(trial, DeriveSeed(seed, static_cast<std::uint64_t>(k * 1000 + t), 62))
+    for (int t = 0; t < selection.validation_trials; ++t) {
+      const int stream = k * 1000 + t;
+      total += RunTrial(trial, DeriveSeed(seed, static_cast<std::uint64_t>(stream), 62))
                    .mean_training_score;
+    }
     scores.push_back(total / selection.validation_trials);
   }
   const auto best = std::max_element(scores.begin(), scores.end()) - scores.begin();

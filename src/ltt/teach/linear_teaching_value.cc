@@ -31,9 +31,13 @@ bool LinearTeachingValue::Decide(std::span<const double> x, double reward, Rng& 
     // separate values: each action its own block; shared value: block 0 for both, and
     // block 1 (the advantage of advising) for the advise action too
     for (int b = shared_ ? 0 : a; b <= a; ++b) {
-      for (int i = 0; i < n; ++i)
-        row[static_cast<std::size_t>(b * block + i)] = x[static_cast<std::size_t>(i)];
-      row[static_cast<std::size_t>(b * block + n)] = 1.0;  // the block's own bias
+      const int first = b * block;
+      for (int i = 0; i < n; ++i) {
+        const int feature = first + i;
+        row[static_cast<std::size_t>(feature)] = x[static_cast<std::size_t>(i)];
+      }
+      const int bias = first + n;
+      row[static_cast<std::size_t>(bias)] = 1.0;  // the block's own bias
     }
   }
   if (!started_) {

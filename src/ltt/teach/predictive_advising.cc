@@ -5,6 +5,14 @@
 #include "ltt/core/check.h"
 
 namespace ltt {
+namespace {
+
+// The index of row i of a group among all rows (every row of a group is stored in order).
+int RowOf(const std::vector<int>& starts, int group, int i) {
+  return starts[static_cast<std::size_t>(group)] + i;
+}
+
+}  // namespace
 
 void RankingGroups::StartGroup(bool sparse, int width, int active_per_row) {
   LTT_CHECK_GT(width, 0);
@@ -53,20 +61,20 @@ int RankingGroups::rows(int group) const {
 
 std::span<const double> RankingGroups::row(int group, int i) const {
   LTT_CHECK(!sparse_);
-  const auto first = static_cast<std::size_t>(starts_[static_cast<std::size_t>(group)] + i);
+  const auto first = static_cast<std::size_t>(RowOf(starts_, group, i));
   return std::span<const double>(x_).subspan(first * static_cast<std::size_t>(width_),
                                              static_cast<std::size_t>(width_));
 }
 
 std::span<const int> RankingGroups::active(int group, int i) const {
   LTT_CHECK(sparse_);
-  const auto first = static_cast<std::size_t>(starts_[static_cast<std::size_t>(group)] + i);
+  const auto first = static_cast<std::size_t>(RowOf(starts_, group, i));
   return std::span<const int>(active_).subspan(first * static_cast<std::size_t>(active_per_row_),
                                                static_cast<std::size_t>(active_per_row_));
 }
 
 int RankingGroups::target(int group, int i) const {
-  return target_[static_cast<std::size_t>(starts_[static_cast<std::size_t>(group)] + i)];
+  return target_[static_cast<std::size_t>(RowOf(starts_, group, i))];
 }
 
 void PairwiseRanker::Fit(const RankingGroups& groups, double c, int passes) {

@@ -148,8 +148,8 @@ double SimpleCustomFeatures::Score(const Distances& p) {
   return sum / 4.0;
 }
 
-// §2.1: walk corridor by corridor, recording the best safety of each junction reached,
-// and the depth of the first segment that has a pill and no power pill.
+// The junction exploration: walk corridor by corridor, recording the best safety of each junction
+// reached, and the depth of the first segment that has a pill and no power pill.
 void SimpleCustomFeatures::ExploreJunctions(int node, Move move, int depth, int walked) {
   if (depth >= kDepth) return;
   const Maze& maze = *maze_;
@@ -181,8 +181,8 @@ void SimpleCustomFeatures::ExploreJunctions(int node, Move move, int depth, int 
   }
 }
 
-// §2.2: the closest way to each edible ghost along safe corridors; at a junction the
-// branch with the best score wins (the first one on ties).
+// The feast exploration: the closest way to each edible ghost along safe corridors; at a junction
+// the branch with the best score wins (the first one on ties).
 SimpleCustomFeatures::Distances SimpleCustomFeatures::ExploreFeast(int node, Move move, int depth,
                                                                    int walked, Distances p) const {
   if (depth >= kDepth + 1) return p;
@@ -219,7 +219,8 @@ SimpleCustomFeatures::Distances SimpleCustomFeatures::ExploreFeast(int node, Mov
   }
 }
 
-// §2.3: the closest approaching (non-edible) ghost of each kind, three segments deep.
+// The enemy exploration: the closest approaching (non-edible) ghost of each kind, three segments
+// deep.
 SimpleCustomFeatures::Distances SimpleCustomFeatures::ExploreEnemies(int node, Move move, int depth,
                                                                      int walked,
                                                                      Distances p) const {
