@@ -261,6 +261,10 @@ def test_describe_says_the_state_in_words():
     grid = ltt.make("gridworld")
     grid.reset()
     assert grid.describe() == "9,0"
+    pacman = ltt.make("pacman")
+    pacman.reset(seed=1)
+    assert pacman.describe() == pacman.state_string()
+    assert pacman.describe().count(",") == 27
 
 
 def test_bad_names_views_params_and_states_raise_value_error():

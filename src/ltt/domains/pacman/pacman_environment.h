@@ -35,6 +35,8 @@ class PacmanEnvironment final : public Environment {
   // The reference framework's 28-field state string (state_string.h); the engine's
   // and the ghosts' random numbers after a load come from the seed given.
   std::string SaveState() const override;
+  // In words too, the state string is the one a person can give to `ltt inspect --state`.
+  std::string DescribeState() const override { return SaveState(); }
   void LoadState(std::string_view text, std::uint64_t episode_seed) override;
 
   // For replays and tools: start from a given state, step with given ghost commands.
