@@ -12,6 +12,14 @@ trap 'rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 fresh() { rm -rf "$work/golden" && mkdir "$work/golden" && cp "$root"/tests/golden/*.txt "$work/golden/"; }
+# edit NAME SED_SCRIPT: changes the copy of NAME, and stops the test if the edit changed nothing
+edit() {
+  sed -i "$2" "$work/golden/$1"
+  if cmp -s "$work/golden/$1" "$root/tests/golden/$1"; then
+    echo "FAIL: the edit '$2' did not change $1"
+    exit 1
+  fi
+}
 
 fresh
 "$check" check "$ltt" "$work/golden" >"$work/out" 2>&1 || fail "the unchanged copy fails: $(cat "$work/out")"
@@ -28,7 +36,7 @@ fi
 "$check" check "$ltt" "$work/golden" >"$work/out" 2>&1 || fail "check fails after write: $(cat "$work/out")"
 
 fresh
-sed -i '5s/ -1$/ -2/' "$work/golden/mountain-car-random-seed-3.txt"
+edit mountain-car-random-seed-3.txt '5s/ -1$/ -2/'
 if "$check" check "$ltt" "$work/golden" >"$work/out" 2>&1; then
   fail "a changed mountain-car reward passes"
 elif ! grep -qF "the mountain-car playthrough (1 episode(s)) differs" "$work/out"; then
@@ -36,8 +44,12 @@ elif ! grep -qF "the mountain-car playthrough (1 episode(s)) differs" "$work/out
 fi
 
 fresh
-sed -i '3s/^0 0 /0 1 /' "$work/golden/pacman-random-legal-seed-3.txt"
+edit pacman-random-legal-seed-3.txt '2s/^0 0 /0 7 /'
 "$check" check "$ltt" "$work/golden" >"$work/out" 2>&1 && fail "a changed Pac-Man state dump passes"
+
+fresh
+edit pacman-random-seed-3.txt '3s/ | 1,3 | 1 0$/ | 1,3 | 3 0/'
+"$check" check "$ltt" "$work/golden" >"$work/out" 2>&1 && fail "a changed Pac-Man playthrough action passes"
 
 fresh
 cp "$work/golden/gridworld-random-seed-3.txt" "$work/golden/cliffworld-random-seed-3.txt"
