@@ -1,7 +1,7 @@
 // The ghost distance g(a, b, L) of Maze::ghost_distance in constant time, for callers that ask
 // it thousands of times per step (the custom features). Maze::ghost_distance stays the
-// readable transcription of distances-and-ghosts §3; this index gives the same value for
-// every triple from tables worked out once:
+// readable transcription of the reference framework's (ghost_distance.cc, steps 1-5); this
+// index gives the same value for every triple from tables worked out once:
 // - per node, its corridor entries reduced to (junction, entering move, length, the move
 //   from the junction back into the corridor);
 // - "b lies on a's start path" becomes "b has an entry ending on the same junction with the
@@ -70,7 +70,7 @@ class GhostDistanceIndex {
     int junction_id = -1;            // the node's, when it is a junction
     std::array<Entry, 2> entries{};  // a junction has one, other nodes one per move
     int count = 0;
-    std::array<std::int8_t, 5> start{};  // by last move (direction index, 4 = any other)
+    std::array<std::uint8_t, 5> start{};  // by last move (direction index, 4 = any other)
   };
   static int LastIndex(Move m) { return IsDirection(m) ? Index(m) : 4; }
   void CheckPathKeys(const Maze& maze) const;
