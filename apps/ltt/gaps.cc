@@ -74,7 +74,7 @@ void RunGaps(const GapsOptions& o) {
     throw Error("--teacher " + o.teacher +
                 ": --student self plays the acting policy's own games, "
                 "which no teacher advises");
-  const Policy policy = ReadPolicy(o.acting_policy);
+  const Policy policy = ReadPolicy(o.acting_policy, {}, FileDomains());
   CheckPolicyFits(*pacman, policy, o.acting_policy);
   if (!o.write.empty()) {
     CheckNotSameFile(o.write, "gap file", {{o.acting_policy, "acting policy"}});

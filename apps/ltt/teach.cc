@@ -16,6 +16,7 @@
 #include "ltt/run/trial.h"
 #include "progress.h"
 #include "seed_option.h"
+#include "teach_cohort.h"
 #include "teaching_flags.h"
 
 namespace ltt::cli {
@@ -46,6 +47,8 @@ struct TeachOptions {
   std::string domain;
   std::string student, acting_policy, intention = IntentionName(Intention::kUnknown);
   std::string curve;
+  int students = 1;  // more than one: a cohort taught side by side
+  std::string budget_sharing = "each";
   std::uint64_t seed = 1;
   bool json = false;
 };
@@ -58,13 +61,21 @@ void RunTeach(TeachOptions o) {
   if (spec.name != "none") {
     if (o.acting_policy.empty())
       throw Error("--teacher " + teacher + " needs --acting-policy FILE");
-    acting = ReadPolicy(o.acting_policy);
+    acting = ReadPolicy(o.acting_policy, {}, FileDomains());
     c.acting = &acting;
   }
   c.domain = TeachingDomain(o.domain, c.acting, o.acting_policy);
   o.student = DefaultStudent(*c.domain, o.student);
   c.student = StudentSpec::Parse(o.student, *c.domain);
   c.intention = ParseIntention(o.intention);
+  if (o.students > 1) {
+    if (!o.curve.empty())
+      throw Error("--curve writes one student's curve: with --students " +
+                  std::to_string(o.students) + " use --json for every student's scores");
+    RunTeachCohort(c, o.students, o.seed,
+                   {o.student, teacher, o.intention, o.budget_sharing, o.json});
+    return;
+  }
   if (!o.curve.empty()) {
     CheckWritable(o.curve, "curve file");
     std::vector<NamedFile> inputs;
@@ -133,7 +144,7 @@ struct TrainTeacherOptions {
 
 void RunTrainTeacher(TrainTeacherOptions o) {
   TeacherTrainingSpec& c = o.training;
-  const Policy acting = ReadPolicy(o.acting_policy);
+  const Policy acting = ReadPolicy(o.acting_policy, {}, FileDomains());
   c.acting = &acting;
   c.domain = TeachingDomain(o.domain, c.acting, o.acting_policy);
   o.student = DefaultStudent(*c.domain, o.student);
@@ -243,6 +254,14 @@ void AddTeach(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--update-acting", o->trial.update_acting,
                 "Q-learning updates of the acting policy while teaching (default: frozen)");
+  cmd->add_option("--students", o->students,
+                  "Students taught side by side by the same teaching policy (a cohort)")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  cmd->add_option("--budget-sharing", o->budget_sharing,
+                  "With --students N: a budget per student (each) or one for the cohort (shared)")
+      ->check(CLI::IsMember({"each", "shared"}))
+      ->capture_default_str();
   cmd->add_option("--curve", o->curve, "Write the learning curve (CSV) here");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] { RunTeach(*o); });

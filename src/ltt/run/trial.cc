@@ -12,21 +12,8 @@
 namespace ltt {
 namespace {
 
-std::vector<std::string> Views(const std::string& student, const Policy* acting) {
-  std::vector<std::string> views{student};
-  if (acting && acting->features != student) views.push_back(acting->features);
-  return views;
-}
-
 const ViewInfo& ActingView(const Domain& domain, const Policy& policy) {
   return CheckPolicyFits(domain, policy, "acting policy");
-}
-
-ActingPolicy MakeActing(const Domain& domain, const Policy& policy, const Environment& env) {
-  ActingView(domain, policy);
-  LinearQ q(static_cast<int>(policy.weights.size()), domain.StudentValueForm(policy.features));
-  q.SetWeights(policy.bias, policy.weights);
-  return ActingPolicy(std::move(q), env.ViewIndex(policy.features), policy.params.gamma);
 }
 
 void CheckView(const Domain& domain, const StudentSpec& student) {
@@ -61,6 +48,12 @@ void CheckTeacherFileFits(const Domain& domain, const TeacherFile& file, const P
   if (file.domain != domain.name())
     throw Error(source + ": a teacher trained on " + file.domain + ", used on " + domain.name() +
                 ": expected a " + domain.name() + " teacher file");
+  // the file's acting size against its own acting view, as the domain sizes it
+  if (const ViewInfo* own = domain.FindView(file.acting_features);
+      own && file.config.acting_features != own->features)
+    throw Error(source + ": acting-size " + std::to_string(file.config.acting_features) +
+                " does not match acting-features " + own->name + " (" +
+                std::to_string(own->features) + " features)");
   const ViewInfo* v = domain.FindView(acting.features);
   if (file.acting_features != acting.features)
     throw Error(source + ": a teacher trained with an acting policy over view " +
@@ -80,6 +73,49 @@ std::unique_ptr<Learner> LearnerFromPolicy(const Domain& domain, const Policy& p
                             policy.params, domain.StudentValueForm(view.name));
   policy.ApplyTo(*learner);
   return learner;
+}
+
+std::vector<std::string> Views(const std::string& student, const Policy* acting) {
+  std::vector<std::string> views{student};
+  if (acting && acting->features != student) views.push_back(acting->features);
+  return views;
+}
+
+ActingPolicy MakeActing(const Domain& domain, const Policy& policy, const Environment& env) {
+  ActingView(domain, policy);
+  LinearQ q(static_cast<int>(policy.weights.size()), domain.StudentValueForm(policy.features));
+  q.SetWeights(policy.bias, policy.weights);
+  return ActingPolicy(std::move(q), env.ViewIndex(policy.features), policy.params.gamma);
+}
+
+std::unique_ptr<Teacher> MakeTrialTeacher(const TrialSpec& c, const Domain& domain,
+                                          const Environment& env, const ActingPolicy& acting) {
+  const TeacherSpec spec = ParseTeacherSpec(c.teacher);
+  // a learned teacher's file is read here, once, and checked against the domain and the
+  // acting policy before the trial starts
+  std::optional<TeacherFile> from_disk;
+  const TeacherFile* learned_file = c.learned;
+  std::string learned_source = "teacher '" + c.teacher + "'";
+  if (spec.learned() && !learned_file) {
+    const std::string path = spec.Get("policy", "");
+    if (path.empty())
+      throw Error("teacher '" + c.teacher + "': a learned teacher needs policy=FILE");
+    from_disk = ReadTeacherFile(path);
+    learned_file = &*from_disk;
+    learned_source = path;
+  }
+  if (spec.learned()) CheckTeacherFileFits(domain, *learned_file, *c.acting, learned_source);
+  std::unique_ptr<Teacher> teacher = MakeTeacher(spec, learned_file);
+  if (auto* learned = dynamic_cast<LearnedTeacher*>(teacher.get())) {
+    if (learned->config().acting_state &&
+        learned->config().acting_features != env.ViewSize(acting.view()))
+      throw Error("teacher '" + c.teacher + "' was trained with " +
+                  std::to_string(learned->config().acting_features) +
+                  " acting features, the acting policy has " +
+                  std::to_string(env.ViewSize(acting.view())));
+    learned->set_domain(&domain);
+  }
+  return teacher;
 }
 
 TeachingTrialResult RunTrial(const TrialSpec& c, std::uint64_t seed, const ProgressFn& progress) {
@@ -130,30 +166,7 @@ TeachingTrialResult RunTrial(const TrialSpec& c, std::uint64_t seed, const Trial
     return RunTeachingTrial(*env, learner, 0, &acting, nullptr, setup, seeds, progress);
   if (parts.teacher)
     return RunTeachingTrial(*env, learner, 0, &acting, parts.teacher, setup, seeds, progress);
-  // a learned teacher's file is read here, once, and checked against the domain and the
-  // acting policy before the trial starts
-  std::optional<TeacherFile> from_disk;
-  const TeacherFile* learned_file = c.learned;
-  std::string learned_source = "teacher '" + c.teacher + "'";
-  if (spec.learned() && !learned_file) {
-    const std::string path = spec.Get("policy", "");
-    if (path.empty())
-      throw Error("teacher '" + c.teacher + "': a learned teacher needs policy=FILE");
-    from_disk = ReadTeacherFile(path);
-    learned_file = &*from_disk;
-    learned_source = path;
-  }
-  if (spec.learned()) CheckTeacherFileFits(*domain, *learned_file, *acting_policy, learned_source);
-  std::unique_ptr<Teacher> teacher = MakeTeacher(spec, learned_file);
-  if (auto* learned = dynamic_cast<LearnedTeacher*>(teacher.get())) {
-    if (learned->config().acting_state &&
-        learned->config().acting_features != env->ViewSize(acting.view()))
-      throw Error("teacher '" + c.teacher + "' was trained with " +
-                  std::to_string(learned->config().acting_features) +
-                  " acting features, the acting policy has " +
-                  std::to_string(env->ViewSize(acting.view())));
-    learned->set_domain(domain.get());
-  }
+  std::unique_ptr<Teacher> teacher = MakeTrialTeacher(c, *domain, *env, acting);
   return RunTeachingTrial(*env, learner, 0, &acting, teacher.get(), setup, seeds, progress);
 }
 
@@ -240,9 +253,11 @@ TeacherFile TrainSelectedTeacher(const TeacherTrainingSpec& c, const TeacherSele
     trial.protocol = selection.protocol;
     trial.protocol.eval_every = 0;
     double total = 0.0;
-    for (int t = 0; t < selection.validation_trials; ++t)
-      total += RunTrial(trial, DeriveSeed(seed, static_cast<std::uint64_t>(k * 1000 + t), 62))
+    for (int t = 0; t < selection.validation_trials; ++t) {
+      const int stream = k * 1000 + t;
+      total += RunTrial(trial, DeriveSeed(seed, static_cast<std::uint64_t>(stream), 62))
                    .mean_training_score;
+    }
     scores.push_back(total / selection.validation_trials);
   }
   const auto best = std::max_element(scores.begin(), scores.end()) - scores.begin();
