@@ -30,9 +30,11 @@ NAMES_ELSEWHERE = {
     "src/ltt/analysis/store_stats_json.cc": 1,
     # a Python student's own exploration argument and property
     "python/src/bind_learning.cc": 2,
-    # the policy and teacher file readers (their own rework moves them onto the schema)
+    # the policy and teacher file formats' keys (a reader's and a writer's table each): the
+    # vocabulary of files already stored, fixed by the format whatever the schema calls a
+    # parameter; the files' round-trip tests hold them to it
     "src/ltt/learn/policy_file.cc": 10,
-    "src/ltt/teach/teacher_file.cc": 4,
+    "src/ltt/teach/teacher_file.cc": 8,
     # the schema's header, in a comment showing a key
     "src/ltt/learn/learner_param_schema.h": 1,
 }
