@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "ltt/core/error.h"
+#include "ltt/store/summaries.h"
 
 namespace ltt::play {
 
@@ -19,23 +20,25 @@ TrialRecord ToTrialRecord(const GameRecord& g, int trial) {
   r.curve.push_back({1, static_cast<double>(g.score), 0.0, g.hints});
   r.episodes.push_back({0, static_cast<double>(g.score), g.length, g.hints});
   const bool budget_spent = g.budget > 0 && g.hints >= g.budget;
-  r.summary = {{"kind", "trial"},
-               {"panel", "play"},
-               {"student", g.student},
-               {"teacher", g.teacher},
-               {"mode", g.mode},
-               {"player", g.player},
-               {"rules", g.rules},
-               {"average_score", g.score},
-               {"mean_training_score", g.score},
-               {"score", g.score},
-               {"length", g.length},
-               {"budget", g.budget},
-               {"advice_used", g.hints},
-               {"hints_followed", g.hints_followed},
-               {"ending", g.ending},
-               {"step_ms", g.step_ms}};
-  r.summary["budget_finish_episode"] = budget_spent ? nlohmann::json(0) : nlohmann::json(nullptr);
+  TrialSummary summary;
+  summary.panel = "play";
+  summary.student = g.student;
+  summary.teacher = g.teacher;
+  summary.average_score = g.score;
+  summary.mean_training_score = g.score;
+  summary.advice_used = g.hints;
+  if (budget_spent) summary.budget_finish_episode = 0;
+  GameFields& game = summary.game.emplace();
+  game.mode = g.mode;
+  game.player = g.player;
+  game.rules = g.rules;
+  game.score = g.score;
+  game.length = g.length;
+  game.budget = g.budget;
+  game.hints_followed = g.hints_followed;
+  game.ending = g.ending;
+  game.step_ms = g.step_ms;
+  r.summary = summary.ToJson();
   r.seconds = g.seconds;
   return r;
 }

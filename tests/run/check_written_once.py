@@ -33,6 +33,9 @@ NAMES_ELSEWHERE = {
     # the policy and teacher file readers (their own rework moves them onto the schema)
     "src/ltt/learn/policy_file.cc": 10,
     "src/ltt/teach/teacher_file.cc": 4,
+    # the acting record's stored key: a store's format, which must not follow a rename in the
+    # schema, or older stores would stop reading back
+    "src/ltt/store/summaries.cc": 1,
     # the schema's header, in a comment showing a key
     "src/ltt/learn/learner_param_schema.h": 1,
 }

@@ -9,6 +9,7 @@
 #include "ltt/learn/training.h"
 #include "ltt/registry/registry.h"
 #include "ltt/run/trial.h"
+#include "ltt/store/summaries.h"
 
 namespace ltt {
 namespace {
@@ -74,23 +75,23 @@ JobOutput RunActing(const ExperimentConfig& c, const Job& job) {
     policy.eval_games = a.eval_games;
     policy.eval_mean = s.mean;
   }
-  out.record.summary = {
-      {"kind", "acting"},
-      {"group", a.name},
-      {"index", job.trial},
-      {"mean", s.mean},
-      {"sd", s.sd},
-      {"cv", s.cv},
-      {"median", s.median},
-      {"td_error_pct", s.mean_abs_td_error_pct},
-      {"mean_length", s.mean_length},
-      {"games", a.eval_games},
-      {std::string(LearnerParamFieldOf(&LearnerParams::gamma).key), policy.params.gamma},
-      {"algorithm", policy.algorithm},
-      {"gap_p50", g.quantiles[0]},
-      {"gap_p90", g.quantiles[1]},
-      {"gap_share_100", g.shares[0]},
-      {"gap_share_200", g.shares[1]}};
+  ActingSummary summary;
+  summary.group = a.name;
+  summary.index = job.trial;
+  summary.mean = s.mean;
+  summary.sd = s.sd;
+  summary.cv = s.cv;
+  summary.median = s.median;
+  summary.td_error_pct = s.mean_abs_td_error_pct;
+  summary.mean_length = s.mean_length;
+  summary.games = a.eval_games;
+  summary.gamma = policy.params.gamma;
+  summary.algorithm = policy.algorithm;
+  summary.gap_p50 = g.quantiles[0];
+  summary.gap_p90 = g.quantiles[1];
+  summary.gap_share_100 = g.shares[0];
+  summary.gap_share_200 = g.shares[1];
+  out.record.summary = summary.ToJson();
   out.artifact_name = ActingArtifact(a.name, job.trial);
   out.artifact_text = FormatPolicy(policy);
   return out;
@@ -102,7 +103,7 @@ JobOutput RunSelect(const ExperimentConfig& c, const Job& job,
                     const std::map<std::string, std::string>& artifacts) {
   const ActingBlock& a = c.acting[static_cast<std::size_t>(job.block)];
   JobOutput out;
-  nlohmann::json means = nlohmann::json::array();
+  std::vector<double> means;
   int best = 0;
   double best_mean = 0.0;
   for (int i = 0; i < a.count; ++i) {
@@ -117,9 +118,15 @@ JobOutput RunSelect(const ExperimentConfig& c, const Job& job,
       best_mean = p.eval_mean;
     }
   }
-  out.record.summary = {{"kind", "selection"}, {"group", a.name},   {"select", a.select},
-                        {"chosen", best},      {"mean", best_mean}, {"games", a.eval_games},
-                        {"count", a.count},    {"means", means}};
+  SelectionSummary summary;
+  summary.group = a.name;
+  summary.select = a.select;
+  summary.chosen = best;
+  summary.mean = best_mean;
+  summary.games = a.eval_games;
+  summary.count = a.count;
+  summary.means = means;
+  out.record.summary = summary.ToJson();
   out.artifact_name = SelectedActingArtifact(a.name);
   out.artifact_text = Artifact(artifacts, ActingArtifact(a.name, best));
   return out;
@@ -146,13 +153,14 @@ JobOutput RunTeacher(const ExperimentConfig& c, const Job& job,
   TeacherFile file = TrainSelectedTeacher(training, t.selection, job.seed);
   file.command = "experiment " + c.name + ", [[teacher]] " + t.name;
   JobOutput out;
-  out.record.summary = {{"kind", "teacher"},
-                        {"name", t.name},
-                        {"teacher_kind", t.training.kind},
-                        {"intention", IntentionName(t.training.intention)},
-                        {"sessions", t.training.sessions},
-                        {"mean_session_episodes", file.mean_session_episodes},
-                        {"mean_budget_finish", file.mean_budget_finish}};
+  TeacherSummary summary;
+  summary.name = t.name;
+  summary.teacher_kind = t.training.kind;
+  summary.intention = IntentionName(t.training.intention);
+  summary.sessions = t.training.sessions;
+  summary.mean_session_episodes = file.mean_session_episodes;
+  summary.mean_budget_finish = file.mean_budget_finish;
+  out.record.summary = summary.ToJson();
   out.artifact_name = TeacherArtifact(t.name);
   out.artifact_text = FormatTeacherFile(file);
   return out;
@@ -191,16 +199,16 @@ JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
   for (std::size_t e = 0; e < r.episodes.size(); ++e)
     rec.episodes.push_back(
         {static_cast<int>(e) + 1, r.episodes[e].score, r.episodes[e].length, r.episodes[e].advice});
-  rec.summary = {{"kind", "trial"},
-                 {"panel", arm.panel},
-                 {"student", arm.trial.student.text},
-                 {"teacher", arm.trial.teacher},
-                 {"average_score", r.average_score},
-                 {"mean_training_score", r.mean_training_score},
-                 {"advice_used", r.advice_used},
-                 {"acting_instance", instance}};
-  rec.summary["budget_finish_episode"] =
-      r.budget_finish_episode ? nlohmann::json(*r.budget_finish_episode) : nlohmann::json(nullptr);
+  TrialSummary summary;
+  summary.panel = arm.panel;
+  summary.student = arm.trial.student.text;
+  summary.teacher = arm.trial.teacher;
+  summary.average_score = r.average_score;
+  summary.mean_training_score = r.mean_training_score;
+  summary.advice_used = r.advice_used;
+  summary.budget_finish_episode = r.budget_finish_episode;
+  summary.acting_instance = instance;
+  rec.summary = summary.ToJson();
   if (r.diverged) {
     rec.failed = true;
     rec.error = "trial " + std::to_string(job.trial) + " of arm " + arm.name + " (seed " +
@@ -252,10 +260,10 @@ JobOutput RunJob(const ExperimentConfig& c, const Job& job,
     out = JobOutput{};
     out.record.failed = true;
     out.record.error = e.what();
-    out.record.summary = {{"kind", job.kind == JobKind::kTrial    ? "trial"
-                                   : job.kind == JobKind::kActing ? "acting"
-                                   : job.kind == JobKind::kSelect ? "selection"
-                                                                  : "teacher"}};
+    out.record.summary = KindOnlySummary(job.kind == JobKind::kTrial    ? TrialSummary::kKind
+                                         : job.kind == JobKind::kActing ? ActingSummary::kKind
+                                         : job.kind == JobKind::kSelect ? SelectionSummary::kKind
+                                                                        : TeacherSummary::kKind);
   }
   out.record.arm = job.arm;
   out.record.trial = job.trial;
