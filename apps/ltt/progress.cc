@@ -3,10 +3,11 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
-#include <optional>
 
 #include "ltt/store/records.h"
+#include "ltt/store/summaries.h"
 
 namespace ltt::cli {
 
@@ -41,17 +42,18 @@ void Progress::Update(long done, const std::string& note) {
 std::string JobHeadline(const TrialRecord& r) {
   std::string head = r.arm + " #" + std::to_string(r.trial);
   if (r.failed) return head + " failed";
-  const nlohmann::json& s = r.summary;
-  auto number = [&](const char* key) -> std::optional<double> {
-    const auto it = s.find(key);
-    if (it == s.end() || !it->is_number()) return std::nullopt;
-    return it->get<double>();
-  };
-  if (const auto score = number("average_score")) {
-    head += fmt::format(": score {:.1f}", *score);
-    if (const auto advice = number("advice_used")) head += fmt::format(", advice {:.0f}", *advice);
-  } else if (const auto mean = number("mean")) {
-    head += fmt::format(": mean {:.1f}", *mean);
+  const std::string where = "record " + r.arm + "/" + std::to_string(r.trial);
+  const std::string kind = SummaryKind(r.summary, where);
+  if (kind == TrialSummary::kKind) {
+    const TrialSummary s = TrialSummary::FromJson(r.summary, where);
+    if (std::isfinite(s.average_score))
+      head += fmt::format(": score {:.1f}, advice {}", s.average_score, s.advice_used);
+  } else if (kind == ActingSummary::kKind) {
+    const double mean = ActingSummary::FromJson(r.summary, where).mean;
+    if (std::isfinite(mean)) head += fmt::format(": mean {:.1f}", mean);
+  } else if (kind == SelectionSummary::kKind) {
+    const double mean = SelectionSummary::FromJson(r.summary, where).mean;
+    if (std::isfinite(mean)) head += fmt::format(": mean {:.1f}", mean);
   }
   return head;
 }

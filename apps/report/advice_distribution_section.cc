@@ -103,17 +103,16 @@ void ActingPolicies(const StoreData& d, ReportWriter& w) {
   for (const auto& [arm, trials] : d.arms) {
     if (arm.rfind("acting/", 0) != 0 || trials.empty()) continue;
     any = true;
-    const nlohmann::json& s = trials.front().summary;
-    auto opt = [&](const char* key, int digits, double scale = 1.0) {
-      const double v = Number(s, key);
+    const ActingSummary s = ActingOf(d, trials.front());
+    // a number the policy's games could not give (no gaps: null in the store) shows as "–"
+    auto opt = [&](double v, int digits, double scale = 1.0) {
       return std::isfinite(v) ? F(v * scale, digits) : std::string("–");
     };
-    w.md << "| " << arm.substr(7) << " | " << opt("games", 0) << " | " << opt("mean", 1) << " | "
-         << opt("sd", 1) << " | " << opt("cv", 2) << " | " << opt("gap_p50", 1) << " | "
-         << opt("gap_p90", 1) << " | " << opt("gap_share_100", 1, 100.0)
-         << (std::isfinite(Number(s, "gap_share_100")) ? " %" : "") << " | "
-         << opt("gap_share_200", 1, 100.0)
-         << (std::isfinite(Number(s, "gap_share_200")) ? " %" : "") << " |\n";
+    auto share = [&](double v) { return opt(v, 1, 100.0) + (std::isfinite(v) ? " %" : ""); };
+    w.md << "| " << arm.substr(7) << " | " << s.games << " | " << opt(s.mean, 1) << " | "
+         << opt(s.sd, 1) << " | " << opt(s.cv, 2) << " | " << opt(s.gap_p50, 1) << " | "
+         << opt(s.gap_p90, 1) << " | " << share(s.gap_share_100) << " | " << share(s.gap_share_200)
+         << " |\n";
   }
   if (!any) w.md << "| (none stored) | – | – | – | – | – | – | – | – |\n";
   w.md << "\n";
@@ -163,14 +162,13 @@ void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWrit
         sig = pair->difference > 0 ? " ↑" : " ↓";
     std::string session = "–";
     if (const auto* t = d.Arm("teacher/" + a.arm); t && !t->empty())
-      session = F(Number(t->front().summary, "mean_session_episodes"), 1);
+      session = F(TeacherOf(d, t->front()).mean_session_episodes, 1);
     std::vector<double> finish;
     int trials = 0;
     if (const auto* rs = d.Arm(a.arm))
       for (const TrialRecord& r : *rs) {
         ++trials;
-        if (const double f = Number(r.summary, "budget_finish_episode"); std::isfinite(f))
-          finish.push_back(f);
+        if (const std::optional<int> f = TrialOf(d, r).budget_finish_episode) finish.push_back(*f);
       }
     const MeanCi fin = Ci(finish);
     const std::string finish_text =

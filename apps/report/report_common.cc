@@ -153,9 +153,24 @@ StoreData LoadStore(const std::string& path) {
   return d;
 }
 
-double Number(const nlohmann::json& summary, const char* key) {
-  const auto it = summary.find(key);
-  return it != summary.end() && it->is_number() ? it->get<double>() : kNaN;
+namespace {
+
+std::string Where(const StoreData& d, const TrialRecord& r) {
+  return d.path + ": record " + r.arm + "/" + std::to_string(r.trial);
+}
+
+}  // namespace
+
+TrialSummary TrialOf(const StoreData& d, const TrialRecord& r) {
+  return TrialSummary::FromJson(r.summary, Where(d, r));
+}
+
+ActingSummary ActingOf(const StoreData& d, const TrialRecord& r) {
+  return ActingSummary::FromJson(r.summary, Where(d, r));
+}
+
+TeacherSummary TeacherOf(const StoreData& d, const TrialRecord& r) {
+  return TeacherSummary::FromJson(r.summary, Where(d, r));
 }
 
 std::string FitFileStem(const std::string& stem) {
@@ -193,10 +208,10 @@ MeanCi Ci(const std::vector<double>& v) {
   return c;
 }
 
-std::map<int, double> Metric(const StoreData& d, const std::string& arm, const char* key) {
+std::map<int, double> Metric(const StoreData& d, const std::string& arm) {
   std::map<int, double> out;
   if (const auto* trials = d.Arm(arm))
-    for (const TrialRecord& r : *trials) out[r.trial] = Number(r.summary, key);
+    for (const TrialRecord& r : *trials) out[r.trial] = TrialOf(d, r).average_score;
   return out;
 }
 

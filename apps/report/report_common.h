@@ -17,6 +17,7 @@
 
 #include "ltt/core/text_file.h"
 #include "ltt/store/records.h"
+#include "ltt/store/summaries.h"
 
 namespace ltt::report {
 
@@ -51,7 +52,11 @@ StoreData LoadStore(const std::string& path);
 // 500 teacher-training sessions, budget 1000): one line per difference.
 std::vector<std::string> PaperSizeDeviations(const toml::table& config);
 
-double Number(const nlohmann::json& summary, const char* key);
+// A finished record's typed summary; a record that breaks its kind's contract is an error
+// naming the store, the record and the key.
+TrialSummary TrialOf(const StoreData& d, const TrialRecord& r);
+ActingSummary ActingOf(const StoreData& d, const TrialRecord& r);
+TeacherSummary TeacherOf(const StoreData& d, const TrialRecord& r);
 std::string F(double v, int digits = 1);
 
 // The longest figure-file stem (the part of a figure's file name from its panel): with the kind
@@ -73,9 +78,8 @@ struct MeanCi {
 };
 MeanCi Ci(const std::vector<double>& v);
 
-// The metric of every finished trial of an arm, by trial index.
-std::map<int, double> Metric(const StoreData& d, const std::string& arm,
-                             const char* key = "average_score");
+// The average score of every finished trial of an arm, by trial index.
+std::map<int, double> Metric(const StoreData& d, const std::string& arm);
 std::vector<double> Values(const std::map<int, double>& m);
 // Paired differences a - b over the trial indices both have.
 std::vector<double> Differences(const std::map<int, double>& a, const std::map<int, double>& b);

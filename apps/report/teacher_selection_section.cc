@@ -32,11 +32,11 @@ void TeacherSelectionSection(const StoreData& d, ReportWriter& w) {
     for (const TrialRecord& r : *acting) {
       const auto it = student.find(r.trial);
       if (it == student.end()) continue;
-      const double sd = Number(r.summary, "sd");
-      v["mean"].push_back(Number(r.summary, "mean"));
-      v["variance"].push_back(sd * sd);
-      v["cv"].push_back(Number(r.summary, "cv"));
-      v["td"].push_back(Number(r.summary, "td_error_pct"));
+      const ActingSummary s = ActingOf(d, r);
+      v["mean"].push_back(s.mean);
+      v["variance"].push_back(s.sd * s.sd);
+      v["cv"].push_back(s.cv);
+      v["td"].push_back(s.td_error_pct);
       v["student"].push_back(it->second);
     }
   }

@@ -15,14 +15,13 @@ std::map<std::string, ActingStats> TeacherActing(const StoreData& d) {
   for (const auto& t : paper::kTeacherQuality) {
     const auto* trials = d.Arm("acting/" + std::string(t.acting));
     if (!trials || trials->empty()) continue;
-    const nlohmann::json& s = trials->front().summary;
+    const ActingSummary s = ActingOf(d, trials->front());
     ActingStats a;
-    a.mean = Number(s, "mean");
-    a.sd = Number(s, "sd");
-    a.cv = Number(s, "cv");
-    a.td = Number(s, "td_error_pct");
-    const double games = Number(s, "games");
-    a.games = std::isfinite(games) ? static_cast<int>(games) : 0;
+    a.mean = s.mean;
+    a.sd = s.sd;
+    a.cv = s.cv;
+    a.td = s.td_error_pct;
+    a.games = s.games;
     out[std::string(t.acting)] = a;
   }
   return out;

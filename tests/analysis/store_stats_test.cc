@@ -168,7 +168,7 @@ TEST(StoreStatsTest, UntestablePairsGetNotesNotNumbers) {
   records.push_back(StudentTrial("z", 0, 9.0, ""));  // a single trial
   const StoreStats s = ComputeStoreStats(records, {});
   ASSERT_EQ(s.panels.size(), 1u);
-  EXPECT_EQ(s.panels[0].panel, "default");  // no panel key
+  EXPECT_EQ(s.panels[0].panel, "default");  // the runner's default
   const ArmComparison& xy = s.panels[0].comparisons.at(0);
   EXPECT_DOUBLE_EQ(*xy.mean_difference, 0.0);
   EXPECT_FALSE(xy.paired_p.has_value());

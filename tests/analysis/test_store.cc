@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ltt/store/result_store.h"
+#include "ltt/store/summaries.h"
 
 namespace ltt::testing {
 
@@ -18,15 +19,16 @@ TrialRecord StudentTrial(const std::string& arm, int trial, double score, const 
   r.seed = static_cast<std::uint64_t>(1000 + trial);
   r.curve = {{0, score, 1.0, 0}, {100, score, 1.0, advice}};
   r.episodes = {{0, score, 100, advice}};
-  r.summary = {{"kind", "trial"},
-               {"student", "sarsa"},
-               {"teacher", arm},
-               {"average_score", score},
-               {"mean_training_score", score / 2},
-               {"advice_used", advice},
-               {"budget_finish_episode", nullptr}};
-  if (!panel.empty()) r.summary["panel"] = panel;
-  if (budget_finish) r.summary["budget_finish_episode"] = *budget_finish;
+  TrialSummary s;
+  s.panel = panel.empty() ? "default" : panel;  // the runner's default panel
+  s.student = "sarsa";
+  s.teacher = arm;
+  s.average_score = score;
+  s.mean_training_score = score / 2;
+  s.advice_used = advice;
+  s.budget_finish_episode = budget_finish;
+  s.acting_instance = 0;
+  r.summary = s.ToJson();
   r.seconds = 0.5;
   return r;
 }
@@ -45,20 +47,33 @@ TrialRecord ActingRecord(const std::string& group, int index, double mean, doubl
   TrialRecord r;
   r.arm = "acting/" + group;
   r.trial = index;
-  r.summary = {{"kind", "acting"}, {"group", group},     {"index", index},
-               {"mean", mean},     {"sd", sd},           {"cv", cv},
-               {"median", mean},   {"mean_length", 900}, {"td_error_pct", nullptr}};
-  if (!std::isnan(td_error_pct)) r.summary["td_error_pct"] = td_error_pct;
+  ActingSummary s;
+  s.group = group;
+  s.index = index;
+  s.mean = mean;
+  s.sd = sd;
+  s.cv = cv;
+  s.median = mean;
+  s.td_error_pct = td_error_pct;
+  s.mean_length = 900;
+  s.games = 10;
+  s.gamma = 0.999;
+  s.algorithm = "q";
+  r.summary = s.ToJson();
   return r;
 }
 
 TrialRecord TeacherRecord(const std::string& name, const std::string& kind, double episodes) {
   TrialRecord r;
   r.arm = "teacher/" + name;
-  r.summary = {{"kind", "teacher"},
-               {"name", name},
-               {"teacher_kind", kind},
-               {"mean_session_episodes", episodes}};
+  TeacherSummary s;
+  s.name = name;
+  s.teacher_kind = kind;
+  s.intention = "unknown";
+  s.sessions = 2;
+  s.mean_session_episodes = episodes;
+  s.mean_budget_finish = 1;
+  r.summary = s.ToJson();
   return r;
 }
 

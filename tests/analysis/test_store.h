@@ -14,7 +14,7 @@ namespace ltt::testing {
 
 // A student trial: average_score = score, mean_training_score = score / 2, a two-point curve
 // with mean_score = score at both points (so auc = 2 * score), and the given advice and
-// budget finish episode. An empty panel leaves the panel key out.
+// budget finish episode. An empty panel is the runner's default panel.
 TrialRecord StudentTrial(const std::string& arm, int trial, double score, const std::string& panel,
                          int advice = 0, std::optional<int> budget_finish = std::nullopt);
 TrialRecord FailedTrial(const std::string& arm, int trial);

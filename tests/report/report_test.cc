@@ -12,7 +12,9 @@
 
 #include <csignal>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -21,6 +23,7 @@
 #include "ltt/core/summary.h"
 #include "ltt/stats/descriptives.h"
 #include "ltt/store/result_store.h"
+#include "ltt/store/summaries.h"
 #include "report/report_common.h"
 #include "temp_dir.h"
 
@@ -29,6 +32,43 @@ namespace {
 
 using testing::ReadBytes;
 using testing::TempDir;
+
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
+// A student trial's summary as the runner stores it; what a test does not give is a plain
+// value the report does not look at.
+nlohmann::json TrialJson(double score, const std::string& panel = "default",
+                         const std::string& teacher = "every-4", int advice = 0,
+                         std::optional<int> budget_finish = std::nullopt) {
+  TrialSummary s;
+  s.panel = panel;
+  s.student = "sarsa:depth";
+  s.teacher = teacher;
+  s.average_score = score;
+  s.mean_training_score = score;
+  s.advice_used = advice;
+  s.budget_finish_episode = budget_finish;
+  s.acting_instance = 0;
+  return s.ToJson();
+}
+
+// An acting policy's summary; a gap left NaN is stored as null, as for a policy whose games
+// gave no gaps.
+ActingSummary Acting(double mean, double sd, double cv, double td_error_pct) {
+  ActingSummary s;
+  s.group = "shared";
+  s.mean = mean;
+  s.sd = sd;
+  s.cv = cv;
+  s.median = mean;
+  s.td_error_pct = td_error_pct;
+  s.mean_length = 900;
+  s.games = 500;
+  s.gamma = 0.999;
+  s.algorithm = "q";
+  s.gap_p50 = s.gap_p90 = s.gap_share_100 = s.gap_share_200 = kNoValue;
+  return s;
+}
 
 // 2000 + offset + a per-trial level shared by every arm + a per-arm jitter of size amp
 double Score(double offset, int t, int k, double amp) {
@@ -86,20 +126,16 @@ std::string WriteStore(const TempDir& dir, const std::string& file, int trials,
       const double s = Score(arms[k].offset, t, static_cast<int>(k), arms[k].amp);
       r.curve = {{0, 250, 1, 0}, {1000, s, 1, 10}};
       r.episodes = {{0, s, 100, 10}, {1, s, 100, 0}};
-      r.summary = {
-          {"kind", "trial"},          {"panel", arms[k].panel},          {"average_score", s},
-          {"student", "sarsa:depth"}, {"teacher", arms[k].teacher},      {"mean_training_score", s},
-          {"advice_used", 10},        {"budget_finish_episode", nullptr}};
-      if (t < arms[k].finished) r.summary["budget_finish_episode"] = 900 + t;
+      r.summary = TrialJson(s, arms[k].panel, arms[k].teacher, 10,
+                            t < arms[k].finished ? std::optional<int>(900 + t) : std::nullopt);
       store.Put(r);
     }
   TrialRecord acting;
   acting.arm = "acting/shared";
-  acting.summary = {{"kind", "acting"},    {"group", "shared"},   {"index", 0},
-                    {"mean", 3600.0},      {"sd", 1080.0},        {"cv", 0.3},
-                    {"games", 500},        {"td_error_pct", 1.0}, {"median", 3500.0},
-                    {"mean_length", 900.0}};
-  if (acting_gaps) acting.summary["gap_p50"] = 42.5;
+  ActingSummary shared = Acting(3600.0, 1080.0, 0.3, 1.0);
+  shared.median = 3500.0;
+  if (acting_gaps) shared.gap_p50 = 42.5;
+  acting.summary = shared.ToJson();
   store.Put(acting);
   return path;
 }
@@ -257,8 +293,7 @@ void PutAdviceQualityTeachers(ResultStore& store) {
   for (const auto& [name, mean] : kAdviceQualityTeachers) {
     TrialRecord r;
     r.arm = "acting/" + name;
-    r.summary = {{"kind", "acting"}, {"mean", mean}, {"sd", mean / 4},
-                 {"cv", 0.25},       {"games", 500}, {"td_error_pct", 1.0}};
+    r.summary = Acting(mean, mean / 4, 0.25, 1.0).ToJson();
     store.Put(r);
   }
 }
@@ -305,7 +340,7 @@ std::string WriteAdviceQualityStore(const TempDir& dir, const std::map<std::stri
             ((t * 11 + static_cast<int>(k) * 13 + static_cast<int>(s * s) * 3) % 7) - 3;
         const auto g = none ? gain.end() : gain.find(kAdviceQualityTeachers[k].first);
         const double score = base + (none ? 0 : jitter * amp + (g == gain.end() ? 0 : g->second));
-        r.summary = {{"kind", "trial"}, {"average_score", score}};
+        r.summary = TrialJson(score);
         store.Put(r);
       }
     }
@@ -355,13 +390,12 @@ std::string WriteSelectionStore(const TempDir& dir) {
     a.arm = "acting/q-teacher";
     a.trial = i;
     const double mean = 2500 + 10.0 * i;
-    a.summary = {{"kind", "acting"},   {"mean", mean}, {"sd", 800.0},
-                 {"cv", 800.0 / mean}, {"games", 500}, {"td_error_pct", (i * 2) % 31}};
+    a.summary = Acting(mean, 800.0, 800.0 / mean, (i * 2) % 31).ToJson();
     store.Put(a);
     TrialRecord s;
     s.arm = "every-4";
     s.trial = i;
-    s.summary = {{"kind", "trial"}, {"average_score", 3000.0 + i + 6 * ((7 * i) % 30)}};
+    s.summary = TrialJson(3000.0 + i + 6 * ((7 * i) % 30));
     store.Put(s);
   }
   return path;
@@ -404,13 +438,12 @@ TEST(ReportTest, EquivalenceNeedsThePapersValueInsideOurCi) {
       TrialRecord a;
       a.arm = "acting/q-teacher";
       a.trial = i;
-      a.summary = {{"kind", "acting"}, {"mean", 2500.0 + i}, {"sd", 800.0},
-                   {"cv", 0.3},        {"games", 500},       {"td_error_pct", 1.0 + i}};
+      a.summary = Acting(2500.0 + i, 800.0, 0.3, 1.0 + i).ToJson();
       store.Put(a);
       TrialRecord s;  // student score rising with the teacher's mean: r = 1, significant
       s.arm = "every-4";
       s.trial = i;
-      s.summary = {{"kind", "trial"}, {"average_score", 3000.0 + i}};
+      s.summary = TrialJson(3000.0 + i);
       store.Put(s);
     }
   }

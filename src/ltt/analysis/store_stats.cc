@@ -8,7 +8,6 @@
 #include <string_view>
 #include <tuple>
 
-#include "ltt/analysis/summary_fields.h"
 #include "ltt/core/error.h"
 #include "ltt/core/fnv1a.h"
 #include "ltt/core/rng.h"
@@ -20,20 +19,27 @@
 #include "ltt/stats/probability_of_improvement.h"
 #include "ltt/stats/t_test.h"
 #include "ltt/store/result_store.h"
+#include "ltt/store/summaries.h"
 
 namespace ltt {
 namespace {
-
-using analysis_detail::NumberOrNull;
-using analysis_detail::RecordName;
-using analysis_detail::RequireInt;
-using analysis_detail::RequireNumber;
-using analysis_detail::StringOr;
 
 constexpr std::uint64_t kIqmStream = 1;
 constexpr std::uint64_t kPoiStream = 2;
 
 enum class Kind { kTrial, kActing, kTeacher, kSelection, kOther };
+
+// "arm/trial", how messages name a record.
+std::string RecordName(const TrialRecord& r) { return r.arm + "/" + std::to_string(r.trial); }
+
+// What the typed summaries' errors say a record is.
+std::string Where(const TrialRecord& r) { return "record " + RecordName(r); }
+
+// A stored number that may be null (a NaN the store could not keep as a number): nothing then.
+std::optional<double> FiniteOrNull(double value) {
+  if (!std::isfinite(value)) return std::nullopt;
+  return value;
+}
 
 // FNV-1a: bootstrap seeds are derived from arm names rather than positions, so adding an arm
 // to a store leaves every other arm's intervals unchanged.
@@ -45,11 +51,11 @@ std::string ArmSuffix(const std::string& arm) {
 }
 
 Kind KindOf(const TrialRecord& r) {
-  const std::string kind = StringOr(r, "kind", "");
-  if (kind == "trial") return Kind::kTrial;
-  if (kind == "acting") return Kind::kActing;
-  if (kind == "teacher") return Kind::kTeacher;
-  if (kind == "selection") return Kind::kSelection;
+  const std::string kind = SummaryKind(r.summary, Where(r));
+  if (kind == TrialSummary::kKind) return Kind::kTrial;
+  if (kind == ActingSummary::kKind) return Kind::kActing;
+  if (kind == TeacherSummary::kKind) return Kind::kTeacher;
+  if (kind == SelectionSummary::kKind) return Kind::kSelection;
   if (!kind.empty() || !r.failed) return Kind::kOther;
   // a trial that failed before it could write its summary still belongs to its arm
   if (r.arm.starts_with("acting/")) return Kind::kActing;
@@ -100,12 +106,20 @@ std::optional<double> CurveArea(const TrialRecord& r) {
   return CurveAreaSum(scores);
 }
 
-double MetricValue(const TrialRecord& r, StatsMetric metric) {
+// A stored score the statistics need: null (a NaN the trial wrote) cannot be compared.
+double FiniteScore(const TrialRecord& r, StatsMetric metric, double value) {
+  if (!std::isfinite(value))
+    throw Error("record " + RecordName(r) + ": summary field '" + StatsMetricName(metric) +
+                "' is null, expected a finite number");
+  return value;
+}
+
+double MetricValue(const TrialRecord& r, const TrialSummary& s, StatsMetric metric) {
   switch (metric) {
     case StatsMetric::kAverageScore:
-      return RequireNumber(r, "average_score");
+      return FiniteScore(r, metric, s.average_score);
     case StatsMetric::kMeanTrainingScore:
-      return RequireNumber(r, "mean_training_score");
+      return FiniteScore(r, metric, s.mean_training_score);
     case StatsMetric::kAuc:
       if (const auto area = CurveArea(r)) return *area;
       throw Error("record " + RecordName(r) +
@@ -114,50 +128,56 @@ double MetricValue(const TrialRecord& r, StatsMetric metric) {
   throw Error("MetricValue: unknown metric");  // unreachable: the switch covers the enum
 }
 
+// A student trial and its summary, read once.
+struct TrialEntry {
+  const TrialRecord* record;
+  TrialSummary summary;
+};
+
 // The records of one arm, sorted by trial index.
 struct ArmRecords {
-  std::vector<const TrialRecord*> ok;
+  std::vector<TrialEntry> ok;
   int failed = 0;
 };
 
 // An arm's panel, student and teacher must agree across its trials; a runner that wrote
-// two panels for one arm would otherwise be reported under whichever came first.
+// two panels for one arm would otherwise be reported under whichever came first. `label`
+// names the field in the message.
 std::string AgreedField(const std::string& arm, const ArmRecords& records,
-                        const std::vector<const TrialRecord*>& failed, const char* key,
-                        const std::string& fallback) {
+                        const std::vector<TrialEntry>& failed, std::string TrialSummary::*field,
+                        const char* label, const std::string& fallback) {
   std::optional<std::string> agreed;
   const TrialRecord* first = nullptr;
-  auto visit = [&](const TrialRecord* r) {
-    if (!r->summary.contains(key)) return;
-    const std::string value = StringOr(*r, key, "");
+  auto visit = [&](const TrialEntry& e) {
+    const std::string& value = e.summary.*field;
     if (!agreed) {
       agreed = value;
-      first = r;
+      first = e.record;
     } else if (value != *agreed) {
-      throw Error("record " + RecordName(*r) + ": summary field '" + key + "' is '" + value +
-                  "' but record " + RecordName(*first) + " has '" + *agreed +
+      throw Error("record " + RecordName(*e.record) + ": summary field '" + label + "' is '" +
+                  value + "' but record " + RecordName(*first) + " has '" + *agreed +
                   "', expected one value for arm " + arm);
     }
   };
-  for (const TrialRecord* r : records.ok) visit(r);
-  for (const TrialRecord* r : failed) visit(r);
+  for (const TrialEntry& e : records.ok) visit(e);
+  for (const TrialEntry& e : failed) visit(e);
   return agreed ? *agreed : fallback;
 }
 
 ArmStats DescribeArm(const std::string& arm, const ArmRecords& records,
-                     const std::vector<const TrialRecord*>& failed, StatsMetric metric,
+                     const std::vector<TrialEntry>& failed, StatsMetric metric,
                      const StatsOptions& o) {
   ArmStats a;
   a.arm = arm;
-  a.panel = AgreedField(arm, records, failed, "panel", "default");
-  a.student = AgreedField(arm, records, failed, "student", "");
-  a.teacher = AgreedField(arm, records, failed, "teacher", "");
+  a.panel = AgreedField(arm, records, failed, &TrialSummary::panel, "panel", "default");
+  a.student = AgreedField(arm, records, failed, &TrialSummary::student, "student", "");
+  a.teacher = AgreedField(arm, records, failed, &TrialSummary::teacher, "teacher", "");
   a.n = static_cast<int>(records.ok.size());
   a.failed = records.failed;
   std::vector<double> values, areas, advice, finish;
   bool every_curve = true;
-  for (const TrialRecord* r : records.ok) {
-    const double v = MetricValue(*r, metric);
+  for (const auto& [r, summary] : records.ok) {
+    const double v = MetricValue(*r, summary, metric);
     a.values.emplace_back(r->trial, v);
     values.push_back(v);
     if (const auto area = CurveArea(*r)) {
@@ -165,8 +185,8 @@ ArmStats DescribeArm(const std::string& arm, const ArmRecords& records,
     } else {
       every_curve = false;
     }
-    advice.push_back(RequireNumber(*r, "advice_used"));
-    if (const auto episode = NumberOrNull(*r, "budget_finish_episode")) {
+    advice.push_back(summary.advice_used);
+    if (const std::optional<int> episode = summary.budget_finish_episode) {
       finish.push_back(*episode);
       ++a.budget_finished;
     } else {
@@ -345,7 +365,13 @@ std::vector<Improvement> Improvements(const std::vector<ArmStats>& arms, const S
   return out;
 }
 
-ActingGroup DescribeActing(const std::string& group, const ArmRecords& records) {
+// An acting group's records, each with its summary, read once.
+struct ActingRecords {
+  std::vector<std::pair<const TrialRecord*, ActingSummary>> ok;
+  int failed = 0;
+};
+
+ActingGroup DescribeActing(const std::string& group, const ActingRecords& records) {
   ActingGroup g;
   g.group = group;
   g.failed = records.failed;
@@ -353,14 +379,14 @@ ActingGroup DescribeActing(const std::string& group, const ArmRecords& records) 
   auto keep = [](std::vector<double>& all, const std::optional<double>& v) {
     if (v) all.push_back(*v);
   };
-  for (const TrialRecord* r : records.ok) {
+  for (const auto& [r, summary] : records.ok) {
     ActingInstance i;
     i.arm = r->arm;
-    i.index = RequireInt(*r, "index");
-    i.mean = NumberOrNull(*r, "mean");
-    i.sd = NumberOrNull(*r, "sd");
-    i.cv = NumberOrNull(*r, "cv");
-    i.td_error_pct = NumberOrNull(*r, "td_error_pct");
+    i.index = summary.index;
+    i.mean = FiniteOrNull(summary.mean);
+    i.sd = FiniteOrNull(summary.sd);
+    i.cv = FiniteOrNull(summary.cv);
+    i.td_error_pct = FiniteOrNull(summary.td_error_pct);
     keep(mean, i.mean);
     keep(sd, i.sd);
     keep(cv, i.cv);
@@ -382,13 +408,20 @@ TeacherStats DescribeTeacher(const TrialRecord& r) {
   TeacherStats t;
   t.arm = r.arm;
   t.failed = r.failed;
-  t.name = StringOr(r, "name", ArmSuffix(r.arm));
+  // a teacher job that threw stored its kind only, so its name is its arm's
+  if (r.failed && HoldsOnlyKind(r.summary)) {
+    t.name = ArmSuffix(r.arm);
+    t.error = r.error;
+    return t;
+  }
+  const TeacherSummary s = TeacherSummary::FromJson(r.summary, Where(r));
+  t.name = s.name;
   if (r.failed) {
     t.error = r.error;
     return t;
   }
-  t.teacher_kind = StringOr(r, "teacher_kind", "");
-  t.mean_session_episodes = NumberOrNull(r, "mean_session_episodes");
+  t.teacher_kind = s.teacher_kind;
+  t.mean_session_episodes = FiniteOrNull(s.mean_session_episodes);
   return t;
 }
 
@@ -410,26 +443,35 @@ StoreStats Compute(const std::vector<TrialRecord>& records, const StatsOptions& 
   std::sort(sorted.begin(), sorted.end(), [](const TrialRecord* a, const TrialRecord* b) {
     return std::tie(a->arm, a->trial) < std::tie(b->arm, b->trial);
   });
-  std::map<std::string, ArmRecords> trial_arms, acting;
-  std::map<std::string, std::vector<const TrialRecord*>> failed_trials;
+  std::map<std::string, ArmRecords> trial_arms;
+  std::map<std::string, ActingRecords> acting;
+  // the failed trials that wrote their summary (a student that diverged), whose panel,
+  // student and teacher must agree with their arm's
+  std::map<std::string, std::vector<TrialEntry>> failed_trials;
   for (const TrialRecord* r : sorted) {
     switch (KindOf(*r)) {
       case Kind::kTrial: {
         ArmRecords& arm = trial_arms[r->arm];
         if (r->failed) {
           ++arm.failed;
-          failed_trials[r->arm].push_back(r);
+          if (!HoldsOnlyKind(r->summary))
+            failed_trials[r->arm].push_back({r, TrialSummary::FromJson(r->summary, Where(*r))});
         } else {
-          arm.ok.push_back(r);
+          arm.ok.push_back({r, TrialSummary::FromJson(r->summary, Where(*r))});
         }
         break;
       }
       case Kind::kActing: {
-        ArmRecords& group = acting[StringOr(*r, "group", ArmSuffix(r->arm))];
+        if (r->failed && HoldsOnlyKind(r->summary)) {
+          ++acting[ArmSuffix(r->arm)].failed;
+          break;
+        }
+        ActingSummary summary = ActingSummary::FromJson(r->summary, Where(*r));
+        ActingRecords& group = acting[summary.group];
         if (r->failed) {
           ++group.failed;
         } else {
-          group.ok.push_back(r);
+          group.ok.emplace_back(r, std::move(summary));
         }
         break;
       }

@@ -1,15 +1,11 @@
 // What `ltt stats` reports about one result store, computed from the records' summary JSON
 // so that a finished (or interrupted) run can be judged without re-running anything.
 //
-// Record contract (what the experiment runner stores):
-//   student trials   summary {"kind":"trial", "panel", "student", "teacher", "average_score",
-//                    "mean_training_score", "advice_used", "budget_finish_episode" (int or null)}
-//   acting policies  arm "acting/<group>", trial = instance index, summary {"kind":"acting",
-//                    "group", "index", "mean", "sd", "cv", "median", "td_error_pct", "mean_length"}
-//   learned teachers arm "teacher/<name>", summary {"kind":"teacher", "name", "teacher_kind",
-//                    "mean_session_episodes"}
-// A failed record's summary may be empty, so its kind falls back to its arm's prefix. Records
-// of any other kind are counted in ignored_records, not guessed at.
+// The records are read through their typed summaries (ltt/store/summaries.h): student trials
+// (TrialSummary), acting policies (ActingSummary; arm "acting/<group>", trial = instance
+// index) and learned teachers (TeacherSummary; arm "teacher/<name>"). A failed record's
+// summary may hold its kind only, so it is counted under its arm's prefix. Records of any
+// other kind are counted in ignored_records, not guessed at.
 //
 // ToJson gives one object; every name is snake_case and a value that cannot be computed (too
 // few trials, zero variance) is null rather than a made-up number:
