@@ -222,11 +222,12 @@ TEST(ArmMatrixTest, TeacherMatricesEqualTheirHandWrittenTeachers) {
   EXPECT_EQ(m.teachers[4].name, "zimmer-b50");
   for (std::size_t i = 0; i < m.teachers.size(); ++i) {
     SCOPED_TRACE(m.teachers[i].name);
-    EXPECT_EQ(m.teachers[i].kind, h.teachers[i].kind);
-    EXPECT_EQ(m.teachers[i].budget, h.teachers[i].budget);
-    EXPECT_EQ(m.teachers[i].sessions, h.teachers[i].sessions);
-    EXPECT_EQ(m.teachers[i].value_form, h.teachers[i].value_form);
-    EXPECT_EQ(m.teachers[i].epsilon, h.teachers[i].epsilon);
+    const TeacherTrainingSpec &mt = m.teachers[i].training, &ht = h.teachers[i].training;
+    EXPECT_EQ(mt.kind, ht.kind);
+    EXPECT_EQ(mt.budget, ht.budget);
+    EXPECT_EQ(mt.sessions, ht.sessions);
+    EXPECT_EQ(mt.options.value_form, ht.options.value_form);
+    EXPECT_EQ(mt.epsilon_start, ht.epsilon_start);
   }
   ExpectSamePlans(h, m);
 }
