@@ -39,7 +39,7 @@ constexpr const char* kStoredSelection =
 // pacman-small, arm teacher/qteach
 constexpr const char* kStoredTeacher =
     R"({"intention":"unknown","kind":"teacher","mean_budget_finish":1.0,"mean_session_episodes":1.0,"name":"qteach","sessions":3,"teacher_kind":"qteach-off"})";
-// a played game, with the keys and types the play study writes (its scores are integers)
+// a played game (its scores are integers), as the previous apps/play/game_record.cc wrote it
 constexpr const char* kStoredGame =
     R"({"advice_used":4,"average_score":1230,"budget":4,"budget_finish_episode":0,"ending":"caught","hints_followed":3,"kind":"trial","length":812,"mean_training_score":1230,"mode":"hints","panel":"play","player":"p1","rules":"standard","score":1230,"step_ms":80,"student":"human","teacher":"importance:t=200"})";
 // a job that threw before it had anything to report
