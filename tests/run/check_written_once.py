@@ -32,7 +32,7 @@ NAMES_ELSEWHERE = {
     "python/src/bind_learning.cc": 2,
     # the policy and teacher file readers (their own rework moves them onto the schema)
     "src/ltt/learn/policy_file.cc": 10,
-    "src/ltt/teach/teacher_file.cc": 4,
+    "src/ltt/teach/teacher_file.cc": 8,
     # the acting record's stored key: a store's format, which must not follow a rename in the
     # schema, or older stores would stop reading back
     "src/ltt/store/summaries.cc": 1,

@@ -85,7 +85,7 @@ TEST_F(ConfigErrorTest, UnknownSection) {
   EXPECT_EQ(
       ErrorFor("[experiment]\nname = \"x\"\n[protcol]\nepisodes = 3\n[[arm]]\nname = \"a\"\n"),
       "FILE:3: protcol: unknown section (expected experiment, protocol, acting, teacher, arm, "
-      "matrix, scale)");
+      "matrix, teacher_matrix, scale)");
 }
 
 TEST_F(ConfigErrorTest, ExperimentAndItsNameAreRequired) {
