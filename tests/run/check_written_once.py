@@ -35,6 +35,9 @@ NAMES_ELSEWHERE = {
     # parameter; the files' round-trip tests hold them to it
     "src/ltt/learn/policy_file.cc": 10,
     "src/ltt/teach/teacher_file.cc": 8,
+    # the acting record's stored key: a store's format, which must not follow a rename in the
+    # schema, or older stores would stop reading back
+    "src/ltt/store/summaries.cc": 1,
     # the schema's header, in a comment showing a key
     "src/ltt/learn/learner_param_schema.h": 1,
 }
