@@ -15,6 +15,16 @@ endif()
 option(LTT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(LTT_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
 set(LTT_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+# Each target's sources compiled in batches, one translation unit a batch: the heavy headers
+# (CLI11, nlohmann-json, GoogleTest, toml++) are parsed and their templates instantiated
+# once a batch instead of once a file, which is most of a cold build's time. The machine code
+# of each function is the same either way (no flag changes). scripts/tidy.sh turns it off, so
+# that every file is still checked on its own.
+option(LTT_UNITY_BUILD "Compile each target's sources in batches of 8" ON)
+if(LTT_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 include(cmake/LttTargets.cmake)
 include(GNUInstallDirs)

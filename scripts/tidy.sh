@@ -25,7 +25,7 @@ while [ $# -gt 0 ]; do
 done
 command -v clang-tidy >/dev/null || { echo "clang-tidy is not installed (Debian: clang-tidy)" >&2; exit 1; }
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLTT_BUILD_TESTS=OFF \
-  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >/dev/null
+  -DLTT_UNITY_BUILD=OFF -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >/dev/null
 files=()
 skipped=0
 while read -r file; do

@@ -10,7 +10,7 @@
 namespace ltt::report {
 namespace {
 
-double PaperScore(const std::string& level, const std::string& method) {
+double PaperLevelScore(const std::string& level, const std::string& method) {
   for (const auto& m : paper::kDistribution)
     if (m.method == method) return level == "low" ? m.low_score : m.high_score;
   return kNaN;
@@ -46,7 +46,7 @@ void PerfClaims(const StoreData& d, const std::string& level, ReportWriter& w) {
   };
   // the paper's difference a - b, the effect a test of "no difference" must be able to find
   auto effect = [&](const std::string& a, const std::string& b) {
-    return PaperScore(level, a) - PaperScore(level, b);
+    return PaperLevelScore(level, a) - PaperLevelScore(level, b);
   };
   auto power = [&](const Family& f, const std::string& a, const std::string& b) {
     return fmt::format("{}, power {} to find the paper's {:+.1f}", f.Evidence(L + a, L + b),

@@ -84,7 +84,7 @@ void Header(const std::vector<StoreData>& stores, const std::string& note, bool 
   w.md << "\n";
 }
 
-void Summary(report::ReportWriter& w, ReportResult& result) {
+void SummarySection(report::ReportWriter& w, ReportResult& result) {
   w.md << "## Claims\n\nEach claim quotes the paper and is tested as the text says; the "
           "\"rule\" column says what \"held\" needs for each. Where the paper says one method "
           "or correlation is significantly better, held needs the paper's direction and a "
@@ -278,7 +278,7 @@ ReportResult WriteReport(const ReportOptions& o) {
     for (const auto& c : w.captions)
       if (c.figure == rel) w.md << "*" << c.text << "*\n\n";
   }
-  if (paper) Summary(w, result);
+  if (paper) SummarySection(w, result);
   result.report_path = o.out_dir + "/report.md";
   w.Write(result.report_path, w.md.str(), "report");
   if (!figures_failed.empty())

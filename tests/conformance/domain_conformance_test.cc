@@ -277,14 +277,14 @@ TEST_P(DomainConformanceTest, NothingIsAllocatedOnceWarm) {
 }
 
 // gtest names allow letters, digits and '_' only
-std::string TestName(const ::testing::TestParamInfo<std::string>& param) {
+std::string DomainTestName(const ::testing::TestParamInfo<std::string>& param) {
   std::string name;
   for (const char c : param.param) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   return name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, DomainConformanceTest, ::testing::ValuesIn(DomainSpecs()),
-                         TestName);
+                         DomainTestName);
 
 }  // namespace
 }  // namespace ltt

@@ -212,14 +212,14 @@ TEST_P(TeacherConformanceTest, NeverExceedsTheBudgetNorAdvisesAnEvaluationGame) 
 }
 
 // gtest names allow letters, digits and '_' only
-std::string TestName(const ::testing::TestParamInfo<std::string>& param) {
+std::string TeacherTestName(const ::testing::TestParamInfo<std::string>& param) {
   std::string name;
   for (const char c : param.param) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   return name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, TeacherConformanceTest,
-                         ::testing::ValuesIn(TeacherNamesOfTheRegistry()), TestName);
+                         ::testing::ValuesIn(TeacherNamesOfTheRegistry()), TeacherTestName);
 
 }  // namespace
 }  // namespace ltt

@@ -124,10 +124,10 @@ TEST(PlanTest, TrialSeedsArePairedAcrossArmsAndDifferAcrossTrials) {
 TEST(PlanTest, ActingInstancePerTrialWrapsAround) {
   TempDir dir;
   const ExperimentConfig c = LoadText(dir, PlanText());
-  EXPECT_EQ(ActingInstance(c, c.arms[1], 1), 1);
-  EXPECT_EQ(ActingInstance(c, c.arms[1], 4), 1);
-  EXPECT_EQ(ActingInstance(c, c.arms[1], 5), 2);
-  EXPECT_EQ(ActingInstance(c, c.arms[2], 3), 0) << "not per trial: always instance 0";
+  EXPECT_EQ(ActingInstanceOf(c, c.arms[1], 1), 1);
+  EXPECT_EQ(ActingInstanceOf(c, c.arms[1], 4), 1);
+  EXPECT_EQ(ActingInstanceOf(c, c.arms[1], 5), 2);
+  EXPECT_EQ(ActingInstanceOf(c, c.arms[2], 3), 0) << "not per trial: always instance 0";
   EXPECT_EQ(ActingArtifact("trained", 2), "acting/trained#2");
   EXPECT_EQ(TeacherArtifact("off"), "teacher/off");
 }

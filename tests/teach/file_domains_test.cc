@@ -13,7 +13,8 @@
 #include "ltt/run/trial.h"
 #include "ltt/teach/teacher_file.h"
 
-namespace ltt {
+// its own namespace: a unity build compiles this file with the other tests of its folder
+namespace ltt::file_domains_test {
 namespace {
 
 const std::string kShipped = std::string(LTT_SOURCE_DIR) + "/data/policies/";
@@ -122,4 +123,4 @@ TEST(FileDomainsTest, WhatLttWroteIsWrittenByteForByte) {
 }
 
 }  // namespace
-}  // namespace ltt
+}  // namespace ltt::file_domains_test

@@ -7,7 +7,8 @@
 #include "ltt/teach/every_n_steps.h"
 #include "ltt/teach/importance_advising.h"
 
-namespace ltt {
+// its own namespace: a unity build compiles this file with the other tests of its folder
+namespace ltt::heuristic_teachers_test {
 namespace {
 
 struct Scripted {
@@ -126,4 +127,4 @@ TEST(HeuristicTeachersTest, SpecsParseAndRejectBadInput) {
 }
 
 }  // namespace
-}  // namespace ltt
+}  // namespace ltt::heuristic_teachers_test

@@ -10,7 +10,8 @@
 #include "ltt/teach/advised_student.h"
 #include "ltt/teach/teaching_run.h"
 
-namespace ltt {
+// its own namespace: a unity build compiles this file with the other tests of its folder
+namespace ltt::learned_teacher_test {
 namespace {
 
 struct Scripted {
@@ -281,4 +282,4 @@ TEST_F(SessionTest, TrainingIsDeterministicAndLearns) {
 }
 
 }  // namespace
-}  // namespace ltt
+}  // namespace ltt::learned_teacher_test

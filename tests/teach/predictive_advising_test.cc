@@ -12,7 +12,8 @@
 #include "ltt/core/error.h"
 #include "ltt/registry/teacher_spec.h"
 
-namespace ltt {
+// its own namespace: a unity build compiles this file with the other tests of its folder
+namespace ltt::predictive_advising_test {
 namespace {
 
 TEST(RankingGroupsTest, StoresGroupsFlatAndClears) {
@@ -240,4 +241,4 @@ TEST(PredictiveAdvisingTest, MadeByItsSpec) {
 }
 
 }  // namespace
-}  // namespace ltt
+}  // namespace ltt::predictive_advising_test

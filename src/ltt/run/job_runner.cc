@@ -173,7 +173,7 @@ JobOutput RunTrial(const ExperimentConfig& c, const Job& job,
   tc.domain = c.MakeDomain();  // each job its own
   Policy acting;
   TeacherFile learned;
-  int instance = ActingInstance(c, arm, job.trial);
+  int instance = ActingInstanceOf(c, arm, job.trial);
   if (!arm.acting.empty()) {
     const std::string name = ActingInput(c, arm.acting, instance);
     acting = ParsePolicy(Artifact(artifacts, name), name, {}, FileDomains());
@@ -231,7 +231,7 @@ std::vector<std::string> JobInputs(const ExperimentConfig& c, const Job& job) {
   if (job.kind == JobKind::kTrial) {
     const ArmBlock& arm = c.arms[static_cast<std::size_t>(job.block)];
     if (!arm.acting.empty())
-      in.push_back(ActingInput(c, arm.acting, ActingInstance(c, arm, job.trial)));
+      in.push_back(ActingInput(c, arm.acting, ActingInstanceOf(c, arm, job.trial)));
     if (!arm.learned.empty()) in.push_back(TeacherArtifact(arm.learned));
   }
   return in;

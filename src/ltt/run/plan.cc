@@ -47,7 +47,7 @@ std::string ActingInput(const ExperimentConfig& c, const std::string& acting, in
   return ActingArtifact(acting, instance);
 }
 
-int ActingInstance(const ExperimentConfig& config, const ArmBlock& arm, int trial) {
+int ActingInstanceOf(const ExperimentConfig& config, const ArmBlock& arm, int trial) {
   const ActingBlock* a = config.FindActing(arm.acting);
   if (!a || !arm.acting_per_trial) return 0;
   return trial % a->count;

@@ -43,7 +43,7 @@ std::string TeacherArtifact(const std::string& name);               // "teacher/
 std::uint64_t ActingSeed(const ExperimentConfig& config, const ActingBlock& acting, int instance);
 // Which acting instance a trial of an arm uses (0 when the block selects the best: which
 // one that is is known only once the instances ran).
-int ActingInstance(const ExperimentConfig& config, const ArmBlock& arm, int trial);
+int ActingInstanceOf(const ExperimentConfig& config, const ArmBlock& arm, int trial);
 // The artifact a user of [[acting]] `acting` reads: the selected policy for select = "best",
 // else instance `instance`.
 std::string ActingInput(const ExperimentConfig& config, const std::string& acting, int instance);

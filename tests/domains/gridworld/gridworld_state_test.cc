@@ -12,7 +12,7 @@
 namespace ltt {
 namespace {
 
-constexpr int kUp = 0, kLeft = 3;  // action ids
+constexpr int kUpAction = 0, kLeftAction = 3;  // action ids
 
 std::string ErrorOf(GridworldEnvironment& env, const std::string& text) {
   try {
@@ -45,8 +45,8 @@ TEST(GridworldStateTest, TheSameStateAndSeedGiveTheSameFuture) {
   a.LoadState("row=5 col=5 steps=10 return=-10", 42);
   b.LoadState("row=5 col=5 steps=10 return=-10", 42);
   while (!a.terminal()) {
-    a.Step(kUp);
-    b.Step(kUp);
+    a.Step(kUpAction);
+    b.Step(kUpAction);
     EXPECT_EQ(a.SaveState(), b.SaveState());
   }
   EXPECT_TRUE(b.terminal());
@@ -56,12 +56,12 @@ TEST(GridworldStateTest, TruncatedOnlyAtTheLimitOffTheTerminalCells) {
   GridworldEnvironment env(0.0);
   env.LoadState("row=9 col=0 steps=99 return=-99", 0);
   EXPECT_FALSE(env.terminal());
-  env.Step(kLeft);  // a bump into the border: still on the start cell
+  env.Step(kLeftAction);  // a bump into the border: still on the start cell
   EXPECT_TRUE(env.terminal());
   EXPECT_TRUE(env.truncated());
   EXPECT_EQ(env.episode_return(), -100.0);
   env.LoadState("row=1 col=9 steps=99 return=-99", 0);
-  env.Step(kUp);  // onto the goal on the last step
+  env.Step(kUpAction);  // onto the goal on the last step
   EXPECT_TRUE(env.terminal());
   EXPECT_FALSE(env.truncated());
 }

@@ -56,7 +56,7 @@ TEST(StateStringTest, RoundTripOfEveryReferenceState) {
   EXPECT_GT(states, 200);
 }
 
-std::string ErrorOf(const std::string& text) {
+std::string StateErrorOf(const std::string& text) {
   try {
     ParseState(*Maze::A(), text);
   } catch (const Error& e) {
@@ -71,25 +71,25 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
 }
 
 TEST(StateStringTest, MalformedStringsNameTheField) {
-  EXPECT_EQ(ErrorOf("0,0,0"), "state string: 3 comma-separated fields, expected 28");
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "978,LEFT", "978,SIDEWAYS")),
+  EXPECT_EQ(StateErrorOf("0,0,0"), "state string: 3 comma-separated fields, expected 28");
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "978,LEFT", "978,SIDEWAYS")),
             "state string field 7 (Pac-Man last move): 'SIDEWAYS': expected one of UP, "
             "RIGHT, DOWN, LEFT, NEUTRAL");
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "978,", "97x,")),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "978,", "97x,")),
             "state string field 6 (Pac-Man node): '97x': expected an integer in 0..1292");
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "978,", "5000,")),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "978,", "5000,")),
             "state string field 6 (Pac-Man node): '5000': expected an integer in 0..1292");
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "false", "maybe")),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "false", "maybe")),
             "state string field 9 (extra-life flag): 'maybe': expected true or false");
-  EXPECT_EQ(ErrorOf(Replace(kInitial, ",1111,", ",111,")),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, ",1111,", ",111,")),
             "state string field 27 (power pills): '111': expected 4 characters of 0 or 1 (got 3)");
-  EXPECT_NE(ErrorOf(Replace(kInitial, "1292,0,60", "1292,-3,60")).find("PINKY edible time"),
+  EXPECT_NE(StateErrorOf(Replace(kInitial, "1292,0,60", "1292,-3,60")).find("PINKY edible time"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(Replace(kInitial, "1292,0,40", "17,0,40")).find("BLINKY node"),
+  EXPECT_NE(StateErrorOf(Replace(kInitial, "1292,0,40", "17,0,40")).find("BLINKY node"),
             std::string::npos);
   std::string pills = kInitial;
   pills[pills.find(std::string(220, '1')) + 5] = '2';
-  EXPECT_NE(ErrorOf(pills).find("field 26 (pills)"), std::string::npos);
+  EXPECT_NE(StateErrorOf(pills).find("field 26 (pills)"), std::string::npos);
 }
 
 // Strings whose fields parse but describe a state the game never makes and the engine cannot
@@ -97,17 +97,17 @@ TEST(StateStringTest, MalformedStringsNameTheField) {
 // was stepped off the lair, which has no neighbours, onto node -1.)
 TEST(StateStringTest, StatesTheEngineCannotStepNameTheField) {
   const Maze& maze = *Maze::A();
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "1292,0,40,", "1292,0,0,")),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "1292,0,40,", "1292,0,0,")),
             "state string field 12 (BLINKY lair time): '0': expected a lair time above 0 while the "
             "ghost is on the lair node 1292 (a ghost leaves the lair when its time reaches 0)");
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "1292,0,60,", "1292,5,60,")),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "1292,0,60,", "1292,5,60,")),
             "state string field 15 (PINKY edible time): '5': expected 0 while the ghost is in "
             "the lair (lair time above 0)");
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "1292,0,80,NEUTRAL", "1292,0,80,UP")),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "1292,0,80,NEUTRAL", "1292,0,80,UP")),
             "state string field 21 (INKY last move): 'UP': expected NEUTRAL while the ghost is in "
             "the lair (lair time above 0)");
   const std::string start = std::to_string(maze.ghost_start());
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "1292,0,100,NEUTRAL", "978,0,0,NEUTRAL")),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "1292,0,100,NEUTRAL", "978,0,0,NEUTRAL")),
             "state string field 25 (SUE last move): 'NEUTRAL': expected a direction: NEUTRAL only "
             "on the ghost start " +
                 start + ", where a ghost leaves the lair (this ghost is on node 978)");
@@ -125,15 +125,15 @@ TEST(StateStringTest, StatesTheEngineCannotStepNameTheField) {
       }
   ASSERT_GE(node, 0);
   const std::string ghost = std::to_string(node) + ",0,0," + std::string(MoveName(move));
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "1292,0,40,NEUTRAL", ghost)),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "1292,0,40,NEUTRAL", ghost)),
             "state string field 13 (BLINKY last move): '" + std::string(MoveName(move)) +
                 "': expected a move the ghost can have arrived on node " + std::to_string(node) +
                 " by (no node lies " + std::string(MoveName(Opposite(move))) + " of it)");
   // bounded before it is split into fields; long values are quoted shortened
-  EXPECT_EQ(ErrorOf(std::string(100000, ',')),
+  EXPECT_EQ(StateErrorOf(std::string(100000, ',')),
             "state string: 100000 characters, more than the 560 of the longest state of this "
             "maze");
-  EXPECT_EQ(ErrorOf(Replace(kInitial, "978,", std::string(200, '9') + ",")),
+  EXPECT_EQ(StateErrorOf(Replace(kInitial, "978,", std::string(200, '9') + ",")),
             "state string field 6 (Pac-Man node): '" + std::string(40, '9') +
                 "…': expected an integer in 0..1292");
 }
