@@ -11,8 +11,7 @@
 
 namespace ltt::cli {
 
-void RunTeachCohort(const TrialSpec& c, int students, std::uint64_t seed,
-                    const CohortOutput& out) {
+void RunTeachCohort(const TrialSpec& c, int students, std::uint64_t seed, const CohortOutput& out) {
   const BudgetSharing sharing =
       out.sharing == "shared" ? BudgetSharing::kShared : BudgetSharing::kEach;
   const auto start = std::chrono::steady_clock::now();

@@ -13,7 +13,7 @@ namespace ltt {
 namespace {
 
 TrialSpec Config(const std::shared_ptr<const Domain>& domain, const Policy& acting,
-                   const std::string& teacher, int budget) {
+                 const std::string& teacher, int budget) {
   TrialSpec c;
   c.domain = domain;
   c.student = StudentSpec::Parse("sarsa:" + domain->default_view(), *domain);

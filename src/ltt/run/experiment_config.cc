@@ -333,17 +333,15 @@ const std::vector<std::string>& ArmKeys() {
 // The keys of a [[teacher]] table; a [[teacher_matrix]] block sets any of them.
 const std::vector<std::string>& TeacherKeys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k = {"name",    "kind",     "intention", "student",
-                                  "acting",  "sessions", "horizon",   "span",
-                                  "budget"};
+    std::vector<std::string> k = {"name",     "kind",    "intention", "student", "acting",
+                                  "sessions", "horizon", "span",      "budget"};
     // the teacher's own learner parameters, by the schema's keys (epsilon is epsilon_start)
     for (double LearnerParams::*member : {&LearnerParams::epsilon, &LearnerParams::alpha,
                                           &LearnerParams::gamma, &LearnerParams::lambda})
       k.emplace_back(LearnerParamFieldOf(member).key);
     for (const char* key : {"gap_feature", "acting_state", "budget_feature", "value_form",
-                            "budget_tiles", "tilings", "episode_bins", "advice_bins",
-                            "keep_best", "intention_feature", "candidates",
-                            "validation_trials"})
+                            "budget_tiles", "tilings", "episode_bins", "advice_bins", "keep_best",
+                            "intention_feature", "candidates", "validation_trials"})
       k.emplace_back(key);
     return k;
   }();

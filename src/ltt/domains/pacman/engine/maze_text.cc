@@ -135,7 +135,7 @@ class MazeBuilder {
   // Numbers the corridor cells in row-major order, the lair last, and finds the starts.
   void NumberCells() {
     m_.cell_to_node_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_),
-                           kNoNode);
+                            kNoNode);
     int lair_row = -1, lair_col = -1;
     for (int r = 0; r < height_; ++r) {
       for (int c = 0; c < width_; ++c) {
