@@ -128,7 +128,8 @@ class MazeBuilder {
     const int n = num_nodes();
     m_.x_.push_back(c);
     m_.y_.push_back(r);
-    m_.cell_to_node_[static_cast<std::size_t>(r * width_ + c)] = n;
+    const int cell = r * width_ + c;
+    m_.cell_to_node_[static_cast<std::size_t>(cell)] = n;
     return n;
   }
 
@@ -174,7 +175,8 @@ class MazeBuilder {
   int NodeAt(int r, int c) const {
     if (r < 0 || r >= height_) return kNoNode;
     c = (c + width_) % width_;  // only reached across an edge for wrapping rows
-    return m_.cell_to_node_[static_cast<std::size_t>(r * width_ + c)];
+    const int cell = r * width_ + c;
+    return m_.cell_to_node_[static_cast<std::size_t>(cell)];
   }
 
   // Grid adjacency, plus wrap-around where a row is open at both edges.
