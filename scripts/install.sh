@@ -11,7 +11,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
   libcpp-httplib-dev
-  python3 python3-numpy python3-matplotlib
+  # the figure scripts (scripts/plot_*.py: t quantiles from scipy)
+  python3 python3-numpy python3-matplotlib python3-scipy
   # the browser test of `ltt play`: headless Chromium driven over the DevTools protocol
   chromium python3-websocket
   # import ltt: the Python module, its tests, and the deep-RL example's PyTorch

@@ -10,9 +10,8 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build-tidy"
 jobs=2
-# Pac-Man's feature code is being rewritten for speed; its findings are left to that work,
-# and this exclusion goes with it. --all checks it too.
-excluded=(src/ltt/domains/pacman/features/)
+# every folder of src/ is checked unless --exclude names it
+excluded=()
 while [ $# -gt 0 ]; do
   case "$1" in
     -j) jobs="$2"; shift 2 ;;
