@@ -122,22 +122,27 @@ struct Figures {
   std::ostream &curves, &budget, &meta;
 };
 
-void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWriter& w) {
-  const bool paper_panel = p.name == "low" || p.name == "high";
-  const std::string none_arm = [&] {
-    for (const auto& a : p.arms)
-      if (a.none) return a.arm;
-    return std::string();
-  }();
-  std::vector<std::string> known_family, unknown_family;
-  for (const auto& a : p.arms) {
-    if (a.none || a.intention == "known") known_family.push_back(a.arm);
-    if (a.none || a.intention != "known") unknown_family.push_back(a.arm);
-  }
-  const Family known(d, known_family), unknown(d, unknown_family);
-  auto family_of = [&](const ArmInfo& a) -> const Family& {
-    return a.intention == "known" ? known : unknown;
-  };
+// The paper's own panels: only they have its numbers to compare with and its claims.
+bool IsPaperPanel(const PanelInfo& p) { return p.name == "low" || p.name == "high"; }
+
+// The panel's arm without advice ("" when it has none): every mark and gain is against it.
+std::string NoAdviceArm(const PanelInfo& p) {
+  for (const auto& a : p.arms)
+    if (a.none) return a.arm;
+  return std::string();
+}
+
+// The arms a method of that intention is corrected with: the panel's arms of the intention
+// and no advice.
+std::vector<std::string> IntentionFamily(const PanelInfo& p, bool known_intention) {
+  std::vector<std::string> out;
+  for (const auto& a : p.arms)
+    if (a.none || (a.intention == "known") == known_intention) out.push_back(a.arm);
+  return out;
+}
+
+void PanelHeading(const PanelInfo& p, ReportWriter& w) {
+  const bool paper_panel = IsPaperPanel(p);
   const std::string student = p.arms.empty() ? "" : p.arms.front().student;
   std::string acting;
   for (const auto& a : p.arms)
@@ -151,81 +156,102 @@ void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWrit
        << " session (ours) |" << (paper_panel ? " session (paper) |" : "") << " finish (ours) |"
        << (paper_panel ? " finish (paper) |" : "") << "\n|---|---|---|---|---|"
        << (paper_panel ? "---|---|---|" : "") << "\n";
-  for (const auto& a : p.arms) {
-    const auto* m = PaperMethod(a.method);
-    const MeanCi score = Ci(Values(Metric(d, a.arm)));
-    const bool low = p.name == "low";
-    const double paper_score = PaperScore(p.name, a.method);
-    std::string sig;
-    if (!a.none && !none_arm.empty())
-      if (const auto pair = family_of(a).Get(a.arm, none_arm); pair && pair->significant)
-        sig = pair->difference > 0 ? " ↑" : " ↓";
-    std::string session = "–";
-    if (const auto* t = d.Arm("teacher/" + a.arm); t && !t->empty())
-      session = F(TeacherOf(d, t->front()).mean_session_episodes, 1);
-    std::vector<double> finish;
-    int trials = 0;
-    if (const auto* rs = d.Arm(a.arm))
-      for (const TrialRecord& r : *rs) {
-        ++trials;
-        if (const std::optional<int> f = TrialOf(d, r).budget_finish_episode) finish.push_back(*f);
-      }
-    const MeanCi fin = Ci(finish);
-    const std::string finish_text =
-        a.none ? "–"
-               : fmt::format("{} ({} of {})", fin.n ? F(fin.mean, 1) : "lasted", fin.n, trials);
-    w.md << "| " << Label(a) << " | "
-         << (a.none                   ? "-"
-             : a.intention == "known" ? "known"
-                                      : "not known")
-         << " | " << score.Text() << sig << (paper_panel && score.Excludes(paper_score) ? " ⚠" : "")
-         << " |";
-    if (paper_panel) w.md << " " << F(paper_score, 2) << " |";
-    w.md << " " << session << " |";
-    if (paper_panel) {
-      const double s = m ? (low ? m->low_session : m->high_session) : -1;
-      w.md << " " << (s < 0 ? "–" : F(s, 0)) << " |";
+}
+
+// "1234.5 (3 of 5)": the mean episode the budget ran out in, over the trials where it did.
+std::string FinishText(const StoreData& d, const ArmInfo& a) {
+  std::vector<double> finish;
+  int trials = 0;
+  if (const auto* rs = d.Arm(a.arm))
+    for (const TrialRecord& r : *rs) {
+      ++trials;
+      if (const std::optional<int> f = TrialOf(d, r).budget_finish_episode) finish.push_back(*f);
     }
-    w.md << " " << finish_text << " |";
-    if (paper_panel) {
-      const double f = m ? (low ? m->low_finish : m->high_finish) : -1;
-      w.md << " " << (f < 0 ? "–" : F(f, 0)) << " |";
-    }
-    w.md << "\n";
-    // the curves (no advice in both figures of the panel) and budget use
-    const auto* rs = d.Arm(a.arm);
-    if (!rs || rs->empty()) continue;
-    const std::string label = Label(a) + (a.none                   ? ""
-                                          : a.intention == "known" ? " (known)"
-                                                                   : " (not known)");
-    const std::size_t points = rs->front().curve.size();
-    for (std::size_t i = 0; i < points; ++i) {
-      std::vector<double> at;
-      for (const TrialRecord& r : *rs)
-        if (i < r.curve.size()) at.push_back(r.curve[i].mean_score);
-      const MeanCi c = Ci(at);
-      const int episodes = rs->front().curve[i].episodes;
-      for (const std::string& f : {p.name + "_known", p.name + "_unknown"}) {
-        const bool known_figure = f == p.name + "_known";
-        if (!a.none && known_figure != (a.intention == "known")) continue;
-        fig.curves << FitFileStem(f) << ",\"" << label << "\"," << episodes << "," << c.mean << ","
-                   << (c.has_ci() ? c.low : c.mean) << "," << (c.has_ci() ? c.high : c.mean)
-                   << "\n";
-      }
-    }
-    if (!a.none) {
-      const std::size_t episodes = rs->front().episodes.size();
-      std::vector<double> used(episodes, 0.0);
-      for (const TrialRecord& r : *rs) {
-        double cumulative = 0;
-        for (std::size_t e = 0; e < episodes && e < r.episodes.size(); ++e)
-          used[e] += (cumulative += r.episodes[e].advice);
-      }
-      for (std::size_t e = 0; e < episodes; ++e)
-        fig.budget << "\"" << p.name << ": " << label << "\"," << e + 1 << ","
-                   << used[e] / static_cast<double>(rs->size()) << "\n";
+  const MeanCi fin = Ci(finish);
+  return a.none ? "–"
+                : fmt::format("{} ({} of {})", fin.n ? F(fin.mean, 1) : "lasted", fin.n, trials);
+}
+
+// One method's row of the panel's table: ours, and the paper's beside it in its own panels.
+void MethodRow(const StoreData& d, const PanelInfo& p, const ArmInfo& a,
+               const std::string& none_arm, const Family& family, ReportWriter& w) {
+  const bool paper_panel = IsPaperPanel(p);
+  const auto* m = PaperMethod(a.method);
+  const MeanCi score = Ci(Values(Metric(d, a.arm)));
+  const bool low = p.name == "low";
+  const double paper_score = PaperScore(p.name, a.method);
+  std::string sig;
+  if (!a.none && !none_arm.empty())
+    if (const auto pair = family.Get(a.arm, none_arm); pair && pair->significant)
+      sig = pair->difference > 0 ? " ↑" : " ↓";
+  std::string session = "–";
+  if (const auto* t = d.Arm("teacher/" + a.arm); t && !t->empty())
+    session = F(TeacherOf(d, t->front()).mean_session_episodes, 1);
+  const std::string finish_text = FinishText(d, a);
+  w.md << "| " << Label(a) << " | "
+       << (a.none                   ? "-"
+           : a.intention == "known" ? "known"
+                                    : "not known")
+       << " | " << score.Text() << sig << (paper_panel && score.Excludes(paper_score) ? " ⚠" : "")
+       << " |";
+  if (paper_panel) w.md << " " << F(paper_score, 2) << " |";
+  w.md << " " << session << " |";
+  if (paper_panel) {
+    const double s = m ? (low ? m->low_session : m->high_session) : -1;
+    w.md << " " << (s < 0 ? "–" : F(s, 0)) << " |";
+  }
+  w.md << " " << finish_text << " |";
+  if (paper_panel) {
+    const double f = m ? (low ? m->low_finish : m->high_finish) : -1;
+    w.md << " " << (f < 0 ? "–" : F(f, 0)) << " |";
+  }
+  w.md << "\n";
+}
+
+// The method's line in the figures: its label and its intention.
+std::string CurveLabel(const ArmInfo& a) {
+  return Label(a) + (a.none ? "" : a.intention == "known" ? " (known)" : " (not known)");
+}
+
+// The method's learning curve, in the figure of its intention (no advice in both of the
+// panel's figures, as the line each method is compared with).
+void MethodCurve(const PanelInfo& p, const ArmInfo& a, const std::vector<TrialRecord>& rs,
+                 Figures& fig) {
+  const std::string label = CurveLabel(a);
+  const std::size_t points = rs.front().curve.size();
+  for (std::size_t i = 0; i < points; ++i) {
+    std::vector<double> at;
+    for (const TrialRecord& r : rs)
+      if (i < r.curve.size()) at.push_back(r.curve[i].mean_score);
+    const MeanCi c = Ci(at);
+    const int episodes = rs.front().curve[i].episodes;
+    for (const std::string& f : {p.name + "_known", p.name + "_unknown"}) {
+      const bool known_figure = f == p.name + "_known";
+      if (!a.none && known_figure != (a.intention == "known")) continue;
+      fig.curves << FitFileStem(f) << ",\"" << label << "\"," << episodes << "," << c.mean << ","
+                 << (c.has_ci() ? c.low : c.mean) << "," << (c.has_ci() ? c.high : c.mean) << "\n";
     }
   }
+}
+
+// The advice a method used so far at each episode, mean over its trials.
+void MethodBudgetUse(const PanelInfo& p, const ArmInfo& a, const std::vector<TrialRecord>& rs,
+                     Figures& fig) {
+  const std::string label = CurveLabel(a);
+  const std::size_t episodes = rs.front().episodes.size();
+  std::vector<double> used(episodes, 0.0);
+  for (const TrialRecord& r : rs) {
+    double cumulative = 0;
+    for (std::size_t e = 0; e < episodes && e < r.episodes.size(); ++e)
+      used[e] += (cumulative += r.episodes[e].advice);
+  }
+  for (std::size_t e = 0; e < episodes; ++e)
+    fig.budget << "\"" << p.name << ": " << label << "\"," << e + 1 << ","
+               << used[e] / static_cast<double>(rs.size()) << "\n";
+}
+
+// The panel's two curve figures (one per intention): their titles and captions.
+void PanelCurveFigures(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWriter& w) {
   const std::string ylabel =
       fmt::format("average score over {} evaluation games (points)", d.eval_games());
   for (const std::string intention : {"known", "unknown"}) {
@@ -241,7 +267,12 @@ void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWrit
                              "(t, over trials).",
                              title, d.eval_games(), d.eval_every(), d.trials()));
   }
-  // each method's gain over no advice
+}
+
+// Each method's gain over no advice: ours paired by trial, the paper's from its table.
+void GainTable(const StoreData& d, const PanelInfo& p, const std::string& none_arm,
+               ReportWriter& w) {
+  const bool paper_panel = IsPaperPanel(p);
   w.md << "\nGain over no advice (score points): ours, the mean of the paired differences with "
           "their 95% CI"
        << (paper_panel ? "; the paper's, its score minus its no-advice score" : "") << ".\n\n"
@@ -257,8 +288,12 @@ void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWrit
       w.md << " " << F(PaperScore(p.name, a.method) - PaperScore(p.name, "none"), 1) << " |";
     w.md << "\n";
   }
-  // the family each mark is corrected over, by name: this panel's arms of the method's
-  // intention and no advice
+}
+
+// The note under the tables: where the figures are, and the family each mark is corrected
+// over, by name (this panel's stored arms of the method's intention and no advice).
+void FamilyNote(const StoreData& d, const PanelInfo& p, const Family& known, const Family& unknown,
+                ReportWriter& w) {
   auto members = [&](bool known_intention) {
     std::string out;
     for (const auto& a : p.arms)
@@ -274,10 +309,27 @@ void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWrit
       "pairs).{7}\n\n",
       FitFileStem(p.name + "_known"), known.n(), known.pairs(), unknown.pairs(),
       FitFileStem(p.name + "_unknown"), members(true), members(false),
-      paper_panel ? " The claims below are tested within the paper's own methods of each figure, "
-                    "so a claim's family can be smaller than a mark's; each claim says how many "
-                    "pairs it is corrected over."
-                  : "");
+      IsPaperPanel(p)
+          ? " The claims below are tested within the paper's own methods of each figure, "
+            "so a claim's family can be smaller than a mark's; each claim says how many "
+            "pairs it is corrected over."
+          : "");
+}
+
+void PanelBlock(const StoreData& d, const PanelInfo& p, Figures& fig, ReportWriter& w) {
+  const std::string none_arm = NoAdviceArm(p);
+  const Family known(d, IntentionFamily(p, true)), unknown(d, IntentionFamily(p, false));
+  PanelHeading(p, w);
+  for (const auto& a : p.arms) {
+    MethodRow(d, p, a, none_arm, a.intention == "known" ? known : unknown, w);
+    const auto* rs = d.Arm(a.arm);
+    if (!rs || rs->empty()) continue;
+    MethodCurve(p, a, *rs, fig);
+    if (!a.none) MethodBudgetUse(p, a, *rs, fig);
+  }
+  PanelCurveFigures(d, p, fig, w);
+  GainTable(d, p, none_arm, w);
+  FamilyNote(d, p, known, unknown, w);
 }
 
 }  // namespace

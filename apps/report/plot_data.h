@@ -14,6 +14,7 @@
 //   plot_profiles.csv  stem, label, threshold, fraction, low, high
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,27 @@ class PlotData {
   // `wanted` made a file-name part, with a number added if it is taken (then *renamed)
   std::string Stem(const std::string& wanted, bool* renamed = nullptr);
   void AddPanel(const PlotPanel& p, int trials, const std::string& band);
+
+  // The stages of AddStore, one panel at a time; each writes its own CSV and says whether it
+  // wrote anything, so the panel draws only the figures that have data.
+  PlotPanel StorePanel(const StoreData& d, const std::string& panel);
+  bool AddArmCurve(const std::string& stem, const std::string& label,
+                   const std::vector<TrialRecord>& rs);
+  bool AddArmBudget(const std::string& stem, const std::string& label,
+                    const std::vector<TrialRecord>& rs);
+  // plot_scores.csv and plot_aggregate.csv; returns every arm's average scores (for the
+  // profiles' range), empty when the panel has none
+  std::vector<double> AddArmScores(const std::string& stem, const PanelStats& ps,
+                                   const std::map<std::string, std::string>& labels,
+                                   const std::map<std::string, std::vector<double>>& finals,
+                                   const PlotStats& stats);
+  void AddArmAggregates(const std::string& stem, const std::string& label, const std::string& arm,
+                        const StoreStats& score, std::vector<double>& all_scores);
+  bool AddPoi(const std::string& stem, const PanelStats& ps,
+              const std::map<std::string, std::string>& labels);
+  bool AddProfiles(const std::string& stem, const std::string& panel,
+                   const std::map<std::string, std::string>& labels,
+                   const std::vector<double>& all_scores, const StoreStats& score);
 
   ReportWriter& w_;
   std::ostream &panels_, &curves_, &budget_, &scores_, &aggregate_, &poi_, &profiles_;
