@@ -53,3 +53,25 @@ def test_same_seed_same_trial():
     first = example.main(["--smoke", "--teachers", "early"])
     second = example.main(["--smoke", "--teachers", "early"])
     assert [r["average_score"] for r in first] == [r["average_score"] for r in second]
+
+
+def test_the_one_teacher_of_many_students_teaches_the_dqn_student(tmp_path):
+    """scripts/otms_dqn.py reads the learned teacher out of a one-teacher-many-students store
+    and advises the DQN student with it."""
+    import subprocess
+    import sys
+    root = pathlib.Path(os.environ["LTT_SOURCE_DIR"])
+    store = tmp_path / "otms.db"
+    subprocess.run([os.environ["LTT_BINARY"], "run",
+                    str(root / "experiments" / "one-teacher-many-students.toml"), "--scale",
+                    "tiny", "--store", str(store), "-j", "1"], check=True, capture_output=True)
+    script = str(root / "scripts" / "otms_dqn.py")
+    done = subprocess.run([sys.executable, script, str(store), "--smoke"], check=True,
+                          capture_output=True, text=True)
+    learned = [line for line in done.stdout.splitlines()
+               if line.startswith("| qteach-off (shared) |")]
+    assert len(learned) == 1
+    assert int(learned[0].rstrip(" |").split("|")[-1]) > 0  # it advised
+    missing = subprocess.run([sys.executable, script, str(tmp_path / "none.db")],
+                             capture_output=True, text=True)
+    assert missing.returncode == 2 and "no such store" in missing.stderr
