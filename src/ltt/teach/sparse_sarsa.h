@@ -72,7 +72,6 @@ class SparseSarsa final : public TeachingWeights {
   mutable double sum_ = 0.0;
   double sigma_ = 1.0;
   std::vector<ActiveFeature> previous_;  // the last chosen state-action's features
-  double previous_value_ = 0.0;
   bool running_ = false;
 };
 
