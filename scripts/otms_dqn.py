@@ -5,7 +5,7 @@ threshold of that experiment's sweep. The teacher is read from the experiment's 
 artifact its [[teacher]] job stored), so it is the very teacher the other seven students had.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/otms_dqn.py STORE [--episodes 100]
-        [--seeds 3] [--budget 1000] [--json rows.json]
+        [--seeds 3] [--budget 1000] [--jobs 2] [--json rows.json]
 
 Prints one row per teacher: the mean average score with its 95% t interval over the seeds,
 the gain over no advice paired by seed, and the advice used. Mistake Correcting is left out:
@@ -47,6 +47,14 @@ def teacher_text(store):
     return row[0]
 
 
+def one_trial(teacher, seed, protocol, budget, options):
+    """One DQN trial in a worker process (the acting policy is read there: it does not pickle)."""
+    import ltt
+    import dqn_student
+    acting = ltt.load_policy(str(dqn_student.ACTING_POLICY))
+    return dqn_student.run([teacher], [seed], protocol, budget, acting, options)
+
+
 def interval(values):
     from scipy import stats
     n = len(values)
@@ -66,6 +74,8 @@ def main():
     parser.add_argument("--eval-games", type=int, default=5)
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--budget", type=int, default=1000)
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="trials run side by side in worker processes (each its own seed)")
     parser.add_argument("--json", help="also write the per-trial rows here")
     parser.add_argument("--smoke", action="store_true",
                         help="one seed, two episodes, two teachers: that the pieces fit")
@@ -91,7 +101,17 @@ def main():
             protocol = dict(episodes=2, eval_every=1, eval_games=1)
             options = dict(warmup=32, target_every=20)
         acting = ltt.load_policy(str(dqn_student.ACTING_POLICY))
-        rows = dqn_student.run(teachers, seeds, protocol, args.budget, acting, options)
+        pairs = [(t, s) for t in teachers for s in seeds]
+        if args.jobs > 1:
+            # each trial is a pure function of its teacher and seed, so the rows are the same
+            # whatever the number of workers; they are put back in the sequential order
+            import multiprocessing
+            with multiprocessing.get_context("fork").Pool(args.jobs) as pool:
+                parts = pool.starmap(one_trial, [(t, s, protocol, args.budget, options)
+                                                 for t, s in pairs])
+            rows = [row for part in parts for row in part]
+        else:
+            rows = dqn_student.run(teachers, seeds, protocol, args.budget, acting, options)
     for r in rows:
         if r["teacher"] == learned:
             r["teacher"] = "qteach-off (shared)"

@@ -68,6 +68,9 @@ def test_the_one_teacher_of_many_students_teaches_the_dqn_student(tmp_path):
     script = str(root / "scripts" / "otms_dqn.py")
     done = subprocess.run([sys.executable, script, str(store), "--smoke"], check=True,
                           capture_output=True, text=True)
+    side_by_side = subprocess.run([sys.executable, script, str(store), "--smoke", "--jobs", "2"],
+                                  check=True, capture_output=True, text=True)
+    assert side_by_side.stdout == done.stdout  # the same rows whatever the worker count
     learned = [line for line in done.stdout.splitlines()
                if line.startswith("| qteach-off (shared) |")]
     assert len(learned) == 1
