@@ -53,5 +53,21 @@ TEST(JobCostTest, AGivenPolicyCostsOnlyItsEvaluation) {
   EXPECT_GT(ExpectedCost(config, trained), ExpectedCost(config, given));
 }
 
+// A Q-Teaching session ends when the budget is spent, a Zimmer session spans the student's
+// whole run: at the same sessions, horizon and span, Zimmer's training is the costlier job
+// (measured at full size: 325-381 s against 5-22 s).
+TEST(JobCostTest, AZimmerTeacherCostsMoreThanAQTeachingOneOfTheSameSize) {
+  const TempDir dir;
+  std::string text = CostText();
+  for (const char* kind : {"qteach-off", "zimmer"})
+    text += std::string("[[teacher]]\nname = \"") + kind + "\"\nkind = \"" + kind +
+            "\"\nacting = \"short\"\nsessions = 10\nhorizon = 300\nspan = 300\n"
+            "candidates = 1\nvalidation_trials = 1\nintention = \"known\"\n";
+  const ExperimentConfig config = LoadText(dir, text);
+  const Job qteach{JobKind::kTeacher, "teacher/qteach-off", 0, 0, 0};
+  const Job zimmer{JobKind::kTeacher, "teacher/zimmer", 0, 0, 1};
+  EXPECT_GT(ExpectedCost(config, zimmer), 10 * ExpectedCost(config, qteach));
+}
+
 }  // namespace
 }  // namespace ltt

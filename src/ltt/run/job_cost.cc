@@ -3,8 +3,14 @@
 #include <algorithm>
 #include <string>
 
+#include "ltt/registry/registry.h"
+
 namespace ltt {
 namespace {
+
+// How long a session that ends with the budget lasts, in student episodes: the learned
+// teachers spend theirs within a few (their budget finish, docs/results/budget-sweep.md).
+constexpr double kEpisodesToSpendABudget = 5.0;
 
 // A step's cost relative to one of the depth-feature student, from `ltt bench` (processor
 // time per step: sarsa-custom against sarsa-depth, teach-custom against sarsa-custom). Other
@@ -40,8 +46,16 @@ double ExpectedCost(const ExperimentConfig& config, const Job& job) {
     case JobKind::kTeacher: {
       const TeacherBlock& t = config.teachers[b];
       const TeacherTrainingSpec& s = t.training;
-      const double per_session = s.kind == "zimmer" ? s.zimmer_span : s.horizon;
-      const double validation = t.selection.validation_trials * ProtocolEpisodes(config);
+      // A session that spans the student's whole run (Zimmer's) lasts its span. The others
+      // (Q-Teaching's) end at the horizon or when the budget is spent, whichever comes first,
+      // and the teachers spend it within a few episodes: measured at full size, 14 Q-Teaching
+      // trainings took 5-22 s and Zimmer's 325-381 s (docs/performance.md).
+      const bool whole_run = FindTeacherEntry(s.kind, "teacher").session_spans_whole_run;
+      const double per_session =
+          whole_run ? s.zimmer_span : std::min<double>(s.horizon, kEpisodesToSpendABudget);
+      // validation students train without evaluation games
+      const double validation =
+          t.selection.validation_trials * static_cast<double>(config.episodes);
       return t.selection.candidates * (s.sessions * per_session + validation) *
              FeatureCost(StudentFeatures(s.student.text)) * 1.2;
     }
