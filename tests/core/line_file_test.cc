@@ -99,6 +99,15 @@ TEST(LineFileTest, WeightsBlock) {
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "w.txt:3: file ends after 1 of 3 weights (truncated?)");
   }
+  // a huge count in a short file fails on its missing lines (the fuzzer once found it asking
+  // for 4 GB first): the reader makes room only for the lines there are
+  LineFileReader huge("m 1\nweights 528502314\n0.5\n", "w.txt");
+  try {
+    huge.ReadKeys(1, [&](const LineField& f) { f.Weights(528502314); });
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "w.txt:3: file ends after 1 of 528502314 weights (truncated?)");
+  }
   LineFileReader bad("m 1\nweights 2\n0.5\nnan\n", "w.txt");
   try {
     bad.ReadKeys(1, [&](const LineField& f) { f.Weights(2); });

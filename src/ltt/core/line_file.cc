@@ -1,5 +1,6 @@
 #include "ltt/core/line_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -44,8 +45,11 @@ bool LineField::YesNo() const {
 
 std::vector<double> LineField::Weights(long count) const {
   std::vector<double> weights;
-  weights.reserve(static_cast<std::size_t>(count));
   std::vector<std::string>& lines = reader_.lines_;
+  // room for no more weights than the file has lines left: a count line of a billion in a
+  // short (damaged) file must fail on its missing lines, not on a 8 GB allocation
+  const std::size_t left = lines.size() > reader_.next_ ? lines.size() - reader_.next_ : 0;
+  weights.reserve(std::min(static_cast<std::size_t>(count), left));
   for (long k = 0; k < count; ++k) {
     const std::size_t i = reader_.next_++;
     if (i >= lines.size())
